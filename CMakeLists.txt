@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.25)
+project(mcdpr VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MCDPR_BUILD_TESTS "Build the unit tests" ON)
+option(MCDPR_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(MCDPR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(MCDPR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# -Wrestrict: GCC 12 false positives inside std::string concatenation (GCC PR 105329).
+set(MCDPR_WARNINGS -Wall -Wextra -Wpedantic -Wno-restrict)
+
+# Core: model, wrench feasibility, NLP assembly, planning. No I/O, no global state, no solver.
+add_library(mcdpr_core
+  src/model/geometry.cpp
+  src/model/validation.cpp
+  src/wrench/tipping.cpp
+  src/wrench/available_wrench_set.cpp
+  src/wrench/capacity_margin.cpp
+  src/wrench/tension_distribution.cpp
+  src/wrench/wrench_model.cpp
+)
+add_library(mcdpr::core ALIAS mcdpr_core)
+target_include_directories(mcdpr_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(mcdpr_core PUBLIC Eigen3::Eigen)
+target_compile_options(mcdpr_core PRIVATE ${MCDPR_WARNINGS})
+
+# I/O: scenario files in, plan files out.
+add_library(mcdpr_io
+  src/io/scenario_loader.cpp
+  src/io/configurations_csv.cpp
+  src/io/evaluation_report.cpp
+)
+add_library(mcdpr::io ALIAS mcdpr_io)
+target_link_libraries(mcdpr_io PUBLIC mcdpr::core nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
+target_compile_options(mcdpr_io PRIVATE ${MCDPR_WARNINGS})
+
+# The command-line program: a thin layer over the libraries.
+add_executable(mcdpr
+  apps/main.cpp
+  apps/evaluate_command.cpp
+)
+target_link_libraries(mcdpr PRIVATE mcdpr::core mcdpr::io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(mcdpr PRIVATE ${MCDPR_WARNINGS})
+
+if(MCDPR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MCDPR_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+include(GNUInstallDirs)
+install(TARGETS mcdpr_core mcdpr_io EXPORT mcdprTargets)
+install(TARGETS mcdpr)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT mcdprTargets NAMESPACE mcdpr:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mcdpr)

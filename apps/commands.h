@@ -1,0 +1,17 @@
+// The subcommands of the mcdpr program; each registers its options and returns the exit code.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace mcdpr::cli {
+
+// Exit codes shared by every subcommand.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitNotPlanned = 3;
+
+// Adds the subcommand to app; `run` is set to the function that executes it once parsed.
+void AddEvaluateCommand(CLI::App& app, std::function<int()>& run);
+
+}  // namespace mcdpr::cli

@@ -1,0 +1,57 @@
+// mcdpr evaluate: wrench feasibility of the start configuration or of CSV rows.
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "mcdpr/io/configurations_csv.h"
+#include "mcdpr/io/evaluation_report.h"
+#include "mcdpr/io/scenario_loader.h"
+
+namespace mcdpr::cli {
+namespace {
+
+struct EvaluateOptions {
+  std::string scenario;
+  std::string configs;
+  std::string format = "json";
+};
+
+Eigen::VectorXd StartState(const Scenario& s) {
+  Eigen::VectorXd x(3 + 2 * s.robot.num_bases());
+  x.head<3>() = s.task.start;
+  for (int j = 0; j < s.robot.num_bases(); ++j) x.segment<2>(3 + 2 * j) = s.robot.bases[j].start;
+  return x;
+}
+
+int RunEvaluate(const EvaluateOptions& o) {
+  const Scenario scenario = io::LoadScenarioFile(o.scenario);
+  std::vector<Eigen::VectorXd> states = {StartState(scenario)};
+  if (!o.configs.empty()) states = io::ReadConfigurationsCsv(o.configs, scenario.robot.num_bases());
+  const WrenchModel model(scenario.robot,
+                          MakeRequiredWrenchSet(scenario.robot.platform_mass,
+                                                scenario.robot.gravity, scenario.task.disturbance));
+  std::vector<io::EvaluatedConfiguration> items;
+  for (const Eigen::VectorXd& x : states) items.push_back({x, model.Evaluate(x)});
+  if (o.format == "csv") {
+    std::cout << io::EvaluationsToCsv(scenario, items);
+  } else {
+    std::cout << io::EvaluationsToJson(scenario, items).dump(2) << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddEvaluateCommand(CLI::App& app, std::function<int()>& run) {
+  auto options = std::make_shared<EvaluateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "evaluate", "Wrench feasibility (mu, tensions, tipping) of the start or of CSV configurations");
+  cmd->add_option("scenario", options->scenario, "Scenario YAML file")->required();
+  cmd->add_option("--configs", options->configs,
+                  "CSV of configurations: px,py,pz,b1x,b1y,...,bpx,bpy (header row allowed)");
+  cmd->add_option("--format", options->format, "Output format")
+      ->check(CLI::IsMember({"json", "csv"}));
+  cmd->callback([options, &run] { run = [options] { return RunEvaluate(*options); }; });
+}
+
+}  // namespace mcdpr::cli

@@ -1,0 +1,83 @@
+// Cost of the wrench-feasibility primitives per configuration (4 and 6 cables).
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "mcdpr/wrench/differentiable.h"
+#include "mcdpr/wrench/wrench_model.h"
+#include "../tests/test_robots.h"
+
+namespace mcdpr {
+namespace {
+
+std::vector<Eigen::VectorXd> Sample(int m, int count) {
+  std::mt19937 rng(42);
+  std::vector<Eigen::VectorXd> xs;
+  for (int i = 0; i < count; ++i) xs.push_back(testing::RandomState(m, rng));
+  return xs;
+}
+
+WrenchModel Model(int m) {
+  const Robot r = testing::RingRobot(m);
+  return WrenchModel(r, MakeRequiredWrenchSet(r.platform_mass, r.gravity, Eigen::Vector3d::Zero()));
+}
+
+void BM_CapacityMargin(benchmark::State& state) {
+  const int m = static_cast<int>(state.range(0));
+  const WrenchModel model = Model(m);
+  const auto xs = Sample(m, 256);
+  WrenchWorkspace ws = model.MakeWorkspace();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(model.CapacityMarginValue(xs[i++ % xs.size()], ws));
+  }
+}
+BENCHMARK(BM_CapacityMargin)->Arg(4)->Arg(6);
+
+void BM_FullEvaluation(benchmark::State& state) {
+  const int m = static_cast<int>(state.range(0));
+  const WrenchModel model = Model(m);
+  const auto xs = Sample(m, 256);
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(model.Evaluate(xs[i++ % xs.size()]));
+}
+BENCHMARK(BM_FullEvaluation)->Arg(4)->Arg(6);
+
+// mu and its gradient: every facet's signed distance with exact first derivatives (forward AD).
+template <int M>
+void BM_CapacityMarginWithGradient(benchmark::State& state) {
+  constexpr int K = 3 + 2 * M;
+  using J = ad::Jet1<K>;
+  const WrenchModel model = Model(M);
+  const auto xs = Sample(M, 256);
+  const Eigen::Vector3d f = model.rws().center;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Eigen::VectorXd& x = xs[i++ % xs.size()];
+    J xj[K];
+    for (int k = 0; k < K; ++k) xj[k] = J::Variable(x[k], k);
+    ad::V3<J> u[M];
+    J lo[M], hi[M];
+    for (int j = 0; j < M; ++j) {
+      u[j] = CableOf(model, xj, j).u;
+      lo[j] = J(model.tension_min());
+      hi[j] = TensionUpperBound(model, j, u[j]);
+    }
+    auto pos = [](const J& c) { return c.a > 0 ? c : J(0.0); };
+    J mu(1e300);
+    for (int a = 0; a < M; ++a) {
+      for (int b = a + 1; b < M; ++b) {
+        for (double sign : {1.0, -1.0}) {
+          const J s = FacetSignedDistance(u, lo, hi, M, a, b, sign, f, pos);
+          if (s.a < mu.a) mu = s;
+        }
+      }
+    }
+    benchmark::DoNotOptimize(mu);
+  }
+}
+BENCHMARK(BM_CapacityMarginWithGradient<4>);
+BENCHMARK(BM_CapacityMarginWithGradient<6>);
+
+}  // namespace
+}  // namespace mcdpr

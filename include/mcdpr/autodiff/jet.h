@@ -1,0 +1,136 @@
+// Forward-mode automatic differentiation with a fixed number K of local variables.
+//
+// Jet1<K> carries a value and its gradient; Jet2<K> also carries the Hessian. The model code is
+// written once as templates on the scalar type, so the same function yields values (double),
+// exact Jacobians (Jet1) and exact Hessians (Jet2). Only the operations the model needs exist.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+
+namespace mcdpr::ad {
+
+template <int K>
+struct Jet1 {
+  using Vec = Eigen::Matrix<double, K, 1>;
+  double a = 0;
+  Vec g = Vec::Zero();
+
+  Jet1() = default;
+  Jet1(double value) : a(value) {}  // NOLINT: constants promote implicitly, as doubles do
+  Jet1(double value, const Vec& grad) : a(value), g(grad) {}
+  // The i-th independent variable.
+  static Jet1 Variable(double value, int i) {
+    Jet1 j(value);
+    j.g[i] = 1.0;
+    return j;
+  }
+  // Applies a scalar function with first derivative d1 (chain rule).
+  Jet1 Chain(double value, double d1) const { return Jet1(value, d1 * g); }
+};
+
+template <int K>
+struct Jet2 {
+  using Vec = Eigen::Matrix<double, K, 1>;
+  using Mat = Eigen::Matrix<double, K, K>;
+  double a = 0;
+  Vec g = Vec::Zero();
+  Mat h = Mat::Zero();
+
+  Jet2() = default;
+  Jet2(double value) : a(value) {}  // NOLINT
+  Jet2(double value, const Vec& grad, const Mat& hess) : a(value), g(grad), h(hess) {}
+  static Jet2 Variable(double value, int i) {
+    Jet2 j(value);
+    j.g[i] = 1.0;
+    return j;
+  }
+  // Applies a scalar function with derivatives d1, d2 (second-order chain rule).
+  Jet2 Chain(double value, double d1, double d2) const {
+    return Jet2(value, d1 * g, d1 * h + d2 * g * g.transpose());
+  }
+};
+
+// ---- Jet1 arithmetic -------------------------------------------------------------------------
+template <int K> Jet1<K> operator+(const Jet1<K>& x, const Jet1<K>& y) { return {x.a + y.a, x.g + y.g}; }
+template <int K> Jet1<K> operator-(const Jet1<K>& x, const Jet1<K>& y) { return {x.a - y.a, x.g - y.g}; }
+template <int K> Jet1<K> operator-(const Jet1<K>& x) { return {-x.a, -x.g}; }
+template <int K> Jet1<K> operator*(const Jet1<K>& x, const Jet1<K>& y) {
+  return {x.a * y.a, y.a * x.g + x.a * y.g};
+}
+template <int K> Jet1<K> operator/(const Jet1<K>& x, const Jet1<K>& y) {
+  const double inv = 1.0 / y.a;
+  return {x.a * inv, (x.g - (x.a * inv) * y.g) * inv};
+}
+template <int K> Jet1<K> operator+(const Jet1<K>& x, double c) { return {x.a + c, x.g}; }
+template <int K> Jet1<K> operator+(double c, const Jet1<K>& x) { return {x.a + c, x.g}; }
+template <int K> Jet1<K> operator-(const Jet1<K>& x, double c) { return {x.a - c, x.g}; }
+template <int K> Jet1<K> operator-(double c, const Jet1<K>& x) { return {c - x.a, -x.g}; }
+template <int K> Jet1<K> operator*(const Jet1<K>& x, double c) { return {x.a * c, x.g * c}; }
+template <int K> Jet1<K> operator*(double c, const Jet1<K>& x) { return {x.a * c, x.g * c}; }
+template <int K> Jet1<K> operator/(const Jet1<K>& x, double c) { return {x.a / c, x.g / c}; }
+template <int K> Jet1<K> operator/(double c, const Jet1<K>& x) {
+  const double v = c / x.a;
+  return x.Chain(v, -v / x.a);
+}
+template <int K> Jet1<K>& operator+=(Jet1<K>& x, const Jet1<K>& y) { x.a += y.a; x.g += y.g; return x; }
+template <int K> Jet1<K>& operator-=(Jet1<K>& x, const Jet1<K>& y) { x.a -= y.a; x.g -= y.g; return x; }
+template <int K> Jet1<K> sqrt(const Jet1<K>& x) {
+  const double s = std::sqrt(x.a);
+  return x.Chain(s, 0.5 / s);
+}
+
+// ---- Jet2 arithmetic -------------------------------------------------------------------------
+template <int K> Jet2<K> operator+(const Jet2<K>& x, const Jet2<K>& y) {
+  return {x.a + y.a, x.g + y.g, x.h + y.h};
+}
+template <int K> Jet2<K> operator-(const Jet2<K>& x, const Jet2<K>& y) {
+  return {x.a - y.a, x.g - y.g, x.h - y.h};
+}
+template <int K> Jet2<K> operator-(const Jet2<K>& x) { return {-x.a, -x.g, -x.h}; }
+template <int K> Jet2<K> operator*(const Jet2<K>& x, const Jet2<K>& y) {
+  typename Jet2<K>::Mat cross = x.g * y.g.transpose();
+  return {x.a * y.a, y.a * x.g + x.a * y.g, y.a * x.h + x.a * y.h + cross + cross.transpose()};
+}
+template <int K> Jet2<K> operator/(const Jet2<K>& x, const Jet2<K>& y) {
+  const double inv = 1.0 / y.a;
+  return x * y.Chain(inv, -inv * inv, 2.0 * inv * inv * inv);
+}
+template <int K> Jet2<K> operator+(const Jet2<K>& x, double c) { return {x.a + c, x.g, x.h}; }
+template <int K> Jet2<K> operator+(double c, const Jet2<K>& x) { return {x.a + c, x.g, x.h}; }
+template <int K> Jet2<K> operator-(const Jet2<K>& x, double c) { return {x.a - c, x.g, x.h}; }
+template <int K> Jet2<K> operator-(double c, const Jet2<K>& x) { return {c - x.a, -x.g, -x.h}; }
+template <int K> Jet2<K> operator*(const Jet2<K>& x, double c) { return {x.a * c, x.g * c, x.h * c}; }
+template <int K> Jet2<K> operator*(double c, const Jet2<K>& x) { return {x.a * c, x.g * c, x.h * c}; }
+template <int K> Jet2<K> operator/(const Jet2<K>& x, double c) { return x * (1.0 / c); }
+template <int K> Jet2<K> operator/(double c, const Jet2<K>& x) {
+  const double inv = 1.0 / x.a;
+  return x.Chain(c * inv, -c * inv * inv, 2.0 * c * inv * inv * inv);
+}
+template <int K> Jet2<K>& operator+=(Jet2<K>& x, const Jet2<K>& y) {
+  x.a += y.a; x.g += y.g; x.h += y.h;
+  return x;
+}
+template <int K> Jet2<K>& operator-=(Jet2<K>& x, const Jet2<K>& y) {
+  x.a -= y.a; x.g -= y.g; x.h -= y.h;
+  return x;
+}
+template <int K> Jet2<K> sqrt(const Jet2<K>& x) {
+  const double s = std::sqrt(x.a);
+  return x.Chain(s, 0.5 / s, -0.25 / (s * x.a));
+}
+
+// ---- scalar-generic helpers ------------------------------------------------------------------
+inline double Value(double x) { return x; }
+template <int K> double Value(const Jet1<K>& x) { return x.a; }
+template <int K> double Value(const Jet2<K>& x) { return x.a; }
+
+// Smooth, conservative positive part: 0 <= PositivePart(c) <= max(c, 0), off by at most eps/2.
+// Used where max(c, 0) would make the NLP non-differentiable (facet offsets of the AWS).
+template <class T>
+T SmoothPositivePart(const T& c, double eps) {
+  using std::sqrt;
+  return 0.5 * (c + sqrt(c * c + eps * eps) - eps);
+}
+
+}  // namespace mcdpr::ad

@@ -1,0 +1,24 @@
+// Renders pose evaluations (mcdpr evaluate) as JSON or CSV text.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mcdpr/model/scenario.h"
+#include "mcdpr/wrench/wrench_model.h"
+
+namespace mcdpr::io {
+
+struct EvaluatedConfiguration {
+  Eigen::VectorXd state;
+  PoseEvaluation evaluation;
+};
+
+nlohmann::json EvaluationsToJson(const Scenario& scenario,
+                                 const std::vector<EvaluatedConfiguration>& items);
+std::string EvaluationsToCsv(const Scenario& scenario,
+                             const std::vector<EvaluatedConfiguration>& items);
+
+}  // namespace mcdpr::io

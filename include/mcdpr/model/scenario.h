@@ -1,0 +1,103 @@
+// Plain model types of an MCDPR scenario (robot, environment, task, planner settings).
+// SI units throughout; frame F0 has z up and the floor at z = 0 (see examples/FORMAT.md).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace mcdpr {
+
+// How the tipping conditions (Eq. 5-6) treat the unknown heading of a base.
+enum class TippingHeading {
+  kFixed,      // base frame axes parallel to F0 (the paper's state has no heading)
+  kWorstCase,  // the condition must hold for every heading of the base
+};
+
+// One mobile base M_j carrying cable C_j; its exit point A_j is on the base z axis.
+struct BaseSpec {
+  std::string name;
+  Eigen::Vector2d start = Eigen::Vector2d::Zero();  // initial (x, y) of O_bj in F0, m
+  double exit_height = 0;                           // height of A_j above the floor, m
+  double radius = 0;                                // collision radius, m
+  double mass = 0;                                  // whole base, kg
+  Eigen::Vector3d cog = Eigen::Vector3d::Zero();    // centre of gravity in the base frame, m
+  std::vector<Eigen::Vector2d> footprint;  // wheel contacts C_oj, base frame, counter-clockwise
+  double wheel_radius = 0;                 // m
+  double wheel_separation = 0;             // m
+  double max_wheel_speed = 0;              // rad/s
+  double drum_radius = 0.1;                // winch drum radius, m
+};
+
+struct CableLimits {
+  double tension_min = 0;  // N, Eq. (4)
+  double tension_max = 0;  // N
+  double length_min = 0;   // m, Eq. (16)
+  double length_max = 0;   // m
+};
+
+struct Robot {
+  double gravity = 9.81;     // m/s^2 along -z
+  double platform_mass = 0;  // kg
+  CableLimits cables;
+  std::vector<BaseSpec> bases;
+  double min_base_distance = 0;  // d_min of Eq. (17), m
+  TippingHeading tipping_heading = TippingHeading::kFixed;
+
+  int num_bases() const { return static_cast<int>(bases.size()); }
+};
+
+struct Table {
+  std::string name;
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();  // m
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();    // full extent along x and y, m
+  double height = 0;                                 // m
+};
+
+struct Obstacle {
+  std::string name;
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();  // m
+  double radius = 0;                                 // m
+  double height = 0;                                 // m
+};
+
+struct Environment {
+  Eigen::Vector2d floor_min = Eigen::Vector2d::Zero();  // m
+  Eigen::Vector2d floor_max = Eigen::Vector2d::Zero();  // m
+  double safety_margin = 0;                             // m, added to every inflation
+  std::vector<Table> tables;
+  std::vector<Obstacle> obstacles;
+};
+
+struct Waypoint {
+  std::string name;
+  int step = 0;  // 1-based node index
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+};
+
+struct Task {
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();  // platform position p_1, m
+  double dt = 0;                                    // Euler step, s
+  int steps = 0;                                    // number of nodes N
+  std::vector<Waypoint> waypoints;                  // sorted by step
+  Eigen::Vector3d disturbance = Eigen::Vector3d::Zero();  // RWS half-widths per axis, N
+};
+
+struct PlannerSettings {
+  double weight_capacity_margin = 0.4;  // k1 of Eq. (13)
+  double weight_base_motion = 0.6;      // k2 of Eq. (13)
+  double max_speed_platform = 0;        // m/s, per axis
+  double max_speed_base = 0;            // m/s, per axis
+  double platform_z_min = 0;            // m
+  double platform_z_max = 0;            // m
+};
+
+struct Scenario {
+  std::string name;
+  Robot robot;
+  Environment environment;
+  Task task;
+  PlannerSettings planner;
+};
+
+}  // namespace mcdpr

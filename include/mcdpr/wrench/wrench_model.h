@@ -1,0 +1,73 @@
+// Wrench feasibility of one MCDPR configuration: cable geometry, tipping-limited tension
+// intervals, the available wrench set, the capacity margin and a feasible tension vector.
+//
+// Configuration layout (the paper's state x_i, Eq. 10): x = [p_x p_y p_z  b1_x b1_y ... bp_x bp_y],
+// the platform position and every base reference point O_bj, all in F0, metres.
+#pragma once
+
+#include <vector>
+
+#include "mcdpr/model/scenario.h"
+#include "mcdpr/wrench/available_wrench_set.h"
+#include "mcdpr/wrench/capacity_margin.h"
+#include "mcdpr/wrench/tension_distribution.h"
+#include "mcdpr/wrench/tipping.h"
+
+namespace mcdpr {
+
+struct CableReport {
+  double length = 0;                                    // |A_j - P|, m
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  // u_j, from P to A_j
+  TensionInterval interval;                             // tension bounds tightened by tipping, N
+  double worst_tipping_moment = 0;  // max over edges at the distributed tension (or hi), N m
+  int worst_edge = -1;
+};
+
+struct PoseEvaluation {
+  std::vector<CableReport> cables;
+  AvailableWrenchSet aws;  // empty when some interval is empty
+  CapacityMargin margin;   // mu, N
+  TensionDistribution tension;
+  bool interval_empty = false;  // some base tips whatever its cable tension
+  // mu >= 0 and a tension vector exists: the pose is wrench feasible (Eq. 7-8).
+  bool wrench_feasible() const { return !interval_empty && margin.value >= 0 && tension.feasible; }
+};
+
+// Scratch space for the allocation-free capacity margin; one per thread.
+struct WrenchWorkspace {
+  Eigen::Matrix3Xd u;
+  Eigen::VectorXd lo, hi;
+};
+
+// Immutable wrench model of a robot and its required wrench set.
+class WrenchModel {
+ public:
+  WrenchModel(const Robot& robot, const RequiredWrenchSet& rws);
+
+  int num_cables() const { return static_cast<int>(tipping_.size()); }
+  int state_size() const { return 3 + 2 * num_cables(); }
+  const RequiredWrenchSet& rws() const { return rws_; }
+  const TippingModel& tipping(int j) const { return tipping_[j]; }
+  double exit_height(int j) const { return tipping_[j].exit_height; }
+  double tension_min() const { return tension_min_; }
+  double tension_max() const { return tension_max_; }
+
+  WrenchWorkspace MakeWorkspace() const;
+
+  // Everything about one configuration. Throws std::invalid_argument on a wrong state size.
+  PoseEvaluation Evaluate(const Eigen::VectorXd& state) const;
+
+  // mu alone, N, without heap allocation (-infinity when a base tips whatever its tension).
+  double CapacityMarginValue(const Eigen::VectorXd& state, WrenchWorkspace& ws) const;
+
+ private:
+  // Fills ws.u, ws.lo, ws.hi; returns false when some interval is empty.
+  bool ComputeIntervals(const Eigen::VectorXd& state, WrenchWorkspace& ws,
+                        std::vector<CableReport>* reports) const;
+
+  std::vector<TippingModel> tipping_;
+  RequiredWrenchSet rws_;
+  double tension_min_, tension_max_;
+};
+
+}  // namespace mcdpr

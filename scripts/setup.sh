@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# One-command set-up on Debian 12: installs the Debian packages mcdpr needs, then configures and
+# builds it in ./build. Idempotent: running it again only rebuilds what changed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev coinor-libipopt-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libfmt-dev libspdlog-dev libgtest-dev libgmock-dev libbenchmark-dev libqhull-dev
+  clang-format
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
+  $SUDO apt-get update
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"

@@ -1,0 +1,94 @@
+#include "mcdpr/io/evaluation_report.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace mcdpr::io {
+namespace {
+
+// JSON has no infinities: an empty AWS (mu = -inf) is written as null.
+nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+nlohmann::json Vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+bool LengthOk(const Scenario& s, double length) {
+  return length >= s.robot.cables.length_min && length <= s.robot.cables.length_max;
+}
+
+}  // namespace
+
+nlohmann::json EvaluationsToJson(const Scenario& scenario,
+                                 const std::vector<EvaluatedConfiguration>& items) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const EvaluatedConfiguration& item : items) {
+    const PoseEvaluation& e = item.evaluation;
+    nlohmann::json j;
+    j["platform"] = Vec(item.state.head<3>());
+    nlohmann::json bases = nlohmann::json::array();
+    nlohmann::json cables = nlohmann::json::array();
+    for (int b = 0; b < scenario.robot.num_bases(); ++b) {
+      bases.push_back({item.state[3 + 2 * b], item.state[4 + 2 * b]});
+      const CableReport& c = e.cables[b];
+      cables.push_back({{"base", scenario.robot.bases[b].name},
+                        {"length", c.length},
+                        {"length_ok", LengthOk(scenario, c.length)},
+                        {"direction", Vec(c.direction)},
+                        {"interval", {Finite(c.interval.lo), Finite(c.interval.hi)}},
+                        {"interval_empty", c.interval.empty()},
+                        {"worst_tipping_moment", c.worst_tipping_moment},
+                        {"worst_tipping_edge", c.worst_edge}});
+    }
+    j["bases"] = bases;
+    j["capacity_margin"] = Finite(e.margin.value);
+    if (e.margin.facet >= 0) {
+      const Facet& f = e.aws.facets[e.margin.facet];
+      j["limiting_facet"] = {{"cables", {f.cable_a, f.cable_b}},
+                             {"normal", Vec(f.normal)},
+                             {"offset", f.offset}};
+    }
+    j["limiting_vertex"] = Vec(e.margin.vertex);
+    j["aws_rank"] = e.aws.rank;
+    j["aws_empty"] = e.interval_empty;
+    j["tensions"] = e.tension.feasible ? Vec(e.tension.tensions) : nlohmann::json();
+    j["wrench_feasible"] = e.wrench_feasible();
+    out.push_back(j);
+  }
+  return out;
+}
+
+std::string EvaluationsToCsv(const Scenario& scenario,
+                             const std::vector<EvaluatedConfiguration>& items) {
+  std::ostringstream s;
+  s << std::setprecision(10);
+  const int p = scenario.robot.num_bases();
+  s << "px_m,py_m,pz_m";
+  for (int b = 1; b <= p; ++b) s << ",b" << b << "x_m,b" << b << "y_m";
+  s << ",mu_N,wrench_feasible,facet_cable_a,facet_cable_b,vertex_x_N,vertex_y_N,vertex_z_N";
+  for (int b = 1; b <= p; ++b) {
+    s << ",length" << b << "_m,length" << b << "_ok,t" << b << "_N,lo" << b << "_N,hi" << b
+      << "_N,tip_moment" << b << "_Nm";
+  }
+  s << "\n";
+  for (const EvaluatedConfiguration& item : items) {
+    const PoseEvaluation& e = item.evaluation;
+    for (int i = 0; i < item.state.size(); ++i) s << (i ? "," : "") << item.state[i];
+    int fa = -1, fb = -1;
+    if (e.margin.facet >= 0) {
+      fa = e.aws.facets[e.margin.facet].cable_a;
+      fb = e.aws.facets[e.margin.facet].cable_b;
+    }
+    s << "," << e.margin.value << "," << (e.wrench_feasible() ? 1 : 0) << "," << fa << "," << fb
+      << "," << e.margin.vertex.x() << "," << e.margin.vertex.y() << "," << e.margin.vertex.z();
+    for (int b = 0; b < p; ++b) {
+      const CableReport& c = e.cables[b];
+      s << "," << c.length << "," << (LengthOk(scenario, c.length) ? 1 : 0) << ",";
+      if (e.tension.feasible) s << e.tension.tensions[b];
+      s << "," << c.interval.lo << "," << c.interval.hi << "," << c.worst_tipping_moment;
+    }
+    s << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace mcdpr::io

@@ -1,0 +1,411 @@
+#include "mcdpr/io/scenario_loader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "mcdpr/model/validation.h"
+
+namespace mcdpr::io {
+namespace {
+
+constexpr std::size_t kMaxFileBytes = 4 << 20;  // scenarios are small; refuse huge files up front
+constexpr int kMaxDepth = 16;                   // no valid scenario nests deeper than this
+
+int EditDistance(const std::string& a, const std::string& b) {
+  std::vector<int> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    int diagonal = row[0];
+    row[0] = static_cast<int>(i);
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const int up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+int Depth(const YAML::Node& node, int limit) {
+  if (limit <= 0) return 1;
+  int deepest = 0;
+  if (node.IsMap()) {
+    for (const auto& kv : node) deepest = std::max(deepest, Depth(kv.second, limit - 1));
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) deepest = std::max(deepest, Depth(item, limit - 1));
+  } else {
+    return 0;
+  }
+  return deepest + 1;
+}
+
+// Reads nodes of one document, remembering where each key path was for later messages.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void Fail(const YAML::Mark& mark, const std::string& path,
+                         const std::string& message) const {
+    throw ScenarioError(Where(mark) + path + ": " + message);
+  }
+
+  std::string Where(const YAML::Mark& mark) const {
+    if (mark.is_null()) return source_ + ": ";
+    return source_ + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) +
+           ": ";
+  }
+
+  // The mark of the longest recorded prefix of path (validation issues carry paths only).
+  YAML::Mark MarkOf(const std::string& path) const {
+    std::string p = path;
+    while (!p.empty()) {
+      auto it = marks_.find(p);
+      if (it != marks_.end()) return it->second;
+      const std::size_t cut = p.find_last_of(".[");
+      if (cut == std::string::npos) break;
+      p = p.substr(0, cut);
+    }
+    return YAML::Mark::null_mark();
+  }
+
+  // A map whose keys must all be in `allowed`; an unknown key gets a did-you-mean.
+  void ExpectMap(const YAML::Node& node, const std::string& path,
+                 const std::vector<std::string>& allowed) {
+    Record(node, path);
+    if (!node.IsMap()) Fail(node.Mark(), path, "must be a mapping (key: value)");
+    std::set<std::string> seen;
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) Fail(kv.first.Mark(), path, "keys must be plain names");
+      const std::string key = kv.first.Scalar();
+      const std::string full = Join(path, key);
+      if (!seen.insert(key).second) Fail(kv.first.Mark(), full, "duplicate key");
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        std::string best;
+        int best_distance = 4;
+        for (const std::string& candidate : allowed) {
+          const int d = EditDistance(key, candidate);
+          if (d < best_distance) best_distance = d, best = candidate;
+        }
+        Fail(kv.first.Mark(), full,
+             "unknown key" + (best.empty() ? std::string() : " (did you mean '" + best + "'?)"));
+      }
+      Record(kv.second, full);
+    }
+  }
+
+  YAML::Node Required(const YAML::Node& map, const std::string& path, const std::string& key) {
+    YAML::Node child = map[key];
+    if (!child) Fail(map.Mark(), Join(path, key), "missing required key");
+    return child;
+  }
+
+  double Number(const YAML::Node& node, const std::string& path) {
+    if (!node.IsScalar()) Fail(node.Mark(), path, "must be a number");
+    const std::string text = node.Scalar();
+    double value = 0;
+    try {
+      std::size_t used = 0;
+      value = std::stod(text, &used);
+      if (used != text.size()) throw std::invalid_argument(text);
+    } catch (const std::exception&) {
+      // YAML spellings of infinity and NaN are numbers too, and they are rejected below.
+      std::string lower = text;
+      std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+      if (lower == ".nan" || lower == ".inf" || lower == "-.inf" || lower == "+.inf") {
+        Fail(node.Mark(), path, "must be a finite number (got " + text + ")");
+      }
+      Fail(node.Mark(), path, "must be a number (got '" + text + "')");
+    }
+    if (!std::isfinite(value)) Fail(node.Mark(), path, "must be a finite number (got " + text + ")");
+    return value;
+  }
+
+  int Integer(const YAML::Node& node, const std::string& path) {
+    const double v = Number(node, path);
+    if (v != std::floor(v) || std::abs(v) > 1e9) Fail(node.Mark(), path, "must be an integer");
+    return static_cast<int>(v);
+  }
+
+  std::string Text(const YAML::Node& node, const std::string& path) {
+    if (!node.IsScalar()) Fail(node.Mark(), path, "must be a string");
+    return node.Scalar();
+  }
+
+  template <int N>
+  Eigen::Matrix<double, N, 1> Vector(const YAML::Node& node, const std::string& path) {
+    if (!node.IsSequence() || node.size() != N) {
+      Fail(node.Mark(), path, "must be a list of " + std::to_string(N) + " numbers");
+    }
+    Eigen::Matrix<double, N, 1> v;
+    for (int i = 0; i < N; ++i) v[i] = Number(node[i], path + "[" + std::to_string(i) + "]");
+    return v;
+  }
+
+  YAML::Node Sequence(const YAML::Node& node, const std::string& path) {
+    Record(node, path);
+    if (!node.IsSequence()) Fail(node.Mark(), path, "must be a list");
+    return node;
+  }
+
+  void Record(const YAML::Node& node, const std::string& path) { marks_[path] = node.Mark(); }
+
+  static std::string Join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+  static std::string Index(const std::string& path, std::size_t i) {
+    return path + "[" + std::to_string(i) + "]";
+  }
+
+ private:
+  std::string source_;
+  std::map<std::string, YAML::Mark> marks_;
+};
+
+const std::vector<std::string> kBaseFields = {
+    "exit_height", "radius",           "mass",           "cog",        "footprint",
+    "wheel_radius", "wheel_separation", "max_wheel_speed", "drum_radius"};
+
+// Base fields come from the base entry when present there, else from robot.base_defaults.
+void ReadBaseField(Reader& r, const std::string& key, const YAML::Node& entry,
+                   const YAML::Node& defaults, const std::string& path, BaseSpec& base) {
+  // yaml-cpp nodes rebind badly once invalid, so pick the source before making the handle.
+  const bool own = static_cast<bool>(entry[key]);
+  const bool shared = !own && defaults && defaults[key];
+  const std::string where = Reader::Join(shared ? "robot.base_defaults" : path, key);
+  const YAML::Node node = own ? entry[key] : shared ? defaults[key] : YAML::Node();
+  if (!own && !shared) {
+    if (key == "drum_radius") return;  // optional, default 0.1 m
+    r.Fail(entry.Mark(), Reader::Join(path, key),
+           "missing (neither in the base entry nor in robot.base_defaults)");
+  }
+  if (key == "exit_height") base.exit_height = r.Number(node, where);
+  if (key == "radius") base.radius = r.Number(node, where);
+  if (key == "mass") base.mass = r.Number(node, where);
+  if (key == "cog") base.cog = r.Vector<3>(node, where);
+  if (key == "wheel_radius") base.wheel_radius = r.Number(node, where);
+  if (key == "wheel_separation") base.wheel_separation = r.Number(node, where);
+  if (key == "max_wheel_speed") base.max_wheel_speed = r.Number(node, where);
+  if (key == "drum_radius") base.drum_radius = r.Number(node, where);
+  if (key == "footprint") {
+    r.Sequence(node, where);
+    base.footprint.clear();
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      base.footprint.push_back(r.Vector<2>(node[i], Reader::Index(where, i)));
+    }
+  }
+}
+
+Robot ReadRobot(Reader& r, const YAML::Node& node) {
+  r.ExpectMap(node, "robot",
+              {"gravity", "platform", "cables", "base_defaults", "bases", "min_base_distance",
+               "tipping_heading"});
+  Robot robot;
+  robot.gravity = r.Number(r.Required(node, "robot", "gravity"), "robot.gravity");
+  YAML::Node platform = r.Required(node, "robot", "platform");
+  r.ExpectMap(platform, "robot.platform", {"mass"});
+  robot.platform_mass = r.Number(r.Required(platform, "robot.platform", "mass"), "robot.platform.mass");
+
+  YAML::Node cables = r.Required(node, "robot", "cables");
+  r.ExpectMap(cables, "robot.cables", {"tension_min", "tension_max", "length_min", "length_max"});
+  auto cable = [&](const char* key) {
+    return r.Number(r.Required(cables, "robot.cables", key), std::string("robot.cables.") + key);
+  };
+  robot.cables = {cable("tension_min"), cable("tension_max"), cable("length_min"),
+                  cable("length_max")};
+
+  YAML::Node defaults = node["base_defaults"];
+  if (defaults) r.ExpectMap(defaults, "robot.base_defaults", kBaseFields);
+  std::vector<std::string> entry_keys = kBaseFields;
+  entry_keys.insert(entry_keys.end(), {"name", "start"});
+  YAML::Node bases = r.Sequence(r.Required(node, "robot", "bases"), "robot.bases");
+  for (std::size_t j = 0; j < bases.size(); ++j) {
+    const std::string path = Reader::Index("robot.bases", j);
+    const YAML::Node entry = bases[j];
+    r.ExpectMap(entry, path, entry_keys);
+    BaseSpec base;
+    base.name = entry["name"] ? r.Text(entry["name"], path + ".name") : "M" + std::to_string(j + 1);
+    base.start = r.Vector<2>(r.Required(entry, path, "start"), path + ".start");
+    for (const std::string& key : kBaseFields) ReadBaseField(r, key, entry, defaults, path, base);
+    robot.bases.push_back(base);
+  }
+  robot.min_base_distance =
+      r.Number(r.Required(node, "robot", "min_base_distance"), "robot.min_base_distance");
+  if (node["tipping_heading"]) {
+    const std::string mode = r.Text(node["tipping_heading"], "robot.tipping_heading");
+    if (mode == "fixed") {
+      robot.tipping_heading = TippingHeading::kFixed;
+    } else if (mode == "worst_case") {
+      robot.tipping_heading = TippingHeading::kWorstCase;
+    } else {
+      r.Fail(node["tipping_heading"].Mark(), "robot.tipping_heading",
+             "must be 'fixed' or 'worst_case' (got '" + mode + "')");
+    }
+  }
+  return robot;
+}
+
+Environment ReadEnvironment(Reader& r, const YAML::Node& node) {
+  r.ExpectMap(node, "environment", {"floor", "safety_margin", "tables", "obstacles"});
+  Environment env;
+  YAML::Node floor = r.Required(node, "environment", "floor");
+  r.ExpectMap(floor, "environment.floor", {"x", "y"});
+  const Eigen::Vector2d fx = r.Vector<2>(r.Required(floor, "environment.floor", "x"), "environment.floor.x");
+  const Eigen::Vector2d fy = r.Vector<2>(r.Required(floor, "environment.floor", "y"), "environment.floor.y");
+  env.floor_min = {fx[0], fy[0]};
+  env.floor_max = {fx[1], fy[1]};
+  env.safety_margin = node["safety_margin"]
+                          ? r.Number(node["safety_margin"], "environment.safety_margin")
+                          : 0.0;
+  if (node["tables"]) {
+    YAML::Node tables = r.Sequence(node["tables"], "environment.tables");
+    for (std::size_t i = 0; i < tables.size(); ++i) {
+      const std::string path = Reader::Index("environment.tables", i);
+      r.ExpectMap(tables[i], path, {"name", "center", "size", "height"});
+      Table t;
+      t.name = tables[i]["name"] ? r.Text(tables[i]["name"], path + ".name") : "T" + std::to_string(i + 1);
+      t.center = r.Vector<2>(r.Required(tables[i], path, "center"), path + ".center");
+      t.size = r.Vector<2>(r.Required(tables[i], path, "size"), path + ".size");
+      t.height = r.Number(r.Required(tables[i], path, "height"), path + ".height");
+      env.tables.push_back(t);
+    }
+  }
+  if (node["obstacles"]) {
+    YAML::Node obstacles = r.Sequence(node["obstacles"], "environment.obstacles");
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const std::string path = Reader::Index("environment.obstacles", i);
+      r.ExpectMap(obstacles[i], path, {"name", "center", "radius", "height"});
+      Obstacle o;
+      o.name = obstacles[i]["name"] ? r.Text(obstacles[i]["name"], path + ".name") : "O" + std::to_string(i + 1);
+      o.center = r.Vector<2>(r.Required(obstacles[i], path, "center"), path + ".center");
+      o.radius = r.Number(r.Required(obstacles[i], path, "radius"), path + ".radius");
+      o.height = r.Number(r.Required(obstacles[i], path, "height"), path + ".height");
+      env.obstacles.push_back(o);
+    }
+  }
+  return env;
+}
+
+Task ReadTask(Reader& r, const YAML::Node& node) {
+  r.ExpectMap(node, "task", {"start", "dt", "steps", "waypoints", "required_wrench"});
+  Task task;
+  task.start = r.Vector<3>(r.Required(node, "task", "start"), "task.start");
+  task.dt = r.Number(r.Required(node, "task", "dt"), "task.dt");
+  task.steps = r.Integer(r.Required(node, "task", "steps"), "task.steps");
+  YAML::Node waypoints = r.Sequence(r.Required(node, "task", "waypoints"), "task.waypoints");
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    const std::string path = Reader::Index("task.waypoints", i);
+    r.ExpectMap(waypoints[i], path, {"name", "step", "position"});
+    Waypoint w;
+    w.name = waypoints[i]["name"] ? r.Text(waypoints[i]["name"], path + ".name") : "P" + std::to_string(i + 1);
+    w.step = r.Integer(r.Required(waypoints[i], path, "step"), path + ".step");
+    w.position = r.Vector<3>(r.Required(waypoints[i], path, "position"), path + ".position");
+    task.waypoints.push_back(w);
+  }
+  if (node["required_wrench"]) {
+    YAML::Node rws = node["required_wrench"];
+    r.ExpectMap(rws, "task.required_wrench", {"disturbance"});
+    if (rws["disturbance"]) {
+      task.disturbance = r.Vector<3>(rws["disturbance"], "task.required_wrench.disturbance");
+    }
+  }
+  return task;
+}
+
+PlannerSettings ReadPlanner(Reader& r, const YAML::Node& node) {
+  r.ExpectMap(node, "planner", {"weights", "max_speed", "platform_z"});
+  PlannerSettings s;
+  YAML::Node weights = r.Required(node, "planner", "weights");
+  r.ExpectMap(weights, "planner.weights", {"capacity_margin", "base_motion"});
+  s.weight_capacity_margin = r.Number(r.Required(weights, "planner.weights", "capacity_margin"),
+                                      "planner.weights.capacity_margin");
+  s.weight_base_motion = r.Number(r.Required(weights, "planner.weights", "base_motion"),
+                                  "planner.weights.base_motion");
+  YAML::Node speed = r.Required(node, "planner", "max_speed");
+  r.ExpectMap(speed, "planner.max_speed", {"platform", "base"});
+  s.max_speed_platform = r.Number(r.Required(speed, "planner.max_speed", "platform"), "planner.max_speed.platform");
+  s.max_speed_base = r.Number(r.Required(speed, "planner.max_speed", "base"), "planner.max_speed.base");
+  const Eigen::Vector2d z = r.Vector<2>(r.Required(node, "planner", "platform_z"), "planner.platform_z");
+  s.platform_z_min = z[0];
+  s.platform_z_max = z[1];
+  return s;
+}
+
+}  // namespace
+
+Scenario LoadScenarioText(const std::string& text, const std::string& source) {
+  Reader r(source);
+  if (text.size() > kMaxFileBytes) {
+    throw ScenarioError(source + ": file is " + std::to_string(text.size()) +
+                        " bytes, above the limit of " + std::to_string(kMaxFileBytes) +
+                        " for a scenario");
+  }
+  if (text.find('\0') != std::string::npos) {
+    throw ScenarioError(source + ": not a text file (it contains NUL bytes)");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(r.Where(e.mark) + "YAML syntax error: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw ScenarioError(source + ": empty file, expected a scenario");
+  if (Depth(root, kMaxDepth + 1) > kMaxDepth) {
+    throw ScenarioError(r.Where(root.Mark()) + "document nests deeper than " +
+                        std::to_string(kMaxDepth) + " levels: not a scenario");
+  }
+  try {
+    r.ExpectMap(root, "", {"format", "name", "robot", "environment", "task", "planner"});
+    const std::string format = r.Text(r.Required(root, "", "format"), "format");
+    if (format != "mcdpr-scenario/1") {
+      r.Fail(root["format"].Mark(), "format", "must be 'mcdpr-scenario/1' (got '" + format + "')");
+    }
+    Scenario s;
+    s.name = root["name"] ? r.Text(root["name"], "name")
+                          : std::filesystem::path(source).stem().string();
+    s.robot = ReadRobot(r, r.Required(root, "", "robot"));
+    s.environment = ReadEnvironment(r, r.Required(root, "", "environment"));
+    s.task = ReadTask(r, r.Required(root, "", "task"));
+    s.planner = ReadPlanner(r, r.Required(root, "", "planner"));
+    const std::vector<ValidationIssue> issues = ValidateScenario(s);
+    if (!issues.empty()) {
+      std::string message;
+      for (const ValidationIssue& issue : issues) {
+        if (!message.empty()) message += "\n";
+        message += r.Where(r.MarkOf(issue.path)) + issue.path + ": " + issue.message;
+      }
+      throw ScenarioError(message);
+    }
+    return s;
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp throws on malformed conversions deep inside; keep its position.
+    throw ScenarioError(r.Where(e.mark) + "invalid scenario: " + e.msg);
+  }
+}
+
+Scenario LoadScenarioFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw ScenarioError(path + ": cannot read: no such file");
+  }
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxFileBytes) {
+    throw ScenarioError(path + ": file is " + std::to_string(size) + " bytes, above the limit of " +
+                        std::to_string(kMaxFileBytes) + " for a scenario");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path + ": cannot read: permission denied or unreadable");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return LoadScenarioText(text.str(), path);
+}
+
+}  // namespace mcdpr::io

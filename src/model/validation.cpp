@@ -1,0 +1,182 @@
+#include "mcdpr/model/validation.h"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "mcdpr/model/geometry.h"
+
+namespace mcdpr {
+namespace {
+
+std::string Fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+class Checker {
+ public:
+  void Require(bool ok, const std::string& path, const std::string& message) {
+    if (!ok) issues.push_back({path, message});
+  }
+  void Positive(double v, const std::string& path) {
+    Require(v > 0, path, "must be > 0 (got " + Fmt(v) + ")");
+  }
+  void NonNegative(double v, const std::string& path) {
+    Require(v >= 0, path, "must be >= 0 (got " + Fmt(v) + ")");
+  }
+  std::vector<ValidationIssue> issues;
+};
+
+double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+void CheckFootprint(Checker& c, const BaseSpec& base, const std::string& path) {
+  const auto& f = base.footprint;
+  const int n = static_cast<int>(f.size());
+  if (n < 3) {
+    c.Require(false, path + ".footprint", "needs at least 3 contact points (got " +
+                                              std::to_string(n) + ")");
+    return;
+  }
+  // Counter-clockwise and convex: every turn is a strict left turn, and the polygon winds once.
+  double area = 0;
+  bool convex = true;
+  for (int o = 0; o < n; ++o) {
+    const Eigen::Vector2d& a = f[o];
+    const Eigen::Vector2d& b = f[(o + 1) % n];
+    const Eigen::Vector2d& d = f[(o + 2) % n];
+    area += Cross(a, b);
+    convex = convex && Cross(b - a, d - b) > 0;
+  }
+  if (area <= 0) {
+    c.Require(false, path + ".footprint", "contact points must be counter-clockwise (they wind clockwise or enclose no area)");
+    return;
+  }
+  double turning = 0;
+  for (int o = 0; o < n; ++o) {
+    const Eigen::Vector2d e1 = f[(o + 1) % n] - f[o];
+    const Eigen::Vector2d e2 = f[(o + 2) % n] - f[(o + 1) % n];
+    turning += std::atan2(Cross(e1, e2), e1.dot(e2));
+  }
+  convex = convex && std::abs(turning - 2 * M_PI) < 1e-6;
+  c.Require(convex, path + ".footprint", "contact points must form a convex polygon");
+  if (!convex) return;
+  // The base must stand by itself: its centre of gravity strictly inside the footprint.
+  bool inside = true;
+  for (int o = 0; o < n; ++o) {
+    inside = inside && Cross(f[(o + 1) % n] - f[o], base.cog.head<2>() - f[o]) > 0;
+  }
+  c.Require(inside, path + ".cog",
+            "centre of gravity is not inside the footprint: the base would tip by itself");
+}
+
+}  // namespace
+
+std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
+  Checker c;
+  const Robot& r = s.robot;
+  c.Positive(r.gravity, "robot.gravity");
+  c.Positive(r.platform_mass, "robot.platform.mass");
+  c.NonNegative(r.cables.tension_min, "robot.cables.tension_min");
+  c.Require(r.cables.tension_max > r.cables.tension_min, "robot.cables.tension_max",
+            "must be > tension_min (" + Fmt(r.cables.tension_max) + " <= " +
+                Fmt(r.cables.tension_min) + ")");
+  c.NonNegative(r.cables.length_min, "robot.cables.length_min");
+  c.Require(r.cables.length_max > r.cables.length_min, "robot.cables.length_max",
+            "must be > length_min (" + Fmt(r.cables.length_max) + " <= " +
+                Fmt(r.cables.length_min) + ")");
+  c.NonNegative(r.min_base_distance, "robot.min_base_distance");
+
+  const int p = r.num_bases();
+  c.Require(p >= 3, "robot.bases",
+            "needs at least 3 bases to hold a point-mass platform (got " + std::to_string(p) + ")");
+  c.Require(p <= kMaxBases, "robot.bases",
+            "at most " + std::to_string(kMaxBases) + " bases are supported (got " +
+                std::to_string(p) + ")");
+  const Environment& env = s.environment;
+  std::set<std::string> names;
+  for (int j = 0; j < p; ++j) {
+    const BaseSpec& b = r.bases[j];
+    const std::string path = "robot.bases[" + std::to_string(j) + "]";
+    c.Require(names.insert(b.name).second, path + ".name", "duplicate base name '" + b.name + "'");
+    c.Positive(b.exit_height, path + ".exit_height");
+    c.NonNegative(b.radius, path + ".radius");
+    c.Positive(b.mass, path + ".mass");
+    c.Positive(b.wheel_radius, path + ".wheel_radius");
+    c.Positive(b.wheel_separation, path + ".wheel_separation");
+    c.Positive(b.max_wheel_speed, path + ".max_wheel_speed");
+    c.Positive(b.drum_radius, path + ".drum_radius");
+    CheckFootprint(c, b, path);
+    const bool on_floor = (b.start.array() >= env.floor_min.array()).all() &&
+                          (b.start.array() <= env.floor_max.array()).all();
+    c.Require(on_floor, path + ".start", "is outside environment.floor");
+    int nearest = -1;
+    const double clearance = InflatedClearance(b.start, Inflation(b, env), env, &nearest);
+    c.Require(clearance >= 0, path + ".start",
+              "lies inside the inflated " + ObstacleName(env, nearest) + " (clearance " +
+                  Fmt(clearance) + " m)");
+    for (int h = 0; h < j; ++h) {
+      const double d = (b.start - r.bases[h].start).norm();
+      c.Require(d >= r.min_base_distance, path + ".start",
+                "is " + Fmt(d) + " m from base " + r.bases[h].name + ", below min_base_distance " +
+                    Fmt(r.min_base_distance));
+    }
+  }
+
+  c.Require((env.floor_max.array() > env.floor_min.array()).all(), "environment.floor",
+            "each axis needs min < max");
+  c.NonNegative(env.safety_margin, "environment.safety_margin");
+  for (int i = 0; i < static_cast<int>(env.tables.size()); ++i) {
+    const std::string path = "environment.tables[" + std::to_string(i) + "]";
+    c.Require((env.tables[i].size.array() > 0).all(), path + ".size", "must be > 0 on both axes");
+    c.Positive(env.tables[i].height, path + ".height");
+  }
+  for (int i = 0; i < static_cast<int>(env.obstacles.size()); ++i) {
+    const std::string path = "environment.obstacles[" + std::to_string(i) + "]";
+    c.Positive(env.obstacles[i].radius, path + ".radius");
+    c.Positive(env.obstacles[i].height, path + ".height");
+  }
+
+  const Task& t = s.task;
+  const PlannerSettings& pl = s.planner;
+  c.Positive(t.dt, "task.dt");
+  c.Require(t.steps >= 2 && t.steps <= kMaxSteps, "task.steps",
+            "must be in 2.." + std::to_string(kMaxSteps) + " (got " + std::to_string(t.steps) +
+                ")");
+  auto in_floor = [&](const Eigen::Vector3d& q) {
+    return (q.head<2>().array() >= env.floor_min.array()).all() &&
+           (q.head<2>().array() <= env.floor_max.array()).all();
+  };
+  c.Require(in_floor(t.start), "task.start", "platform (x, y) is outside environment.floor");
+  int previous = 1;
+  for (int i = 0; i < static_cast<int>(t.waypoints.size()); ++i) {
+    const Waypoint& w = t.waypoints[i];
+    const std::string path = "task.waypoints[" + std::to_string(i) + "]";
+    c.Require(w.step >= 2 && w.step <= t.steps, path + ".step",
+              "must be in 2..N = " + std::to_string(t.steps) + " (got " + std::to_string(w.step) +
+                  ")");
+    c.Require(w.step > previous, path + ".step",
+              "must come after the previous waypoint's step " + std::to_string(previous));
+    previous = std::max(previous, w.step);
+    c.Require(in_floor(w.position), path + ".position",
+              "platform (x, y) is outside environment.floor");
+    c.Require(w.position.z() >= pl.platform_z_min && w.position.z() <= pl.platform_z_max,
+              path + ".position", "z = " + Fmt(w.position.z()) + " is outside planner.platform_z");
+  }
+  c.Require((t.disturbance.array() >= 0).all(), "task.required_wrench.disturbance",
+            "must be >= 0 on every axis");
+
+  c.NonNegative(pl.weight_capacity_margin, "planner.weights.capacity_margin");
+  c.NonNegative(pl.weight_base_motion, "planner.weights.base_motion");
+  c.Positive(pl.max_speed_platform, "planner.max_speed.platform");
+  c.Positive(pl.max_speed_base, "planner.max_speed.base");
+  c.Require(pl.platform_z_max > pl.platform_z_min, "planner.platform_z", "needs min < max");
+  c.Require(t.start.z() >= pl.platform_z_min && t.start.z() <= pl.platform_z_max, "task.start",
+            "z = " + Fmt(t.start.z()) + " is outside planner.platform_z");
+  return c.issues;
+}
+
+}  // namespace mcdpr

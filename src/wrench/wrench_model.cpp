@@ -1,0 +1,78 @@
+#include "mcdpr/wrench/wrench_model.h"
+
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "facet_enumeration.h"
+#include "mcdpr/wrench/cable.h"
+
+namespace mcdpr {
+
+WrenchModel::WrenchModel(const Robot& robot, const RequiredWrenchSet& rws)
+    : rws_(rws), tension_min_(robot.cables.tension_min), tension_max_(robot.cables.tension_max) {
+  for (const BaseSpec& base : robot.bases) {
+    tipping_.push_back(MakeTippingModel(base, robot.gravity, robot.tipping_heading));
+  }
+}
+
+WrenchWorkspace WrenchModel::MakeWorkspace() const {
+  const int m = num_cables();
+  return WrenchWorkspace{Eigen::Matrix3Xd(3, m), Eigen::VectorXd(m), Eigen::VectorXd(m)};
+}
+
+bool WrenchModel::ComputeIntervals(const Eigen::VectorXd& state, WrenchWorkspace& ws,
+                                   std::vector<CableReport>* reports) const {
+  if (state.size() != state_size()) {
+    throw std::invalid_argument("WrenchModel: state has " + std::to_string(state.size()) +
+                                " entries, expected 3 + 2 * " + std::to_string(num_cables()));
+  }
+  const ad::V3<double> p(state[0], state[1], state[2]);
+  bool ok = true;
+  for (int j = 0; j < num_cables(); ++j) {
+    const CableGeometry<double> cable =
+        MakeCable(p, state[3 + 2 * j], state[4 + 2 * j], exit_height(j));
+    const Eigen::Vector3d u(cable.u.x, cable.u.y, cable.u.z);
+    const TensionInterval interval =
+        EffectiveTensionInterval(tipping_[j], u, tension_min_, tension_max_);
+    ws.u.col(j) = u;
+    ws.lo[j] = interval.lo;
+    ws.hi[j] = interval.hi;
+    ok = ok && !interval.empty();
+    if (reports) reports->push_back(CableReport{cable.length, u, interval, 0, -1});
+  }
+  return ok;
+}
+
+PoseEvaluation WrenchModel::Evaluate(const Eigen::VectorXd& state) const {
+  PoseEvaluation out;
+  WrenchWorkspace ws = MakeWorkspace();
+  out.interval_empty = !ComputeIntervals(state, ws, &out.cables);
+  if (out.interval_empty) {
+    out.margin.value = -std::numeric_limits<double>::infinity();
+    out.margin.vertex = rws_.center;
+  } else {
+    out.aws = ComputeAvailableWrenchSet(ws.u, ws.lo, ws.hi);
+    out.margin = ComputeCapacityMargin(out.aws, rws_);
+    if (out.margin.value >= 0) out.tension = DistributeTensions(ws.u, rws_.center, ws.lo, ws.hi);
+  }
+  for (int j = 0; j < num_cables(); ++j) {
+    CableReport& c = out.cables[j];
+    const double t = out.tension.feasible ? out.tension.tensions[j] : tension_max_;
+    c.worst_tipping_moment = WorstTippingMoment(tipping_[j], c.direction, t, &c.worst_edge);
+  }
+  return out;
+}
+
+double WrenchModel::CapacityMarginValue(const Eigen::VectorXd& state, WrenchWorkspace& ws) const {
+  if (!ComputeIntervals(state, ws, nullptr)) return -std::numeric_limits<double>::infinity();
+  double mu = std::numeric_limits<double>::infinity();
+  const Eigen::Vector3d& c = rws_.center;
+  const Eigen::Vector3d& d = rws_.half_width;
+  detail::ForEachFacet(ws.u, ws.lo, ws.hi, [&](const Eigen::Vector3d& n, double offset, int, int) {
+    mu = std::min(mu, offset - n.dot(c) - n.cwiseAbs().dot(d));
+  });
+  return mu;
+}
+
+}  // namespace mcdpr

@@ -1,0 +1,31 @@
+find_package(GTest REQUIRED)
+find_package(Qhull 8.0 REQUIRED CONFIG)
+include(GoogleTest)
+
+add_library(mcdpr_test_support INTERFACE)
+target_include_directories(mcdpr_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(mcdpr_test_support INTERFACE
+  MCDPR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  MCDPR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  MCDPR_CLI="$<TARGET_FILE:mcdpr>")
+
+function(mcdpr_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE mcdpr_test_support GTest::gtest GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${MCDPR_WARNINGS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+mcdpr_test(test_jet test_jet.cpp)
+target_link_libraries(test_jet PRIVATE mcdpr::core)
+
+mcdpr_test(test_wrench test_wrench.cpp)
+target_link_libraries(test_wrench PRIVATE mcdpr::core Qhull::qhullcpp Qhull::qhull_r)
+# qhull 2020.2's C++ headers use constructor template-ids, which C++20 no longer accepts.
+set_target_properties(test_wrench PROPERTIES CXX_STANDARD 17)
+
+mcdpr_test(test_scenario_loader test_scenario_loader.cpp)
+target_link_libraries(test_scenario_loader PRIVATE mcdpr::core mcdpr::io)
+
+mcdpr_test(test_cli test_cli.cpp)
+add_dependencies(test_cli mcdpr)

@@ -1,0 +1,62 @@
+// Robots and configurations built in code for the tests: MoPICK-like bases, any number of them.
+#pragma once
+
+#include <cmath>
+#include <random>
+
+#include "mcdpr/model/scenario.h"
+
+namespace mcdpr::testing {
+
+inline BaseSpec MoPickBase(const std::string& name, const Eigen::Vector2d& start) {
+  BaseSpec b;
+  b.name = name;
+  b.start = start;
+  b.exit_height = 1.2;
+  b.radius = 0.25;
+  b.mass = 9.0;
+  b.cog = {0.0, 0.0, 0.35};
+  b.footprint = {{0.15, -0.15}, {0.15, 0.15}, {-0.15, 0.15}, {-0.15, -0.15}};
+  b.wheel_radius = 0.035;
+  b.wheel_separation = 0.23;
+  b.max_wheel_speed = 20.0;
+  return b;
+}
+
+// m bases on a circle of the given radius around `center`, platform mass 1 kg, 0..15 N cables.
+inline Robot RingRobot(int m, const Eigen::Vector2d& center = {0, 0}, double radius = 1.0) {
+  Robot r;
+  r.gravity = 9.81;
+  r.platform_mass = 1.0;
+  r.cables = {0.0, 15.0, 0.3, 2.5};
+  r.min_base_distance = 0.0;
+  for (int j = 0; j < m; ++j) {
+    const double a = 2 * M_PI * j / m + M_PI / 4;
+    r.bases.push_back(MoPickBase("M" + std::to_string(j + 1),
+                                 center + radius * Eigen::Vector2d(std::cos(a), std::sin(a))));
+  }
+  return r;
+}
+
+// A random configuration: bases scattered in a 4 m square, platform inside or near their hull.
+inline Eigen::VectorXd RandomState(int m, std::mt19937& rng) {
+  std::uniform_real_distribution<double> base(-2.0, 2.0), plat(-1.0, 1.0), z(0.2, 1.1);
+  Eigen::VectorXd x(3 + 2 * m);
+  x[0] = plat(rng);
+  x[1] = plat(rng);
+  x[2] = z(rng);
+  for (int j = 0; j < m; ++j) {
+    x[3 + 2 * j] = base(rng);
+    x[4 + 2 * j] = base(rng);
+  }
+  return x;
+}
+
+inline Eigen::VectorXd StateOf(const Eigen::Vector3d& p, const std::vector<Eigen::Vector2d>& b) {
+  Eigen::VectorXd x(3 + 2 * b.size());
+  x.head<3>() = p;
+  for (std::size_t j = 0; j < b.size(); ++j) x.segment<2>(3 + 2 * j) = b[j];
+  return x;
+}
+
+}  // namespace mcdpr::testing

@@ -1,0 +1,155 @@
+#include "mcdpr/io/scenario_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace mcdpr::io {
+namespace {
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const std::string& Scenario1Text() {
+  static const std::string text = ReadFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml");
+  return text;
+}
+
+// Scenario 1 with the first occurrence of `from` replaced by `to`.
+std::string Mutated(const std::string& from, const std::string& to) {
+  std::string text = Scenario1Text();
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// Loads text and returns the error message (empty when it loads).
+std::string ErrorOf(const std::string& text) {
+  try {
+    LoadScenarioText(text, "bad.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioLoader, LoadsBothReferenceScenarios) {
+  const Scenario s1 = LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml");
+  EXPECT_EQ(s1.name, "mopick_scenario1");
+  ASSERT_EQ(s1.robot.num_bases(), 4);
+  EXPECT_EQ(s1.robot.bases[2].name, "M3");
+  EXPECT_EQ(s1.robot.bases[2].start, Eigen::Vector2d(2.0, 2.8));
+  EXPECT_DOUBLE_EQ(s1.robot.bases[2].exit_height, 1.2);  // merged from base_defaults
+  EXPECT_EQ(s1.robot.bases[2].footprint.size(), 4u);
+  EXPECT_DOUBLE_EQ(s1.robot.bases[2].drum_radius, 0.1);  // default
+  EXPECT_EQ(s1.task.steps, 47);
+  ASSERT_EQ(s1.task.waypoints.size(), 3u);
+  EXPECT_EQ(s1.task.waypoints[1].step, 32);
+  EXPECT_EQ(s1.environment.tables.size(), 2u);
+  EXPECT_EQ(s1.environment.obstacles.size(), 3u);
+  EXPECT_DOUBLE_EQ(s1.planner.weight_base_motion, 0.6);
+  const Scenario s2 = LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario2.yaml");
+  EXPECT_EQ(s2.task.steps, 81);
+  EXPECT_EQ(s2.robot.bases[0].footprint.size(), 4u);
+}
+
+TEST(ScenarioLoader, BaseEntryOverridesDefaults) {
+  const Scenario s = LoadScenarioText(
+      Mutated("{name: M2, start: [2.0, 1.2]}", "{name: M2, start: [2.0, 1.2], mass: 12.5}"), "x");
+  EXPECT_DOUBLE_EQ(s.robot.bases[1].mass, 12.5);
+  EXPECT_DOUBLE_EQ(s.robot.bases[0].mass, 9.0);
+}
+
+struct BadCase {
+  const char* label;
+  const char* from;
+  const char* to;
+  const char* key;      // the key path the message must name
+  const char* message;  // a fragment of the message
+};
+
+class ScenarioValidation : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(ScenarioValidation, NamesFileLineAndKey) {
+  const BadCase& c = GetParam();
+  const std::string error = ErrorOf(Mutated(c.from, c.to));
+  ASSERT_FALSE(error.empty()) << c.label;
+  EXPECT_NE(error.find(std::string(c.key) + ": "), std::string::npos) << error;
+  EXPECT_NE(error.find(c.message), std::string::npos) << error;
+  EXPECT_TRUE(std::regex_search(error, std::regex("^bad\\.yaml:[0-9]+:[0-9]+: "))) << error;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Classes, ScenarioValidation,
+    ::testing::Values(
+        BadCase{"missing_key", "    tension_max: 15.0", "    # gone", "robot.cables.tension_max",
+                "missing required key"},
+        BadCase{"not_a_map", "    mass: 1.0                 # kg", "    # gone", "robot.platform",
+                "must be a mapping"},
+        BadCase{"wrong_type", "  dt: 0.75", "  dt: fast", "task.dt", "must be a number"},
+        BadCase{"wrong_shape", "start: [1.2, 2.0, 1.0]", "start: [1.2, 2.0]", "task.start",
+                "list of 3 numbers"},
+        BadCase{"negative_mass", "    mass: 9.0 ", "    mass: -9.0 ", "robot.bases[0].mass", "> 0"},
+        BadCase{"tension_bounds", "tension_max: 15.0", "tension_max: -1.0",
+                "robot.cables.tension_max", "must be > tension_min"},
+        BadCase{"length_bounds", "length_max: 2.5", "length_max: 0.2", "robot.cables.length_max",
+                "must be > length_min"},
+        BadCase{"clockwise_footprint", "      - [0.15, -0.15]         # counter-clockwise, z = 0\n      - [0.15, 0.15]",
+                "      - [0.15, 0.15]\n      - [0.15, -0.15]", "robot.bases[0].footprint",
+                "counter-clockwise"},
+        BadCase{"nonconvex_footprint", "      - [-0.15, 0.15]", "      - [0.0, 0.0]\n      - [-0.15, 0.15]",
+                "robot.bases[0].footprint", "convex"},
+        BadCase{"waypoint_beyond_n", "step: 32", "step: 60", "task.waypoints[1].step", "must be in 2..N"},
+        BadCase{"waypoint_order", "step: 32", "step: 5", "task.waypoints[1].step",
+                "after the previous waypoint"},
+        BadCase{"start_in_obstacle", "{name: M2, start: [2.0, 1.2]}", "{name: M2, start: [2.8, 1.9]}",
+                "robot.bases[1].start", "inside the inflated table T1"},
+        BadCase{"nan", "gravity: 9.81", "gravity: .nan", "robot.gravity", "finite"},
+        BadCase{"inf", "safety_margin: 0.05", "safety_margin: .inf", "environment.safety_margin",
+                "finite"},
+        BadCase{"unknown_key", "  safety_margin: 0.05", "  safety_margn: 0.05",
+                "environment.safety_margn", "did you mean 'safety_margin'"},
+        BadCase{"unknown_top_key", "planner:", "planer:", "planer", "did you mean 'planner'"},
+        BadCase{"bad_format", "format: mcdpr-scenario/1", "format: mcdpr-scenario/9", "format",
+                "must be 'mcdpr-scenario/1'"},
+        BadCase{"duplicate_base", "{name: M2,", "{name: M1,", "robot.bases[1].name", "duplicate"},
+        BadCase{"too_few_bases", "    - {name: M3, start: [2.0, 2.8]}\n    - {name: M4, start: [0.4, 2.8]}\n",
+                "", "robot.bases", "at least 3"},
+        BadCase{"bases_too_close", "{name: M2, start: [2.0, 1.2]}", "{name: M2, start: [0.6, 1.2]}",
+                "robot.bases[1].start", "below min_base_distance"},
+        BadCase{"steps_integer", "steps: 47", "steps: 47.5", "task.steps", "integer"},
+        BadCase{"huge_n", "steps: 47", "steps: 100000000", "task.steps", "must be in 2.."}),
+    [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.label); });
+
+TEST(ScenarioLoader, SyntaxErrorHasPosition) {
+  const std::string error = ErrorOf("format: mcdpr-scenario/1\nrobot: [1, 2\n");
+  EXPECT_TRUE(std::regex_search(error, std::regex("^bad\\.yaml:[0-9]+:[0-9]+: YAML syntax error")))
+      << error;
+}
+
+TEST(ScenarioLoader, MissingFileIsReported) {
+  try {
+    LoadScenarioFile("/nonexistent/scenario.yaml");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scenario.yaml: cannot read"), std::string::npos);
+  }
+}
+
+TEST(ScenarioLoader, EveryProblemIsListed) {
+  std::string text = Mutated("mass: 1.0 ", "mass: -1.0 ");
+  text.replace(text.find("length_max: 2.5"), 15, "length_max: 0.1");
+  const std::string error = ErrorOf(text);
+  EXPECT_NE(error.find("robot.platform.mass"), std::string::npos);
+  EXPECT_NE(error.find("robot.cables.length_max"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mcdpr::io
