@@ -27,9 +27,9 @@ int RunEvaluate(const EvaluateOptions& o) {
   const Scenario scenario = io::LoadScenarioFile(o.scenario);
   std::vector<Eigen::VectorXd> states = {StartState(scenario)};
   if (!o.configs.empty()) states = io::ReadConfigurationsCsv(o.configs, scenario.robot.num_bases());
-  const WrenchModel model(scenario.robot,
-                          MakeRequiredWrenchSet(scenario.robot.platform_mass,
-                                                scenario.robot.gravity, scenario.task.disturbance));
+  const WrenchModel model(
+      scenario.robot, MakeRequiredWrenchSet(scenario.robot.platform_mass, scenario.robot.gravity,
+                                            scenario.task.disturbance));
   std::vector<io::EvaluatedConfiguration> items;
   for (const Eigen::VectorXd& x : states) items.push_back({x, model.Evaluate(x)});
   if (o.format == "csv") {
@@ -45,7 +45,8 @@ int RunEvaluate(const EvaluateOptions& o) {
 void AddEvaluateCommand(CLI::App& app, std::function<int()>& run) {
   auto options = std::make_shared<EvaluateOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "evaluate", "Wrench feasibility (mu, tensions, tipping) of the start or of CSV configurations");
+      "evaluate",
+      "Wrench feasibility (mu, tensions, tipping) of the start or of CSV configurations");
   cmd->add_option("scenario", options->scenario, "Scenario YAML file")->required();
   cmd->add_option("--configs", options->configs,
                   "CSV of configurations: px,py,pz,b1x,b1y,...,bpx,bpy (header row allowed)");

@@ -3,9 +3,9 @@
 
 #include <random>
 
+#include "../tests/test_robots.h"
 #include "mcdpr/wrench/differentiable.h"
 #include "mcdpr/wrench/wrench_model.h"
-#include "../tests/test_robots.h"
 
 namespace mcdpr {
 namespace {

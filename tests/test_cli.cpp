@@ -1,11 +1,11 @@
 // End-to-end checks of the mcdpr program: exit codes and what it prints.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <memory>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
@@ -43,8 +43,8 @@ TEST(CliEvaluate, CsvConfigurations) {
   fputs("1.2,2.0,1.0,0.4,1.2,2.0,1.2,2.0,2.8,0.4,2.8\n", f);
   fputs("5.0,2.0,1.0,0.4,1.2,2.0,1.2,2.0,2.8,0.4,2.8\n", f);
   fclose(f);
-  const Result r = RunCli("evaluate " + kExamples + "/mopick_scenario1.yaml --configs " + csv +
-                       " --format csv");
+  const Result r =
+      RunCli("evaluate " + kExamples + "/mopick_scenario1.yaml --configs " + csv + " --format csv");
   EXPECT_EQ(r.code, 0) << r.out;
   // Header plus two rows; the second pose (platform outside the bases) is infeasible.
   int lines = 0;

@@ -1,8 +1,7 @@
-#include "mcdpr/autodiff/jet.h"
-
 #include <gtest/gtest.h>
 
 #include "finite_difference.h"
+#include "mcdpr/autodiff/jet.h"
 
 namespace mcdpr {
 namespace {

@@ -1,10 +1,10 @@
-#include "mcdpr/io/scenario_loader.h"
-
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <regex>
 #include <sstream>
+
+#include "mcdpr/io/scenario_loader.h"
 
 namespace mcdpr::io {
 namespace {
@@ -17,7 +17,8 @@ std::string ReadFile(const std::string& path) {
 }
 
 const std::string& Scenario1Text() {
-  static const std::string text = ReadFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml");
+  static const std::string text =
+      ReadFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml");
   return text;
 }
 
@@ -101,16 +102,19 @@ INSTANTIATE_TEST_SUITE_P(
                 "robot.cables.tension_max", "must be > tension_min"},
         BadCase{"length_bounds", "length_max: 2.5", "length_max: 0.2", "robot.cables.length_max",
                 "must be > length_min"},
-        BadCase{"clockwise_footprint", "      - [0.15, -0.15]         # counter-clockwise, z = 0\n      - [0.15, 0.15]",
+        BadCase{"clockwise_footprint",
+                "      - [0.15, -0.15]         # counter-clockwise, z = 0\n      - [0.15, 0.15]",
                 "      - [0.15, 0.15]\n      - [0.15, -0.15]", "robot.bases[0].footprint",
                 "counter-clockwise"},
-        BadCase{"nonconvex_footprint", "      - [-0.15, 0.15]", "      - [0.0, 0.0]\n      - [-0.15, 0.15]",
-                "robot.bases[0].footprint", "convex"},
-        BadCase{"waypoint_beyond_n", "step: 32", "step: 60", "task.waypoints[1].step", "must be in 2..N"},
+        BadCase{"nonconvex_footprint", "      - [-0.15, 0.15]",
+                "      - [0.0, 0.0]\n      - [-0.15, 0.15]", "robot.bases[0].footprint", "convex"},
+        BadCase{"waypoint_beyond_n", "step: 32", "step: 60", "task.waypoints[1].step",
+                "must be in 2..N"},
         BadCase{"waypoint_order", "step: 32", "step: 5", "task.waypoints[1].step",
                 "after the previous waypoint"},
-        BadCase{"start_in_obstacle", "{name: M2, start: [2.0, 1.2]}", "{name: M2, start: [2.8, 1.9]}",
-                "robot.bases[1].start", "inside the inflated table T1"},
+        BadCase{"start_in_obstacle", "{name: M2, start: [2.0, 1.2]}",
+                "{name: M2, start: [2.8, 1.9]}", "robot.bases[1].start",
+                "inside the inflated table T1"},
         BadCase{"nan", "gravity: 9.81", "gravity: .nan", "robot.gravity", "finite"},
         BadCase{"inf", "safety_margin: 0.05", "safety_margin: .inf", "environment.safety_margin",
                 "finite"},
@@ -120,8 +124,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"bad_format", "format: mcdpr-scenario/1", "format: mcdpr-scenario/9", "format",
                 "must be 'mcdpr-scenario/1'"},
         BadCase{"duplicate_base", "{name: M2,", "{name: M1,", "robot.bases[1].name", "duplicate"},
-        BadCase{"too_few_bases", "    - {name: M3, start: [2.0, 2.8]}\n    - {name: M4, start: [0.4, 2.8]}\n",
-                "", "robot.bases", "at least 3"},
+        BadCase{"too_few_bases",
+                "    - {name: M3, start: [2.0, 2.8]}\n    - {name: M4, start: [0.4, 2.8]}\n", "",
+                "robot.bases", "at least 3"},
         BadCase{"bases_too_close", "{name: M2, start: [2.0, 1.2]}", "{name: M2, start: [0.6, 1.2]}",
                 "robot.bases[1].start", "below min_base_distance"},
         BadCase{"steps_integer", "steps: 47", "steps: 47.5", "task.steps", "integer"},
@@ -139,7 +144,8 @@ TEST(ScenarioLoader, MissingFileIsReported) {
     LoadScenarioFile("/nonexistent/scenario.yaml");
     FAIL();
   } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/scenario.yaml: cannot read"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scenario.yaml: cannot read"),
+              std::string::npos);
   }
 }
 

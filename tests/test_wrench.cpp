@@ -1,5 +1,4 @@
 #include <gtest/gtest.h>
-
 #include <libqhullcpp/Qhull.h>
 #include <libqhullcpp/QhullFacetList.h>
 #include <libqhullcpp/QhullHyperplane.h>
@@ -174,7 +173,8 @@ TEST(Tipping, MomentsMatchEquationFiveOnRandomCases) {
     const Eigen::Vector3d w(0, 0, -base.mass * robot.gravity);
     const int n = static_cast<int>(base.footprint.size());
     for (int e = 0; e < n; ++e) {
-      const Eigen::Vector3d c = o + Eigen::Vector3d(base.footprint[e].x(), base.footprint[e].y(), 0);
+      const Eigen::Vector3d c =
+          o + Eigen::Vector3d(base.footprint[e].x(), base.footprint[e].y(), 0);
       const Eigen::Vector3d c2 =
           o + Eigen::Vector3d(base.footprint[(e + 1) % n].x(), base.footprint[(e + 1) % n].y(), 0);
       const Eigen::Vector3d edge = (c2 - c).normalized();
@@ -247,10 +247,12 @@ TEST(Derivatives, FacetDistancesAndTippingMomentsMatchFiniteDifferences) {
       const PoseEvaluation e = model.Evaluate(x);
       for (int fi = 0; fi < static_cast<int>(e.aws.facets.size()); fi += 3) {
         const Facet& f = e.aws.facets[fi];
-        const Eigen::Vector3d cross = e.cables[f.cable_a].direction.cross(e.cables[f.cable_b].direction);
+        const Eigen::Vector3d cross =
+            e.cables[f.cable_a].direction.cross(e.cables[f.cable_b].direction);
         const double sign = f.normal.dot(cross) > 0 ? 1.0 : -1.0;
         auto value = [&](const Eigen::VectorXd& v) {
-          return FacetSignedDistanceAt(model, v.data(), f.cable_a, f.cable_b, sign, e.margin.vertex);
+          return FacetSignedDistanceAt(model, v.data(), f.cable_a, f.cable_b, sign,
+                                       e.margin.vertex);
         };
         // Same facet, same value as the AWS code.
         ASSERT_NEAR(value(x), f.offset - f.normal.dot(e.margin.vertex), 1e-10);
@@ -259,12 +261,14 @@ TEST(Derivatives, FacetDistancesAndTippingMomentsMatchFiniteDifferences) {
           using J = ad::Jet1<11>;
           std::vector<J> xj;
           for (int i = 0; i < 11; ++i) xj.push_back(J::Variable(x[i], i));
-          g = FacetSignedDistanceAt(model, xj.data(), f.cable_a, f.cable_b, sign, e.margin.vertex).g;
+          g = FacetSignedDistanceAt(model, xj.data(), f.cable_a, f.cable_b, sign, e.margin.vertex)
+                  .g;
         } else {
           using J = ad::Jet1<15>;
           std::vector<J> xj;
           for (int i = 0; i < 15; ++i) xj.push_back(J::Variable(x[i], i));
-          g = FacetSignedDistanceAt(model, xj.data(), f.cable_a, f.cable_b, sign, e.margin.vertex).g;
+          g = FacetSignedDistanceAt(model, xj.data(), f.cable_a, f.cable_b, sign, e.margin.vertex)
+                  .g;
         }
         // The exact hi_j and max(c, 0) are piecewise smooth: a stencil that straddles a switch
         // of piece has no derivative to compare with, so such samples are left out.

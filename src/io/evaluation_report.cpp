@@ -10,7 +10,9 @@ namespace {
 // JSON has no infinities: an empty AWS (mu = -inf) is written as null.
 nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
-nlohmann::json Vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+nlohmann::json Vec(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
 
 bool LengthOk(const Scenario& s, double length) {
   return length >= s.robot.cables.length_min && length <= s.robot.cables.length_max;
@@ -43,9 +45,8 @@ nlohmann::json EvaluationsToJson(const Scenario& scenario,
     j["capacity_margin"] = Finite(e.margin.value);
     if (e.margin.facet >= 0) {
       const Facet& f = e.aws.facets[e.margin.facet];
-      j["limiting_facet"] = {{"cables", {f.cable_a, f.cable_b}},
-                             {"normal", Vec(f.normal)},
-                             {"offset", f.offset}};
+      j["limiting_facet"] = {
+          {"cables", {f.cable_a, f.cable_b}}, {"normal", Vec(f.normal)}, {"offset", f.offset}};
     }
     j["limiting_vertex"] = Vec(e.margin.vertex);
     j["aws_rank"] = e.aws.rank;

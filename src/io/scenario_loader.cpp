@@ -125,7 +125,8 @@ class Reader {
       }
       Fail(node.Mark(), path, "must be a number (got '" + text + "')");
     }
-    if (!std::isfinite(value)) Fail(node.Mark(), path, "must be a finite number (got " + text + ")");
+    if (!std::isfinite(value))
+      Fail(node.Mark(), path, "must be a finite number (got " + text + ")");
     return value;
   }
 
@@ -156,6 +157,35 @@ class Reader {
     return node;
   }
 
+  // Required child `key` of `map` (at `path`), read as a number / vector.
+  double NumberAt(const YAML::Node& map, const std::string& path, const std::string& key) {
+    return Number(Required(map, path, key), Join(path, key));
+  }
+  template <int N>
+  Eigen::Matrix<double, N, 1> VectorAt(const YAML::Node& map, const std::string& path,
+                                       const std::string& key) {
+    return Vector<N>(Required(map, path, key), Join(path, key));
+  }
+  // Optional `name` of a list entry; entries without one are named prefix + (index + 1).
+  std::string NameAt(const YAML::Node& map, const std::string& path, const std::string& prefix,
+                     std::size_t index) {
+    return map["name"] ? Text(map["name"], Join(path, "name")) : prefix + std::to_string(index + 1);
+  }
+  // Calls read(entry, entry_path, index) for every entry of the optional list map[key], each entry
+  // a mapping with keys from `allowed`.
+  template <class Read>
+  void Entries(const YAML::Node& map, const std::string& path, const std::string& key,
+               const std::vector<std::string>& allowed, Read&& read) {
+    if (!map[key]) return;
+    const std::string list_path = Join(path, key);
+    const YAML::Node list = Sequence(map[key], list_path);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string entry_path = Index(list_path, i);
+      ExpectMap(list[i], entry_path, allowed);
+      read(list[i], entry_path, i);
+    }
+  }
+
   void Record(const YAML::Node& node, const std::string& path) { marks_[path] = node.Mark(); }
 
   static std::string Join(const std::string& path, const std::string& key) {
@@ -171,8 +201,8 @@ class Reader {
 };
 
 const std::vector<std::string> kBaseFields = {
-    "exit_height", "radius",           "mass",           "cog",        "footprint",
-    "wheel_radius", "wheel_separation", "max_wheel_speed", "drum_radius"};
+    "exit_height",      "radius",          "mass",       "cog", "footprint", "wheel_radius",
+    "wheel_separation", "max_wheel_speed", "drum_radius"};
 
 // Base fields come from the base entry when present there, else from robot.base_defaults.
 void ReadBaseField(Reader& r, const std::string& key, const YAML::Node& entry,
@@ -209,36 +239,33 @@ Robot ReadRobot(Reader& r, const YAML::Node& node) {
               {"gravity", "platform", "cables", "base_defaults", "bases", "min_base_distance",
                "tipping_heading"});
   Robot robot;
-  robot.gravity = r.Number(r.Required(node, "robot", "gravity"), "robot.gravity");
-  YAML::Node platform = r.Required(node, "robot", "platform");
+  robot.gravity = r.NumberAt(node, "robot", "gravity");
+  const YAML::Node platform = r.Required(node, "robot", "platform");
   r.ExpectMap(platform, "robot.platform", {"mass"});
-  robot.platform_mass = r.Number(r.Required(platform, "robot.platform", "mass"), "robot.platform.mass");
+  robot.platform_mass = r.NumberAt(platform, "robot.platform", "mass");
 
-  YAML::Node cables = r.Required(node, "robot", "cables");
-  r.ExpectMap(cables, "robot.cables", {"tension_min", "tension_max", "length_min", "length_max"});
-  auto cable = [&](const char* key) {
-    return r.Number(r.Required(cables, "robot.cables", key), std::string("robot.cables.") + key);
-  };
-  robot.cables = {cable("tension_min"), cable("tension_max"), cable("length_min"),
-                  cable("length_max")};
+  const YAML::Node cables = r.Required(node, "robot", "cables");
+  const std::string at = "robot.cables";
+  r.ExpectMap(cables, at, {"tension_min", "tension_max", "length_min", "length_max"});
+  robot.cables = {r.NumberAt(cables, at, "tension_min"), r.NumberAt(cables, at, "tension_max"),
+                  r.NumberAt(cables, at, "length_min"), r.NumberAt(cables, at, "length_max")};
 
-  YAML::Node defaults = node["base_defaults"];
+  const YAML::Node defaults = node["base_defaults"];
   if (defaults) r.ExpectMap(defaults, "robot.base_defaults", kBaseFields);
   std::vector<std::string> entry_keys = kBaseFields;
   entry_keys.insert(entry_keys.end(), {"name", "start"});
-  YAML::Node bases = r.Sequence(r.Required(node, "robot", "bases"), "robot.bases");
-  for (std::size_t j = 0; j < bases.size(); ++j) {
-    const std::string path = Reader::Index("robot.bases", j);
-    const YAML::Node entry = bases[j];
-    r.ExpectMap(entry, path, entry_keys);
-    BaseSpec base;
-    base.name = entry["name"] ? r.Text(entry["name"], path + ".name") : "M" + std::to_string(j + 1);
-    base.start = r.Vector<2>(r.Required(entry, path, "start"), path + ".start");
-    for (const std::string& key : kBaseFields) ReadBaseField(r, key, entry, defaults, path, base);
-    robot.bases.push_back(base);
-  }
-  robot.min_base_distance =
-      r.Number(r.Required(node, "robot", "min_base_distance"), "robot.min_base_distance");
+  r.Required(node, "robot", "bases");
+  r.Entries(node, "robot", "bases", entry_keys,
+            [&](const YAML::Node& entry, const std::string& path, std::size_t j) {
+              BaseSpec base;
+              base.name = r.NameAt(entry, path, "M", j);
+              base.start = r.VectorAt<2>(entry, path, "start");
+              for (const std::string& key : kBaseFields) {
+                ReadBaseField(r, key, entry, defaults, path, base);
+              }
+              robot.bases.push_back(base);
+            });
+  robot.min_base_distance = r.NumberAt(node, "robot", "min_base_distance");
   if (node["tipping_heading"]) {
     const std::string mode = r.Text(node["tipping_heading"], "robot.tipping_heading");
     if (mode == "fixed") {
@@ -254,68 +281,50 @@ Robot ReadRobot(Reader& r, const YAML::Node& node) {
 }
 
 Environment ReadEnvironment(Reader& r, const YAML::Node& node) {
-  r.ExpectMap(node, "environment", {"floor", "safety_margin", "tables", "obstacles"});
+  const std::string path = "environment";
+  r.ExpectMap(node, path, {"floor", "safety_margin", "tables", "obstacles"});
   Environment env;
-  YAML::Node floor = r.Required(node, "environment", "floor");
+  const YAML::Node floor = r.Required(node, path, "floor");
   r.ExpectMap(floor, "environment.floor", {"x", "y"});
-  const Eigen::Vector2d fx = r.Vector<2>(r.Required(floor, "environment.floor", "x"), "environment.floor.x");
-  const Eigen::Vector2d fy = r.Vector<2>(r.Required(floor, "environment.floor", "y"), "environment.floor.y");
+  const Eigen::Vector2d fx = r.VectorAt<2>(floor, "environment.floor", "x");
+  const Eigen::Vector2d fy = r.VectorAt<2>(floor, "environment.floor", "y");
   env.floor_min = {fx[0], fy[0]};
   env.floor_max = {fx[1], fy[1]};
-  env.safety_margin = node["safety_margin"]
-                          ? r.Number(node["safety_margin"], "environment.safety_margin")
-                          : 0.0;
-  if (node["tables"]) {
-    YAML::Node tables = r.Sequence(node["tables"], "environment.tables");
-    for (std::size_t i = 0; i < tables.size(); ++i) {
-      const std::string path = Reader::Index("environment.tables", i);
-      r.ExpectMap(tables[i], path, {"name", "center", "size", "height"});
-      Table t;
-      t.name = tables[i]["name"] ? r.Text(tables[i]["name"], path + ".name") : "T" + std::to_string(i + 1);
-      t.center = r.Vector<2>(r.Required(tables[i], path, "center"), path + ".center");
-      t.size = r.Vector<2>(r.Required(tables[i], path, "size"), path + ".size");
-      t.height = r.Number(r.Required(tables[i], path, "height"), path + ".height");
-      env.tables.push_back(t);
-    }
-  }
-  if (node["obstacles"]) {
-    YAML::Node obstacles = r.Sequence(node["obstacles"], "environment.obstacles");
-    for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      const std::string path = Reader::Index("environment.obstacles", i);
-      r.ExpectMap(obstacles[i], path, {"name", "center", "radius", "height"});
-      Obstacle o;
-      o.name = obstacles[i]["name"] ? r.Text(obstacles[i]["name"], path + ".name") : "O" + std::to_string(i + 1);
-      o.center = r.Vector<2>(r.Required(obstacles[i], path, "center"), path + ".center");
-      o.radius = r.Number(r.Required(obstacles[i], path, "radius"), path + ".radius");
-      o.height = r.Number(r.Required(obstacles[i], path, "height"), path + ".height");
-      env.obstacles.push_back(o);
-    }
-  }
+  env.safety_margin = node["safety_margin"] ? r.NumberAt(node, path, "safety_margin") : 0.0;
+  r.Entries(
+      node, path, "tables", {"name", "center", "size", "height"},
+      [&](const YAML::Node& e, const std::string& at, std::size_t i) {
+        env.tables.push_back(Table{r.NameAt(e, at, "T", i), r.VectorAt<2>(e, at, "center"),
+                                   r.VectorAt<2>(e, at, "size"), r.NumberAt(e, at, "height")});
+      });
+  r.Entries(
+      node, path, "obstacles", {"name", "center", "radius", "height"},
+      [&](const YAML::Node& e, const std::string& at, std::size_t i) {
+        env.obstacles.push_back(Obstacle{r.NameAt(e, at, "O", i), r.VectorAt<2>(e, at, "center"),
+                                         r.NumberAt(e, at, "radius"), r.NumberAt(e, at, "height")});
+      });
   return env;
 }
 
 Task ReadTask(Reader& r, const YAML::Node& node) {
-  r.ExpectMap(node, "task", {"start", "dt", "steps", "waypoints", "required_wrench"});
+  const std::string path = "task";
+  r.ExpectMap(node, path, {"start", "dt", "steps", "waypoints", "required_wrench"});
   Task task;
-  task.start = r.Vector<3>(r.Required(node, "task", "start"), "task.start");
-  task.dt = r.Number(r.Required(node, "task", "dt"), "task.dt");
-  task.steps = r.Integer(r.Required(node, "task", "steps"), "task.steps");
-  YAML::Node waypoints = r.Sequence(r.Required(node, "task", "waypoints"), "task.waypoints");
-  for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    const std::string path = Reader::Index("task.waypoints", i);
-    r.ExpectMap(waypoints[i], path, {"name", "step", "position"});
-    Waypoint w;
-    w.name = waypoints[i]["name"] ? r.Text(waypoints[i]["name"], path + ".name") : "P" + std::to_string(i + 1);
-    w.step = r.Integer(r.Required(waypoints[i], path, "step"), path + ".step");
-    w.position = r.Vector<3>(r.Required(waypoints[i], path, "position"), path + ".position");
-    task.waypoints.push_back(w);
-  }
+  task.start = r.VectorAt<3>(node, path, "start");
+  task.dt = r.NumberAt(node, path, "dt");
+  task.steps = r.Integer(r.Required(node, path, "steps"), "task.steps");
+  r.Required(node, path, "waypoints");
+  r.Entries(node, path, "waypoints", {"name", "step", "position"},
+            [&](const YAML::Node& e, const std::string& at, std::size_t i) {
+              task.waypoints.push_back(Waypoint{r.NameAt(e, at, "P", i),
+                                                r.Integer(r.Required(e, at, "step"), at + ".step"),
+                                                r.VectorAt<3>(e, at, "position")});
+            });
   if (node["required_wrench"]) {
-    YAML::Node rws = node["required_wrench"];
+    const YAML::Node rws = node["required_wrench"];
     r.ExpectMap(rws, "task.required_wrench", {"disturbance"});
-    if (rws["disturbance"]) {
-      task.disturbance = r.Vector<3>(rws["disturbance"], "task.required_wrench.disturbance");
-    }
+    if (rws["disturbance"])
+      task.disturbance = r.VectorAt<3>(rws, "task.required_wrench", "disturbance");
   }
   return task;
 }
@@ -323,17 +332,15 @@ Task ReadTask(Reader& r, const YAML::Node& node) {
 PlannerSettings ReadPlanner(Reader& r, const YAML::Node& node) {
   r.ExpectMap(node, "planner", {"weights", "max_speed", "platform_z"});
   PlannerSettings s;
-  YAML::Node weights = r.Required(node, "planner", "weights");
+  const YAML::Node weights = r.Required(node, "planner", "weights");
   r.ExpectMap(weights, "planner.weights", {"capacity_margin", "base_motion"});
-  s.weight_capacity_margin = r.Number(r.Required(weights, "planner.weights", "capacity_margin"),
-                                      "planner.weights.capacity_margin");
-  s.weight_base_motion = r.Number(r.Required(weights, "planner.weights", "base_motion"),
-                                  "planner.weights.base_motion");
-  YAML::Node speed = r.Required(node, "planner", "max_speed");
+  s.weight_capacity_margin = r.NumberAt(weights, "planner.weights", "capacity_margin");
+  s.weight_base_motion = r.NumberAt(weights, "planner.weights", "base_motion");
+  const YAML::Node speed = r.Required(node, "planner", "max_speed");
   r.ExpectMap(speed, "planner.max_speed", {"platform", "base"});
-  s.max_speed_platform = r.Number(r.Required(speed, "planner.max_speed", "platform"), "planner.max_speed.platform");
-  s.max_speed_base = r.Number(r.Required(speed, "planner.max_speed", "base"), "planner.max_speed.base");
-  const Eigen::Vector2d z = r.Vector<2>(r.Required(node, "planner", "platform_z"), "planner.platform_z");
+  s.max_speed_platform = r.NumberAt(speed, "planner.max_speed", "platform");
+  s.max_speed_base = r.NumberAt(speed, "planner.max_speed", "base");
+  const Eigen::Vector2d z = r.VectorAt<2>(node, "planner", "platform_z");
   s.platform_z_min = z[0];
   s.platform_z_max = z[1];
   return s;
@@ -369,8 +376,8 @@ Scenario LoadScenarioText(const std::string& text, const std::string& source) {
       r.Fail(root["format"].Mark(), "format", "must be 'mcdpr-scenario/1' (got '" + format + "')");
     }
     Scenario s;
-    s.name = root["name"] ? r.Text(root["name"], "name")
-                          : std::filesystem::path(source).stem().string();
+    s.name =
+        root["name"] ? r.Text(root["name"], "name") : std::filesystem::path(source).stem().string();
     s.robot = ReadRobot(r, r.Required(root, "", "robot"));
     s.environment = ReadEnvironment(r, r.Required(root, "", "environment"));
     s.task = ReadTask(r, r.Required(root, "", "task"));

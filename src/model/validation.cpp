@@ -37,8 +37,8 @@ void CheckFootprint(Checker& c, const BaseSpec& base, const std::string& path) {
   const auto& f = base.footprint;
   const int n = static_cast<int>(f.size());
   if (n < 3) {
-    c.Require(false, path + ".footprint", "needs at least 3 contact points (got " +
-                                              std::to_string(n) + ")");
+    c.Require(false, path + ".footprint",
+              "needs at least 3 contact points (got " + std::to_string(n) + ")");
     return;
   }
   // Counter-clockwise and convex: every turn is a strict left turn, and the polygon winds once.
@@ -52,7 +52,8 @@ void CheckFootprint(Checker& c, const BaseSpec& base, const std::string& path) {
     convex = convex && Cross(b - a, d - b) > 0;
   }
   if (area <= 0) {
-    c.Require(false, path + ".footprint", "contact points must be counter-clockwise (they wind clockwise or enclose no area)");
+    c.Require(false, path + ".footprint",
+              "contact points must be counter-clockwise (they wind clockwise or enclose no area)");
     return;
   }
   double turning = 0;
@@ -82,12 +83,12 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
   c.Positive(r.platform_mass, "robot.platform.mass");
   c.NonNegative(r.cables.tension_min, "robot.cables.tension_min");
   c.Require(r.cables.tension_max > r.cables.tension_min, "robot.cables.tension_max",
-            "must be > tension_min (" + Fmt(r.cables.tension_max) + " <= " +
-                Fmt(r.cables.tension_min) + ")");
+            "must be > tension_min (" + Fmt(r.cables.tension_max) +
+                " <= " + Fmt(r.cables.tension_min) + ")");
   c.NonNegative(r.cables.length_min, "robot.cables.length_min");
   c.Require(r.cables.length_max > r.cables.length_min, "robot.cables.length_max",
-            "must be > length_min (" + Fmt(r.cables.length_max) + " <= " +
-                Fmt(r.cables.length_min) + ")");
+            "must be > length_min (" + Fmt(r.cables.length_max) +
+                " <= " + Fmt(r.cables.length_min) + ")");
   c.NonNegative(r.min_base_distance, "robot.min_base_distance");
 
   const int p = r.num_bases();
@@ -143,9 +144,9 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
   const Task& t = s.task;
   const PlannerSettings& pl = s.planner;
   c.Positive(t.dt, "task.dt");
-  c.Require(t.steps >= 2 && t.steps <= kMaxSteps, "task.steps",
-            "must be in 2.." + std::to_string(kMaxSteps) + " (got " + std::to_string(t.steps) +
-                ")");
+  c.Require(
+      t.steps >= 2 && t.steps <= kMaxSteps, "task.steps",
+      "must be in 2.." + std::to_string(kMaxSteps) + " (got " + std::to_string(t.steps) + ")");
   auto in_floor = [&](const Eigen::Vector3d& q) {
     return (q.head<2>().array() >= env.floor_min.array()).all() &&
            (q.head<2>().array() <= env.floor_max.array()).all();
@@ -155,9 +156,9 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
   for (int i = 0; i < static_cast<int>(t.waypoints.size()); ++i) {
     const Waypoint& w = t.waypoints[i];
     const std::string path = "task.waypoints[" + std::to_string(i) + "]";
-    c.Require(w.step >= 2 && w.step <= t.steps, path + ".step",
-              "must be in 2..N = " + std::to_string(t.steps) + " (got " + std::to_string(w.step) +
-                  ")");
+    c.Require(
+        w.step >= 2 && w.step <= t.steps, path + ".step",
+        "must be in 2..N = " + std::to_string(t.steps) + " (got " + std::to_string(w.step) + ")");
     c.Require(w.step > previous, path + ".step",
               "must come after the previous waypoint's step " + std::to_string(previous));
     previous = std::max(previous, w.step);

@@ -7,8 +7,8 @@ namespace mcdpr {
 AvailableWrenchSet ComputeAvailableWrenchSet(const Eigen::Matrix3Xd& u, const Eigen::VectorXd& lo,
                                              const Eigen::VectorXd& hi) {
   AvailableWrenchSet aws;
-  aws.rank = detail::ForEachFacet(
-      u, lo, hi, [&](const Eigen::Vector3d& n, double offset, int a, int b) {
+  aws.rank =
+      detail::ForEachFacet(u, lo, hi, [&](const Eigen::Vector3d& n, double offset, int a, int b) {
         aws.facets.push_back(Facet{n, offset, a, b});
       });
   return aws;

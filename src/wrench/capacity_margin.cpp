@@ -16,9 +16,8 @@ CapacityMargin ComputeCapacityMargin(const AvailableWrenchSet& aws, const Requir
   for (int i = 0; i < static_cast<int>(aws.facets.size()); ++i) {
     const Facet& facet = aws.facets[i];
     // The vertex farthest along the normal is the one closest to (or farthest beyond) the facet.
-    const Eigen::Vector3d vertex =
-        rws.center + rws.half_width.cwiseProduct(facet.normal.unaryExpr(
-                         [](double c) { return c >= 0 ? 1.0 : -1.0; }));
+    const Eigen::Vector3d vertex = rws.center + rws.half_width.cwiseProduct(facet.normal.unaryExpr(
+                                                    [](double c) { return c >= 0 ? 1.0 : -1.0; }));
     const double distance = facet.offset - facet.normal.dot(vertex);
     if (distance < best.value) {
       best = CapacityMargin{distance, i, vertex};

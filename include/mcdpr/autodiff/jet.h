@@ -52,78 +52,164 @@ struct Jet2 {
 };
 
 // ---- Jet1 arithmetic -------------------------------------------------------------------------
-template <int K> Jet1<K> operator+(const Jet1<K>& x, const Jet1<K>& y) { return {x.a + y.a, x.g + y.g}; }
-template <int K> Jet1<K> operator-(const Jet1<K>& x, const Jet1<K>& y) { return {x.a - y.a, x.g - y.g}; }
-template <int K> Jet1<K> operator-(const Jet1<K>& x) { return {-x.a, -x.g}; }
-template <int K> Jet1<K> operator*(const Jet1<K>& x, const Jet1<K>& y) {
+template <int K>
+Jet1<K> operator+(const Jet1<K>& x, const Jet1<K>& y) {
+  return {x.a + y.a, x.g + y.g};
+}
+template <int K>
+Jet1<K> operator-(const Jet1<K>& x, const Jet1<K>& y) {
+  return {x.a - y.a, x.g - y.g};
+}
+template <int K>
+Jet1<K> operator-(const Jet1<K>& x) {
+  return {-x.a, -x.g};
+}
+template <int K>
+Jet1<K> operator*(const Jet1<K>& x, const Jet1<K>& y) {
   return {x.a * y.a, y.a * x.g + x.a * y.g};
 }
-template <int K> Jet1<K> operator/(const Jet1<K>& x, const Jet1<K>& y) {
+template <int K>
+Jet1<K> operator/(const Jet1<K>& x, const Jet1<K>& y) {
   const double inv = 1.0 / y.a;
   return {x.a * inv, (x.g - (x.a * inv) * y.g) * inv};
 }
-template <int K> Jet1<K> operator+(const Jet1<K>& x, double c) { return {x.a + c, x.g}; }
-template <int K> Jet1<K> operator+(double c, const Jet1<K>& x) { return {x.a + c, x.g}; }
-template <int K> Jet1<K> operator-(const Jet1<K>& x, double c) { return {x.a - c, x.g}; }
-template <int K> Jet1<K> operator-(double c, const Jet1<K>& x) { return {c - x.a, -x.g}; }
-template <int K> Jet1<K> operator*(const Jet1<K>& x, double c) { return {x.a * c, x.g * c}; }
-template <int K> Jet1<K> operator*(double c, const Jet1<K>& x) { return {x.a * c, x.g * c}; }
-template <int K> Jet1<K> operator/(const Jet1<K>& x, double c) { return {x.a / c, x.g / c}; }
-template <int K> Jet1<K> operator/(double c, const Jet1<K>& x) {
+template <int K>
+Jet1<K> operator+(const Jet1<K>& x, double c) {
+  return {x.a + c, x.g};
+}
+template <int K>
+Jet1<K> operator+(double c, const Jet1<K>& x) {
+  return {x.a + c, x.g};
+}
+template <int K>
+Jet1<K> operator-(const Jet1<K>& x, double c) {
+  return {x.a - c, x.g};
+}
+template <int K>
+Jet1<K> operator-(double c, const Jet1<K>& x) {
+  return {c - x.a, -x.g};
+}
+template <int K>
+Jet1<K> operator*(const Jet1<K>& x, double c) {
+  return {x.a * c, x.g * c};
+}
+template <int K>
+Jet1<K> operator*(double c, const Jet1<K>& x) {
+  return {x.a * c, x.g * c};
+}
+template <int K>
+Jet1<K> operator/(const Jet1<K>& x, double c) {
+  return {x.a / c, x.g / c};
+}
+template <int K>
+Jet1<K> operator/(double c, const Jet1<K>& x) {
   const double v = c / x.a;
   return x.Chain(v, -v / x.a);
 }
-template <int K> Jet1<K>& operator+=(Jet1<K>& x, const Jet1<K>& y) { x.a += y.a; x.g += y.g; return x; }
-template <int K> Jet1<K>& operator-=(Jet1<K>& x, const Jet1<K>& y) { x.a -= y.a; x.g -= y.g; return x; }
-template <int K> Jet1<K> sqrt(const Jet1<K>& x) {
+template <int K>
+Jet1<K>& operator+=(Jet1<K>& x, const Jet1<K>& y) {
+  x.a += y.a;
+  x.g += y.g;
+  return x;
+}
+template <int K>
+Jet1<K>& operator-=(Jet1<K>& x, const Jet1<K>& y) {
+  x.a -= y.a;
+  x.g -= y.g;
+  return x;
+}
+template <int K>
+Jet1<K> sqrt(const Jet1<K>& x) {
   const double s = std::sqrt(x.a);
   return x.Chain(s, 0.5 / s);
 }
 
 // ---- Jet2 arithmetic -------------------------------------------------------------------------
-template <int K> Jet2<K> operator+(const Jet2<K>& x, const Jet2<K>& y) {
+template <int K>
+Jet2<K> operator+(const Jet2<K>& x, const Jet2<K>& y) {
   return {x.a + y.a, x.g + y.g, x.h + y.h};
 }
-template <int K> Jet2<K> operator-(const Jet2<K>& x, const Jet2<K>& y) {
+template <int K>
+Jet2<K> operator-(const Jet2<K>& x, const Jet2<K>& y) {
   return {x.a - y.a, x.g - y.g, x.h - y.h};
 }
-template <int K> Jet2<K> operator-(const Jet2<K>& x) { return {-x.a, -x.g, -x.h}; }
-template <int K> Jet2<K> operator*(const Jet2<K>& x, const Jet2<K>& y) {
+template <int K>
+Jet2<K> operator-(const Jet2<K>& x) {
+  return {-x.a, -x.g, -x.h};
+}
+template <int K>
+Jet2<K> operator*(const Jet2<K>& x, const Jet2<K>& y) {
   typename Jet2<K>::Mat cross = x.g * y.g.transpose();
   return {x.a * y.a, y.a * x.g + x.a * y.g, y.a * x.h + x.a * y.h + cross + cross.transpose()};
 }
-template <int K> Jet2<K> operator/(const Jet2<K>& x, const Jet2<K>& y) {
+template <int K>
+Jet2<K> operator/(const Jet2<K>& x, const Jet2<K>& y) {
   const double inv = 1.0 / y.a;
   return x * y.Chain(inv, -inv * inv, 2.0 * inv * inv * inv);
 }
-template <int K> Jet2<K> operator+(const Jet2<K>& x, double c) { return {x.a + c, x.g, x.h}; }
-template <int K> Jet2<K> operator+(double c, const Jet2<K>& x) { return {x.a + c, x.g, x.h}; }
-template <int K> Jet2<K> operator-(const Jet2<K>& x, double c) { return {x.a - c, x.g, x.h}; }
-template <int K> Jet2<K> operator-(double c, const Jet2<K>& x) { return {c - x.a, -x.g, -x.h}; }
-template <int K> Jet2<K> operator*(const Jet2<K>& x, double c) { return {x.a * c, x.g * c, x.h * c}; }
-template <int K> Jet2<K> operator*(double c, const Jet2<K>& x) { return {x.a * c, x.g * c, x.h * c}; }
-template <int K> Jet2<K> operator/(const Jet2<K>& x, double c) { return x * (1.0 / c); }
-template <int K> Jet2<K> operator/(double c, const Jet2<K>& x) {
+template <int K>
+Jet2<K> operator+(const Jet2<K>& x, double c) {
+  return {x.a + c, x.g, x.h};
+}
+template <int K>
+Jet2<K> operator+(double c, const Jet2<K>& x) {
+  return {x.a + c, x.g, x.h};
+}
+template <int K>
+Jet2<K> operator-(const Jet2<K>& x, double c) {
+  return {x.a - c, x.g, x.h};
+}
+template <int K>
+Jet2<K> operator-(double c, const Jet2<K>& x) {
+  return {c - x.a, -x.g, -x.h};
+}
+template <int K>
+Jet2<K> operator*(const Jet2<K>& x, double c) {
+  return {x.a * c, x.g * c, x.h * c};
+}
+template <int K>
+Jet2<K> operator*(double c, const Jet2<K>& x) {
+  return {x.a * c, x.g * c, x.h * c};
+}
+template <int K>
+Jet2<K> operator/(const Jet2<K>& x, double c) {
+  return x * (1.0 / c);
+}
+template <int K>
+Jet2<K> operator/(double c, const Jet2<K>& x) {
   const double inv = 1.0 / x.a;
   return x.Chain(c * inv, -c * inv * inv, 2.0 * c * inv * inv * inv);
 }
-template <int K> Jet2<K>& operator+=(Jet2<K>& x, const Jet2<K>& y) {
-  x.a += y.a; x.g += y.g; x.h += y.h;
+template <int K>
+Jet2<K>& operator+=(Jet2<K>& x, const Jet2<K>& y) {
+  x.a += y.a;
+  x.g += y.g;
+  x.h += y.h;
   return x;
 }
-template <int K> Jet2<K>& operator-=(Jet2<K>& x, const Jet2<K>& y) {
-  x.a -= y.a; x.g -= y.g; x.h -= y.h;
+template <int K>
+Jet2<K>& operator-=(Jet2<K>& x, const Jet2<K>& y) {
+  x.a -= y.a;
+  x.g -= y.g;
+  x.h -= y.h;
   return x;
 }
-template <int K> Jet2<K> sqrt(const Jet2<K>& x) {
+template <int K>
+Jet2<K> sqrt(const Jet2<K>& x) {
   const double s = std::sqrt(x.a);
   return x.Chain(s, 0.5 / s, -0.25 / (s * x.a));
 }
 
 // ---- scalar-generic helpers ------------------------------------------------------------------
 inline double Value(double x) { return x; }
-template <int K> double Value(const Jet1<K>& x) { return x.a; }
-template <int K> double Value(const Jet2<K>& x) { return x.a; }
+template <int K>
+double Value(const Jet1<K>& x) {
+  return x.a;
+}
+template <int K>
+double Value(const Jet2<K>& x) {
+  return x.a;
+}
 
 // Smooth, conservative positive part: 0 <= PositivePart(c) <= max(c, 0), off by at most eps/2.
 // Used where max(c, 0) would make the NLP non-differentiable (facet offsets of the AWS).

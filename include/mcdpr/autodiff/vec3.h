@@ -15,17 +15,32 @@ struct V3 {
   static V3 From(const Eigen::Vector3d& v) { return V3(T(v.x()), T(v.y()), T(v.z())); }
 };
 
-template <class T> V3<T> operator+(const V3<T>& a, const V3<T>& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-template <class T> V3<T> operator-(const V3<T>& a, const V3<T>& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-template <class T, class S> V3<T> operator*(const V3<T>& a, const S& s) { return {a.x * s, a.y * s, a.z * s}; }
-template <class T> T Dot(const V3<T>& a, const V3<T>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-template <class T> T Dot(const V3<T>& a, const Eigen::Vector3d& b) {
+template <class T>
+V3<T> operator+(const V3<T>& a, const V3<T>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class T>
+V3<T> operator-(const V3<T>& a, const V3<T>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class T, class S>
+V3<T> operator*(const V3<T>& a, const S& s) {
+  return {a.x * s, a.y * s, a.z * s};
+}
+template <class T>
+T Dot(const V3<T>& a, const V3<T>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class T>
+T Dot(const V3<T>& a, const Eigen::Vector3d& b) {
   return a.x * b.x() + a.y * b.y() + a.z * b.z();
 }
-template <class T> V3<T> Cross(const V3<T>& a, const V3<T>& b) {
+template <class T>
+V3<T> Cross(const V3<T>& a, const V3<T>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-template <class T> T Norm(const V3<T>& a) {
+template <class T>
+T Norm(const V3<T>& a) {
   using std::sqrt;
   return sqrt(Dot(a, a));
 }

@@ -1,10 +1,9 @@
 // Renders pose evaluations (mcdpr evaluate) as JSON or CSV text.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "mcdpr/model/scenario.h"
 #include "mcdpr/wrench/wrench_model.h"

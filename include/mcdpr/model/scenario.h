@@ -76,10 +76,10 @@ struct Waypoint {
 };
 
 struct Task {
-  Eigen::Vector3d start = Eigen::Vector3d::Zero();  // platform position p_1, m
-  double dt = 0;                                    // Euler step, s
-  int steps = 0;                                    // number of nodes N
-  std::vector<Waypoint> waypoints;                  // sorted by step
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();        // platform position p_1, m
+  double dt = 0;                                          // Euler step, s
+  int steps = 0;                                          // number of nodes N
+  std::vector<Waypoint> waypoints;                        // sorted by step
   Eigen::Vector3d disturbance = Eigen::Vector3d::Zero();  // RWS half-widths per axis, N
 };
 

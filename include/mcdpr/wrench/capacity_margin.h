@@ -19,9 +19,9 @@ RequiredWrenchSet MakeRequiredWrenchSet(double mass, double gravity,
                                         const Eigen::Vector3d& disturbance);
 
 struct CapacityMargin {
-  double value = 0;               // mu, N (-infinity when the AWS is empty)
-  int facet = -1;                 // index into AvailableWrenchSet::facets of the limiting facet
-  Eigen::Vector3d vertex;         // the limiting RWS vertex, N
+  double value = 0;        // mu, N (-infinity when the AWS is empty)
+  int facet = -1;          // index into AvailableWrenchSet::facets of the limiting facet
+  Eigen::Vector3d vertex;  // the limiting RWS vertex, N
 };
 
 // mu over the facets of aws. An empty facet list (empty AWS) gives -infinity.

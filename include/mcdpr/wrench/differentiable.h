@@ -61,8 +61,7 @@ T FacetSignedDistanceAt(const WrenchModel& model, const T* x, int a, int b, doub
     hi[j] = TensionUpperBound(model, j, u[j]);
   }
   auto positive_part = [](const T& c) { return ad::Value(c) > 0 ? c : T(0.0); };
-  return FacetSignedDistance(u.data(), lo.data(), hi.data(), m, a, b, sign, vertex,
-                             positive_part);
+  return FacetSignedDistance(u.data(), lo.data(), hi.data(), m, a, b, sign, vertex, positive_part);
 }
 
 }  // namespace mcdpr

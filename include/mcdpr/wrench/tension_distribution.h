@@ -5,9 +5,8 @@
 // equilibrium allows. Solved exactly by a semismooth Newton method on the 3 dual variables.
 #pragma once
 
-#include <optional>
-
 #include <Eigen/Core>
+#include <optional>
 
 namespace mcdpr {
 
