@@ -37,19 +37,40 @@ add_library(mcdpr_core
   src/wrench/capacity_margin.cpp
   src/wrench/tension_distribution.cpp
   src/wrench/wrench_model.cpp
+  src/model/resample.cpp
+  src/nlp/problem.cpp
+  src/nlp/solver.cpp
+  src/planning/keep_out_region.cpp
+  src/planning/transcription.cpp
+  src/planning/plan.cpp
+  src/planning/plan_check.cpp
+  src/planning/grid_path.cpp
+  src/planning/initial_guess.cpp
+  src/planning/transcription_planner.cpp
 )
+set_target_properties(mcdpr_core PROPERTIES EXPORT_NAME core)
 add_library(mcdpr::core ALIAS mcdpr_core)
 target_include_directories(mcdpr_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(mcdpr_core PUBLIC Eigen3::Eigen)
 target_compile_options(mcdpr_core PRIVATE ${MCDPR_WARNINGS})
 
+# Solver adapter: IPOPT is linked privately, so nothing else sees its headers.
+add_library(mcdpr_ipopt src/solvers/ipopt_solver.cpp)
+add_library(mcdpr::ipopt ALIAS mcdpr_ipopt)
+set_target_properties(mcdpr_ipopt PROPERTIES EXPORT_NAME ipopt)
+target_link_libraries(mcdpr_ipopt PUBLIC mcdpr::core PRIVATE PkgConfig::IPOPT)
+target_compile_options(mcdpr_ipopt PRIVATE ${MCDPR_WARNINGS})
+
 # I/O: scenario files in, plan files out.
 add_library(mcdpr_io
   src/io/scenario_loader.cpp
   src/io/configurations_csv.cpp
   src/io/evaluation_report.cpp
+  src/io/atomic_file.cpp
+  src/io/plan_file.cpp
 )
+set_target_properties(mcdpr_io PROPERTIES EXPORT_NAME io)
 add_library(mcdpr::io ALIAS mcdpr_io)
 target_link_libraries(mcdpr_io PUBLIC mcdpr::core nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
 target_compile_options(mcdpr_io PRIVATE ${MCDPR_WARNINGS})
@@ -58,8 +79,9 @@ target_compile_options(mcdpr_io PRIVATE ${MCDPR_WARNINGS})
 add_executable(mcdpr
   apps/main.cpp
   apps/evaluate_command.cpp
+  apps/plan_command.cpp
 )
-target_link_libraries(mcdpr PRIVATE mcdpr::core mcdpr::io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(mcdpr PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt CLI11::CLI11)
 target_compile_options(mcdpr PRIVATE ${MCDPR_WARNINGS})
 
 if(MCDPR_BUILD_TESTS)
@@ -71,7 +93,7 @@ if(MCDPR_BUILD_BENCHMARKS)
 endif()
 
 include(GNUInstallDirs)
-install(TARGETS mcdpr_core mcdpr_io EXPORT mcdprTargets)
+install(TARGETS mcdpr_core mcdpr_io mcdpr_ipopt EXPORT mcdprTargets)
 install(TARGETS mcdpr)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT mcdprTargets NAMESPACE mcdpr:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mcdpr)

@@ -10,8 +10,10 @@ namespace mcdpr::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitNotPlanned = 3;
+inline constexpr int kExitInterrupted = 130;
 
 // Adds the subcommand to app; `run` is set to the function that executes it once parsed.
 void AddEvaluateCommand(CLI::App& app, std::function<int()>& run);
+void AddPlanCommand(CLI::App& app, std::function<int()>& run);
 
 }  // namespace mcdpr::cli

@@ -15,16 +15,6 @@ inline constexpr double kMinGenerator = 1e-12;
 // |u_a x u_b| below this: the two unit directions are taken as parallel.
 inline constexpr double kParallel = 1e-10;
 
-inline double ExactSupport(const Eigen::Vector3d& n, const Eigen::Matrix3Xd& u,
-                           const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
-  double sum = 0;
-  for (int l = 0; l < u.cols(); ++l) {
-    const double c = n.dot(u.col(l));
-    sum += c * lo[l] + (hi[l] - lo[l]) * std::max(c, 0.0);
-  }
-  return sum;
-}
-
 // Calls visit(normal, offset, cable_a, cable_b) for every facet; returns the rank.
 template <class Visit>
 int ForEachFacet(const Eigen::Matrix3Xd& u, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
@@ -32,8 +22,14 @@ int ForEachFacet(const Eigen::Matrix3Xd& u, const Eigen::VectorXd& lo, const Eig
   const int m = static_cast<int>(u.cols());
   auto active = [&](int l) { return hi[l] - lo[l] > kMinGenerator; };
   auto emit = [&](const Eigen::Vector3d& n, int a, int b) {
-    visit(n, ExactSupport(n, u, lo, hi), a, b);
-    visit(Eigen::Vector3d(-n), ExactSupport(-n, u, lo, hi), a, b);
+    auto direction = [&](int l) { return ad::V3<double>(u(0, l), u(1, l), u(2, l)); };
+    auto positive_part = [](double c) { return std::max(c, 0.0); };
+    double plus, minus;
+    // Every cable counts here: degenerate-rank normals are not orthogonal to a pair.
+    SupportBothSigns(ad::V3<double>(n.x(), n.y(), n.z()), direction, lo.data(), hi.data(), m, -1,
+                     -1, positive_part, &plus, &minus);
+    visit(n, plus, a, b);
+    visit(Eigen::Vector3d(-n), minus, a, b);
   };
 
   // Rank: the first non-parallel active pair spans a plane; any active generator off it makes 3.

@@ -123,6 +123,12 @@ Jet1<K> sqrt(const Jet1<K>& x) {
   const double s = std::sqrt(x.a);
   return x.Chain(s, 0.5 / s);
 }
+// x^e for x > 0.
+template <int K>
+Jet1<K> pow(const Jet1<K>& x, double e) {
+  const double v = std::pow(x.a, e);
+  return x.Chain(v, e * v / x.a);
+}
 
 // ---- Jet2 arithmetic -------------------------------------------------------------------------
 template <int K>
@@ -198,6 +204,11 @@ template <int K>
 Jet2<K> sqrt(const Jet2<K>& x) {
   const double s = std::sqrt(x.a);
   return x.Chain(s, 0.5 / s, -0.25 / (s * x.a));
+}
+template <int K>
+Jet2<K> pow(const Jet2<K>& x, double e) {
+  const double v = std::pow(x.a, e);
+  return x.Chain(v, e * v / x.a, e * (e - 1) * v / (x.a * x.a));
 }
 
 // ---- scalar-generic helpers ------------------------------------------------------------------

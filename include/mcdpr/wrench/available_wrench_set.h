@@ -24,18 +24,26 @@ struct AvailableWrenchSet {
   int rank = 0;  // dimension of the zonotope: 3 is a solid; below 3 it is flat and mu <= 0
 };
 
-// Support value of the box-constrained cable wrenches in the direction n:
-// max over lo <= t <= hi of n.(W t) = sum_l n.u_l lo_l + (hi_l - lo_l) PositivePart(n.u_l).
-// One function serves the exact AWS (PositivePart = max(., 0)) and the smooth NLP bound.
-template <class T, class PositivePart>
-T SupportValue(const ad::V3<T>& n, const ad::V3<T>* u, const T* lo, const T* hi, int m,
-               const PositivePart& positive_part) {
-  T sum(0.0);
+// Support values of the box-constrained cable wrenches in the directions +n and -n:
+//     h(+-n) = max over lo <= t <= hi of +-n.(W t) = sum_l +-c_l lo_l + (hi_l - lo_l) P(+-c_l),
+// with c_l = n.u_l and P = positive_part. One function serves the exact AWS (P = max(., 0)) and
+// the smooth NLP bound. Cables `skip_a`, `skip_b` (or -1) are left out: a facet normal is
+// orthogonal to its own two cables, so they add nothing. `u(l)` returns cable l's direction.
+template <class T, class Directions, class PositivePart>
+void SupportBothSigns(const ad::V3<T>& n, const Directions& u, const T* lo, const T* hi, int m,
+                      int skip_a, int skip_b, const PositivePart& positive_part, T* plus,
+                      T* minus) {
+  T fixed(0.0), up(0.0), down(0.0);
   for (int l = 0; l < m; ++l) {
-    T c = ad::Dot(n, u[l]);
-    sum += c * lo[l] + (hi[l] - lo[l]) * positive_part(c);
+    if (l == skip_a || l == skip_b) continue;
+    const T c = ad::Dot(n, u(l));
+    const T width = hi[l] - lo[l];
+    fixed += c * lo[l];
+    up += width * positive_part(c);
+    down += width * positive_part(-c);
   }
-  return sum;
+  *plus = fixed + up;
+  *minus = down - fixed;
 }
 
 // Signed distance (N, positive inside) from the wrench `vertex` to the facet with normal
@@ -46,7 +54,9 @@ T FacetSignedDistance(const ad::V3<T>* u, const T* lo, const T* hi, int m, int a
                       const PositivePart& positive_part) {
   const ad::V3<T> v = ad::Cross(u[a], u[b]);
   const ad::V3<T> n = v * (sign / ad::Norm(v));
-  return SupportValue(n, u, lo, hi, m, positive_part) - ad::Dot(n, vertex);
+  T plus, minus;
+  SupportBothSigns(n, [&](int l) { return u[l]; }, lo, hi, m, a, b, positive_part, &plus, &minus);
+  return plus - ad::Dot(n, vertex);
 }
 
 // Facets of {W t : lo <= t <= hi} for the unit cable directions u (columns of W, F0).

@@ -1,0 +1,20 @@
+// The plan file `mcdpr-plan/1` (examples/FORMAT.md): JSON with every node, its exact mu and one
+// feasible tension vector, the status, the objective and the solver summary. mcdpr adds
+// `planner`, `initial_guess`, `violations` and `solver.message`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mcdpr/planning/plan.h"
+
+namespace mcdpr::io {
+
+nlohmann::json PlanToJson(const Scenario& scenario, const Plan& plan);
+
+// Node states of a plan file, for a warm start. Throws ScenarioError naming the file and key.
+std::vector<Eigen::VectorXd> ReadPlanNodes(const std::string& path, int num_bases);
+
+}  // namespace mcdpr::io

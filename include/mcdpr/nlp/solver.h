@@ -1,0 +1,63 @@
+// What a solver of an nlp::Problem is asked and what it answers, independent of which solver
+// (IPOPT lives in the separate mcdpr::ipopt target).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mcdpr/nlp/problem.h"
+
+namespace mcdpr {
+
+struct IterationInfo {
+  int iteration = 0;
+  double objective = 0;
+  double primal_infeasibility = 0;  // max constraint violation of the iterate
+  double dual_infeasibility = 0;
+  double elapsed_s = 0;
+};
+
+struct SolverOptions {
+  double tolerance = 1e-8;             // IPOPT tol
+  double constraint_tolerance = 1e-8;  // IPOPT constr_viol_tol
+  int max_iterations = 3000;
+  double time_limit_s = 0;             // wall-clock limit, 0: none
+  int print_level = 0;                 // IPOPT's own output, 0: silent
+  bool limited_memory = false;         // L-BFGS instead of the exact Hessian
+  // Further solver options by name (for IPOPT: any of its options, e.g. mumps_pivot_order=6).
+  std::vector<std::pair<std::string, std::string>> extra;
+  // Called after every iteration; returning false stops the solve (status kInterrupted).
+  std::function<bool(const IterationInfo&)> on_iteration;
+
+  // Empty when valid, else what is wrong.
+  std::string Validate() const;
+};
+
+enum class SolverStatus {
+  kSolved,          // converged to tolerance
+  kAcceptable,      // converged to IPOPT's acceptable level
+  kInfeasible,      // IPOPT found the problem locally infeasible
+  kIterationLimit,
+  kTimeLimit,
+  kInterrupted,     // on_iteration returned false
+  kFailed,          // any other IPOPT failure (including NaN in an evaluation)
+};
+
+std::string ToString(SolverStatus status);
+
+struct SolverResult {
+  std::string solver;  // which solver answered
+  SolverStatus status = SolverStatus::kFailed;
+  std::string message;  // IPOPT's return status name
+  int iterations = 0;
+  double wall_time_s = 0;
+  double objective = 0;
+  std::vector<double> x;  // the last iterate (empty if IPOPT returned none)
+};
+
+// A solver: the planner receives one, so the core library does not depend on IPOPT.
+using NlpSolver = std::function<SolverResult(const nlp::Problem&, const SolverOptions&)>;
+
+}  // namespace mcdpr

@@ -1,0 +1,60 @@
+// A planned trajectory: the N node states with their exact capacity margins and tensions, the
+// status, and how the solver got there. Written as `mcdpr-plan/1` by mcdpr::io.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mcdpr/model/scenario.h"
+#include "mcdpr/wrench/wrench_model.h"
+
+namespace mcdpr {
+
+enum class PlanStatus {
+  kOptimal,     // every constraint holds and the solver converged
+  kFeasible,    // every constraint holds, the solver did not converge (limit reached)
+  kInfeasible,  // some constraint stays violated: see Plan::violations
+  kFailed,      // the solver failed before a verdict
+};
+
+std::string ToString(PlanStatus status);
+
+// One broken constraint, with a message such as
+// "waypoint P2 (step 32): cable 3 length 2.71 m > length_max 2.5 m".
+struct Violation {
+  int step = 0;         // 1-based node
+  std::string kind;     // cable_length, base_distance, clearance, waypoint, speed, floor, ...
+  double amount = 0;    // how far past the bound, in the constraint's unit
+  std::string message;
+};
+
+struct SolverSummary {
+  std::string name;
+  int iterations = 0;
+  double wall_time_s = 0;
+  std::string message;
+};
+
+struct Plan {
+  std::string scenario;
+  std::string planner;
+  PlanStatus status = PlanStatus::kFailed;
+  double dt = 0;
+  std::vector<Eigen::VectorXd> nodes;   // all N states, node 1 first
+  std::vector<double> margins;          // exact mu per node, N (-inf: AWS empty)
+  std::vector<Eigen::VectorXd> tensions;  // one feasible tension vector per node (empty if none)
+  double objective = 0;                 // Eq. (13) over nodes 2..N with the exact margins
+  SolverSummary solver;
+  std::vector<Violation> violations;
+  std::string initial_guess;  // how the solver was started
+};
+
+// Eq. (13) at the nodes: -k1 sum_{i>=2} mu_i + k2 sum_{i>=2} sum_j |b_j,i - b_j,i-1|^2.
+double Objective(const Scenario& scenario, const std::vector<Eigen::VectorXd>& nodes,
+                 const std::vector<double>& margins);
+
+// Fills nodes, margins, tensions, objective and violations from node states.
+Plan MakePlan(const Scenario& scenario, const WrenchModel& model,
+              std::vector<Eigen::VectorXd> nodes);
+
+}  // namespace mcdpr

@@ -1,0 +1,19 @@
+// Independent check of a trajectory's nodes against every constraint of the task, computed from
+// the scenario alone (exact geometry, exact mu), never from the NLP's own blocks.
+#pragma once
+
+#include <vector>
+
+#include "mcdpr/planning/plan.h"
+
+namespace mcdpr {
+
+// Slack allowed on every bound, in the constraint's unit (m, m/s or N): the solver's tolerance.
+inline constexpr double kCheckTolerance = 1e-6;
+
+// All violations at the nodes (node 0 must be the scenario's start), in step order.
+std::vector<Violation> CheckNodes(const Scenario& scenario, const WrenchModel& model,
+                                  const std::vector<Eigen::VectorXd>& nodes,
+                                  double tolerance = kCheckTolerance);
+
+}  // namespace mcdpr

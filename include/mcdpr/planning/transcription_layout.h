@@ -1,0 +1,26 @@
+// Decision-vector layout of the direct transcription (Eqs. 10-12), nodes numbered from 0
+// (node 0 is the paper's step 1, the given start; node i is step i + 1):
+//   states      x_0 .. x_{N-1}, each [p_x p_y p_z b1_x b1_y ... bp_x bp_y]  (x_0 fixed by bounds)
+//   velocities  xdot_1 .. xdot_{N-1}, same layout                            (Euler: Eq. 11)
+//   margins     mu_1 .. mu_{N-1}, epigraph of the capacity margin            (Eq. 8, 13)
+//   capacities  tau_{1,1} .. tau_{N-1,p}, tipping-limited tension capacities (Eq. 4-6)
+#pragma once
+
+namespace mcdpr {
+
+struct TranscriptionLayout {
+  int num_nodes = 0;
+  int num_bases = 0;
+  int states = 0, velocities = 0, margins = 0, capacities = 0;  // offsets of the variable sets
+
+  int state_size() const { return 3 + 2 * num_bases; }
+  int State(int node, int c) const { return states + node * state_size() + c; }
+  int Platform(int node, int axis) const { return State(node, axis); }
+  int Base(int node, int j, int axis) const { return State(node, 3 + 2 * j + axis); }
+  int Velocity(int node, int c) const { return velocities + (node - 1) * state_size() + c; }
+  int Margin(int node) const { return margins + node - 1; }
+  int Capacity(int node, int j) const { return capacities + (node - 1) * num_bases + j; }
+  int num_variables() const { return capacities + (num_nodes - 1) * num_bases; }
+};
+
+}  // namespace mcdpr

@@ -1,0 +1,88 @@
+#include "mcdpr/io/plan_file.h"
+
+#include <cmath>
+#include <fstream>
+
+#include "mcdpr/io/scenario_loader.h"
+
+namespace mcdpr::io {
+namespace {
+
+nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+}  // namespace
+
+nlohmann::json PlanToJson(const Scenario& s, const Plan& plan) {
+  nlohmann::json j;
+  j["format"] = "mcdpr-plan/1";
+  j["scenario"] = s.name;
+  j["planner"] = plan.planner;
+  j["status"] = ToString(plan.status);
+  j["objective"] = Finite(plan.objective);
+  j["dt"] = plan.dt;
+  nlohmann::json nodes = nlohmann::json::array();
+  for (std::size_t i = 0; i < plan.nodes.size(); ++i) {
+    const Eigen::VectorXd& x = plan.nodes[i];
+    nlohmann::json bases = nlohmann::json::array();
+    for (int b = 0; b < s.robot.num_bases(); ++b) bases.push_back({x[3 + 2 * b], x[4 + 2 * b]});
+    const Eigen::VectorXd& t = plan.tensions[i];
+    nodes.push_back({{"step", i + 1},
+                     {"t", static_cast<double>(i) * plan.dt},
+                     {"platform", {x[0], x[1], x[2]}},
+                     {"bases", bases},
+                     {"capacity_margin", Finite(plan.margins[i])},
+                     {"tensions", t.size() ? nlohmann::json(std::vector<double>(t.data(), t.data() + t.size()))
+                                           : nlohmann::json()}});
+  }
+  j["nodes"] = nodes;
+  j["solver"] = {{"name", plan.solver.name},
+                 {"iterations", plan.solver.iterations},
+                 {"wall_time_s", plan.solver.wall_time_s},
+                 {"message", plan.solver.message}};
+  j["initial_guess"] = plan.initial_guess;
+  nlohmann::json violations = nlohmann::json::array();
+  for (const Violation& v : plan.violations) {
+    violations.push_back({{"step", v.step}, {"kind", v.kind}, {"amount", v.amount}, {"message", v.message}});
+  }
+  j["violations"] = violations;
+  return j;
+}
+
+std::vector<Eigen::VectorXd> ReadPlanNodes(const std::string& path, int num_bases) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path + ": cannot read plan: no such file");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw ScenarioError(path + ": not a JSON plan file: " + e.what());
+  }
+  auto fail = [&](const std::string& key, const std::string& what) {
+    throw ScenarioError(path + ": " + key + ": " + what);
+  };
+  if (!j.is_object() || j.value("format", "") != "mcdpr-plan/1") fail("format", "must be 'mcdpr-plan/1'");
+  if (!j.contains("nodes") || !j["nodes"].is_array()) fail("nodes", "missing or not a list");
+  std::vector<Eigen::VectorXd> nodes;
+  for (std::size_t i = 0; i < j["nodes"].size(); ++i) {
+    const nlohmann::json& n = j["nodes"][i];
+    const std::string key = "nodes[" + std::to_string(i) + "]";
+    Eigen::VectorXd x(3 + 2 * num_bases);
+    try {
+      for (int a = 0; a < 3; ++a) x[a] = n.at("platform").at(a).get<double>();
+      if (n.at("bases").size() != static_cast<std::size_t>(num_bases)) {
+        fail(key + ".bases", "has " + std::to_string(n.at("bases").size()) + " bases, the scenario " +
+                                 std::to_string(num_bases));
+      }
+      for (int b = 0; b < num_bases; ++b) {
+        for (int a = 0; a < 2; ++a) x[3 + 2 * b + a] = n.at("bases").at(b).at(a).get<double>();
+      }
+    } catch (const nlohmann::json::exception& e) {
+      fail(key, std::string("malformed node: ") + e.what());
+    }
+    if (!x.allFinite()) fail(key, "non-finite coordinate");
+    nodes.push_back(x);
+  }
+  return nodes;
+}
+
+}  // namespace mcdpr::io

@@ -1,0 +1,121 @@
+#include "mcdpr/planning/initial_guess.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+
+#include "mcdpr/model/geometry.h"
+#include "mcdpr/planning/grid_path.h"
+#include "mcdpr/planning/transcription.h"
+
+namespace mcdpr {
+namespace {
+
+// Grid resolution of the routing, m: fine enough for the gaps between inflated obstacles.
+constexpr double kRouteResolution = 0.05;
+
+Eigen::VectorXd StartState(const Scenario& s) { return TaskSpec(s).start; }
+
+// The key nodes: node 0 and every waypoint's node, with their platform positions.
+std::vector<std::pair<int, Eigen::Vector3d>> KeyPlatform(const Scenario& s) {
+  std::vector<std::pair<int, Eigen::Vector3d>> keys = {{0, s.task.start}};
+  for (const Waypoint& w : s.task.waypoints) keys.emplace_back(w.step - 1, w.position);
+  return keys;
+}
+
+// Straight platform segments between key nodes; the platform holds after the last one.
+std::vector<Eigen::Vector3d> PlatformPath(const Scenario& s) {
+  const auto keys = KeyPlatform(s);
+  std::vector<Eigen::Vector3d> path(s.task.steps, keys.back().second);
+  for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+    const auto& [n0, p0] = keys[k];
+    const auto& [n1, p1] = keys[k + 1];
+    for (int i = n0; i <= n1; ++i) path[i] = p0 + (p1 - p0) * (double(i - n0) / (n1 - n0));
+  }
+  return path;
+}
+
+// Bases of `from` turned by `angle` about its platform and carried to `platform`.
+Eigen::VectorXd CarriedFormation(const Eigen::VectorXd& from, const Eigen::Vector3d& platform,
+                                 double angle) {
+  Eigen::VectorXd x = from;
+  x.head<3>() = platform;
+  const Eigen::Rotation2Dd turn(angle);
+  for (int j = 0; 3 + 2 * j < from.size(); ++j) {
+    x.segment<2>(3 + 2 * j) =
+        platform.head<2>() + turn * (from.segment<2>(3 + 2 * j) - from.head<2>());
+  }
+  return x;
+}
+
+// The key pose at a waypoint: best of the two-node solves from several turned formations.
+Eigen::VectorXd KeyPose(const Scenario& s, const WrenchModel& model, const NlpSolver& solver,
+                        const SolverOptions& options, const Eigen::VectorXd& previous,
+                        const Eigen::Vector3d& platform, int steps) {
+  TranscriptionSpec spec;
+  spec.num_nodes = 2;
+  spec.dt = 1.0;
+  spec.start = previous;
+  spec.platform_fixed = {{1, platform}};
+  spec.max_speed_platform = spec.max_speed_base = nlp::kInfinity;
+  spec.weight_margin = s.planner.weight_capacity_margin;
+  spec.weight_base_motion = s.planner.weight_base_motion / std::max(1, steps);
+  TranscriptionLayout layout;
+  const auto problem = BuildTranscription(s, model, spec, &layout);
+  Eigen::VectorXd best = CarriedFormation(previous, platform, 0.0);
+  double best_objective = std::numeric_limits<double>::infinity();
+  for (double degrees : {0.0, 45.0, -45.0, 90.0, -90.0, 180.0}) {
+    const Eigen::VectorXd guess = CarriedFormation(previous, platform, degrees * M_PI / 180);
+    FillInitialPoint(s, model, layout, {previous, guess}, spec.dt, problem->initial_point());
+    const SolverResult r = solver(*problem, options);
+    const bool ok = r.status == SolverStatus::kSolved || r.status == SolverStatus::kAcceptable;
+    if (ok && r.objective < best_objective) {
+      best_objective = r.objective;
+      best = NodesOf(layout, r.x.data())[1];
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+InitialGuess StraightFormationGuess(const Scenario& s) {
+  const std::vector<Eigen::Vector3d> platform = PlatformPath(s);
+  const Eigen::VectorXd start = StartState(s);
+  InitialGuess guess{{}, "straight formation"};
+  for (const Eigen::Vector3d& p : platform) guess.nodes.push_back(CarriedFormation(start, p, 0.0));
+  return guess;
+}
+
+InitialGuess RoutedGuess(const Scenario& s, const WrenchModel& model, const NlpSolver& solver,
+                         const SolverOptions& options) {
+  InitialGuess guess = StraightFormationGuess(s);
+  guess.method = "routed: key poses at the waypoints, bases on shortest grid paths";
+  const int p = s.robot.num_bases();
+  std::vector<OccupancyGrid> grids;
+  for (int j = 0; j < p; ++j) {
+    grids.emplace_back(s.environment.floor_min, s.environment.floor_max,
+                       MakeKeepOutRegions(s.environment, Inflation(s.robot.bases[j], s.environment)),
+                       kRouteResolution);
+  }
+  const auto keys = KeyPlatform(s);
+  Eigen::VectorXd previous = StartState(s);
+  for (std::size_t k = 1; k < keys.size(); ++k) {
+    const int n0 = keys[k - 1].first, n1 = keys[k].first;
+    const Eigen::VectorXd key = KeyPose(s, model, solver, options, previous, keys[k].second, n1 - n0);
+    for (int j = 0; j < p; ++j) {
+      const Eigen::Vector2d a = previous.segment<2>(3 + 2 * j), b = key.segment<2>(3 + 2 * j);
+      const auto route = grids[j].ShortestPath(a, b);
+      const std::vector<Eigen::Vector2d> points =
+          ResampleByArcLength(route ? *route : std::vector<Eigen::Vector2d>{a, b}, n1 - n0 + 1);
+      for (int i = n0; i <= n1; ++i) guess.nodes[i].segment<2>(3 + 2 * j) = points[i - n0];
+    }
+    previous = key;
+  }
+  for (int i = keys.back().first + 1; i < s.task.steps; ++i) {
+    guess.nodes[i].tail(2 * p) = previous.tail(2 * p);
+  }
+  return guess;
+}
+
+}  // namespace mcdpr

@@ -1,0 +1,55 @@
+#include "mcdpr/planning/keep_out_region.h"
+
+#include <cmath>
+
+namespace mcdpr {
+namespace {
+
+// Boundary points of the rectangle (half extents h) rounded by r, first quadrant (symmetric).
+std::vector<Eigen::Vector2d> RoundedRectangleQuadrant(const Eigen::Vector2d& h, double r) {
+  std::vector<Eigen::Vector2d> pts;
+  constexpr int kSamples = 400;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double s = static_cast<double>(i) / kSamples;
+    pts.emplace_back(h.x() + r, s * h.y());                              // right side
+    pts.emplace_back(s * h.x(), h.y() + r);                              // top side
+    const double a = 0.5 * M_PI * s;                                     // corner arc
+    pts.emplace_back(h.x() + r * std::cos(a), h.y() + r * std::sin(a));
+  }
+  return pts;
+}
+
+KeepOutRegion EnclosingSuperellipse(const Table& table, double inflation) {
+  const Eigen::Vector2d half = 0.5 * table.size;
+  const Eigen::Vector2d outer = half.array() + inflation;
+  const std::vector<Eigen::Vector2d> boundary = RoundedRectangleQuadrant(half, inflation);
+  KeepOutRegion best;
+  double best_area = std::numeric_limits<double>::infinity();
+  for (int q : {4, 6, 8, 10}) {
+    KeepOutRegion region{table.name, table.center, outer, q};
+    // Scale the axes so every boundary point of the exact region lies inside.
+    double scale = 0;
+    for (const Eigen::Vector2d& b : boundary) {
+      scale = std::max(scale, region.Radius(table.center.x() + b.x(), table.center.y() + b.y()));
+    }
+    region.semi_axes = outer * (scale * (1 + 1e-9));
+    const double area = 4 * region.semi_axes.prod() * std::pow(std::tgamma(1 + 1.0 / q), 2) /
+                        std::tgamma(1 + 2.0 / q);
+    if (area < best_area) best_area = area, best = region;
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<KeepOutRegion> MakeKeepOutRegions(const Environment& env, double inflation) {
+  std::vector<KeepOutRegion> regions;
+  for (const Table& t : env.tables) regions.push_back(EnclosingSuperellipse(t, inflation));
+  for (const Obstacle& o : env.obstacles) {
+    const double r = o.radius + inflation;
+    regions.push_back(KeepOutRegion{o.name, o.center, Eigen::Vector2d(r, r), 2});
+  }
+  return regions;
+}
+
+}  // namespace mcdpr

@@ -1,0 +1,212 @@
+#include "mcdpr/planning/transcription.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "mcdpr/model/geometry.h"
+#include "mcdpr/wrench/differentiable.h"
+#include "transcription_elements.h"
+
+namespace mcdpr {
+namespace {
+
+using detail::BaseDistanceElement;
+using detail::BaseMotionCostElement;
+using detail::CableLengthElement;
+using detail::ClearanceElement;
+using detail::EulerElement;
+using detail::MarginCostElement;
+using detail::TippingElement;
+using detail::WrenchMarginElement;
+
+template <class E>
+std::unique_ptr<nlp::Component> Block(const std::string& name, E element,
+                                      nlp::Sum sum = nlp::Sum::kNo) {
+  return std::make_unique<nlp::ElementComponent<E>>(name, std::move(element), sum);
+}
+
+std::vector<Eigen::Vector3d> RwsVertices(const RequiredWrenchSet& rws) {
+  std::vector<Eigen::Vector3d> vertices;
+  if (rws.half_width.isZero()) return {rws.center};
+  for (int corner = 0; corner < 8; ++corner) {
+    Eigen::Vector3d v = rws.center;
+    for (int a = 0; a < 3; ++a) v[a] += ((corner >> a) & 1 ? 1 : -1) * rws.half_width[a];
+    vertices.push_back(v);
+  }
+  return vertices;
+}
+
+template <int M>
+std::unique_ptr<nlp::Component> WrenchBlock(const TranscriptionLayout& layout,
+                                            const WrenchModel& model) {
+  WrenchMarginElement<M> e;
+  e.layout = layout;
+  for (int j = 0; j < M; ++j) e.exit_height.push_back(model.exit_height(j));
+  e.tension_min = model.tension_min();
+  e.vertices = RwsVertices(model.rws());
+  return Block("wrench_margin", std::move(e));
+}
+
+std::unique_ptr<nlp::Component> WrenchBlockFor(const TranscriptionLayout& layout,
+                                               const WrenchModel& model) {
+  switch (layout.num_bases) {
+    case 3: return WrenchBlock<3>(layout, model);
+    case 4: return WrenchBlock<4>(layout, model);
+    case 5: return WrenchBlock<5>(layout, model);
+    case 6: return WrenchBlock<6>(layout, model);
+    case 7: return WrenchBlock<7>(layout, model);
+    case 8: return WrenchBlock<8>(layout, model);
+    default:
+      throw std::logic_error("WrenchBlockFor: unsupported base count");
+  }
+}
+
+}  // namespace
+
+TranscriptionSpec TaskSpec(const Scenario& s) {
+  TranscriptionSpec spec;
+  spec.num_nodes = s.task.steps;
+  spec.dt = s.task.dt;
+  spec.start.resize(3 + 2 * s.robot.num_bases());
+  spec.start.head<3>() = s.task.start;
+  for (int j = 0; j < s.robot.num_bases(); ++j) {
+    spec.start.segment<2>(3 + 2 * j) = s.robot.bases[j].start;
+  }
+  for (const Waypoint& w : s.task.waypoints) spec.platform_fixed.emplace_back(w.step - 1, w.position);
+  spec.max_speed_platform = s.planner.max_speed_platform;
+  spec.max_speed_base = s.planner.max_speed_base;
+  spec.weight_margin = s.planner.weight_capacity_margin;
+  spec.weight_base_motion = s.planner.weight_base_motion;
+  return spec;
+}
+
+std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const WrenchModel& model,
+                                                 const TranscriptionSpec& spec,
+                                                 TranscriptionLayout* layout_out) {
+  const int p = s.robot.num_bases();
+  const int n = spec.num_nodes;
+  if (p < 3 || p > kMaxPlannerBases) {
+    throw std::invalid_argument("the planner supports 3 to " + std::to_string(kMaxPlannerBases) +
+                                " bases (the scenario has " + std::to_string(p) + ")");
+  }
+  auto problem = std::make_unique<nlp::Problem>();
+  TranscriptionLayout layout;
+  layout.num_nodes = n;
+  layout.num_bases = p;
+  const int size = layout.state_size();
+  layout.states = problem->AddVariables("states", n * size);
+  layout.velocities = problem->AddVariables("velocities", (n - 1) * size);
+  layout.margins = problem->AddVariables("margins", n - 1);
+  layout.capacities = problem->AddVariables("capacities", (n - 1) * p);
+
+  // Bounds (Eq. 14, 19): the start is fixed, then floor, platform height, speeds, waypoints.
+  auto& lo = problem->variable_lower();
+  auto& hi = problem->variable_upper();
+  const Environment& env = s.environment;
+  for (int i = 0; i < n; ++i) {
+    for (int c = 0; c < size; ++c) {
+      const int v = layout.State(i, c);
+      if (i == 0) {
+        lo[v] = hi[v] = spec.start[c];
+        continue;
+      }
+      const int axis = c < 3 ? c : (c - 3) % 2;
+      if (axis < 2) {
+        lo[v] = env.floor_min[axis];
+        hi[v] = env.floor_max[axis];
+      } else {
+        lo[v] = s.planner.platform_z_min;
+        hi[v] = s.planner.platform_z_max;
+      }
+    }
+    if (i == 0) continue;
+    for (int c = 0; c < size; ++c) {
+      const double vmax = c < 3 ? spec.max_speed_platform : spec.max_speed_base;
+      lo[layout.Velocity(i, c)] = -vmax;
+      hi[layout.Velocity(i, c)] = vmax;
+    }
+    lo[layout.Margin(i)] = 0.0;
+    for (int j = 0; j < p; ++j) {
+      lo[layout.Capacity(i, j)] = s.robot.cables.tension_min;
+      hi[layout.Capacity(i, j)] = s.robot.cables.tension_max;
+    }
+  }
+  for (const auto& [node, position] : spec.platform_fixed) {
+    for (int a = 0; a < 3; ++a) lo[layout.Platform(node, a)] = hi[layout.Platform(node, a)] = position[a];
+  }
+
+  problem->AddConstraint(Block("euler", EulerElement{layout, spec.dt}));
+
+  CableLengthElement cable;
+  cable.layout = layout;
+  for (int j = 0; j < p; ++j) cable.exit_height.push_back(s.robot.bases[j].exit_height);
+  cable.length_min = s.robot.cables.length_min;
+  cable.length_max = s.robot.cables.length_max;
+  problem->AddConstraint(Block("cable_length", std::move(cable)));
+
+  BaseDistanceElement distance{layout, {}, s.robot.min_base_distance};
+  for (int h = 0; h < p; ++h) {
+    for (int j = h + 1; j < p; ++j) distance.pairs.emplace_back(h, j);
+  }
+  problem->AddConstraint(Block("base_distance", std::move(distance)));
+
+  ClearanceElement clearance{layout, {}};
+  for (int j = 0; j < p; ++j) {
+    for (const KeepOutRegion& r : MakeKeepOutRegions(env, Inflation(s.robot.bases[j], env))) {
+      clearance.base_region.emplace_back(j, r);
+    }
+  }
+  if (!clearance.base_region.empty()) problem->AddConstraint(Block("clearance", std::move(clearance)));
+
+  TippingElement tipping{layout, {}, {}};
+  for (int j = 0; j < p; ++j) {
+    tipping.tipping.push_back(model.tipping(j));
+    for (int o = 0; o < static_cast<int>(model.tipping(j).edges.size()); ++o) {
+      tipping.base_edge.emplace_back(j, o);
+    }
+  }
+  problem->AddConstraint(Block("tipping", std::move(tipping)));
+  problem->AddConstraint(WrenchBlockFor(layout, model));
+
+  problem->AddCost(Block("margin", MarginCostElement{layout, spec.weight_margin}, nlp::Sum::kYes));
+  BaseMotionCostElement motion;
+  motion.layout = layout;
+  motion.weight = spec.weight_base_motion;
+  motion.dt = spec.dt;
+  problem->AddCost(Block("base_motion", std::move(motion), nlp::Sum::kYes));
+
+  if (layout_out) *layout_out = layout;
+  return problem;
+}
+
+void FillInitialPoint(const Scenario& s, const WrenchModel& model,
+                      const TranscriptionLayout& layout, const std::vector<Eigen::VectorXd>& nodes,
+                      double dt, std::vector<double>& x) {
+  const int size = layout.state_size();
+  for (int i = 0; i < layout.num_nodes; ++i) {
+    for (int c = 0; c < size; ++c) x[layout.State(i, c)] = nodes[i][c];
+    if (i == 0) continue;
+    for (int c = 0; c < size; ++c) x[layout.Velocity(i, c)] = (nodes[i][c] - nodes[i - 1][c]) / dt;
+    double margin = std::numeric_limits<double>::infinity();
+    const PoseEvaluation e = model.Evaluate(nodes[i]);
+    for (int j = 0; j < layout.num_bases; ++j) {
+      const double hi = std::clamp(e.cables[j].interval.hi, s.robot.cables.tension_min,
+                                   s.robot.cables.tension_max);
+      x[layout.Capacity(i, j)] = hi;
+    }
+    if (!e.interval_empty) margin = e.margin.value;
+    // The smoothed facets are at most eps/2 per cable below the exact ones.
+    margin -= 0.5 * kFacetSmoothing * layout.num_bases * s.robot.cables.tension_max;
+    x[layout.Margin(i)] = std::max(0.0, std::isfinite(margin) ? margin : 0.0);
+  }
+}
+
+std::vector<Eigen::VectorXd> NodesOf(const TranscriptionLayout& layout, const double* x) {
+  std::vector<Eigen::VectorXd> nodes(layout.num_nodes, Eigen::VectorXd(layout.state_size()));
+  for (int i = 0; i < layout.num_nodes; ++i) {
+    for (int c = 0; c < layout.state_size(); ++c) nodes[i][c] = x[layout.State(i, c)];
+  }
+  return nodes;
+}
+
+}  // namespace mcdpr

@@ -1,0 +1,246 @@
+// Internal: the element functions of the transcription blocks (see transcription.h). Each is a
+// template on the scalar type, so ElementComponent derives its exact Jacobian and Hessian.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mcdpr/nlp/element_component.h"
+#include "mcdpr/planning/keep_out_region.h"
+#include "mcdpr/planning/transcription.h"
+#include "mcdpr/wrench/available_wrench_set.h"
+#include "mcdpr/wrench/cable.h"
+#include "mcdpr/wrench/tipping.h"
+
+namespace mcdpr::detail {
+
+inline std::string Step(int node) { return "step " + std::to_string(node + 1); }
+
+// x_i[c] - x_{i-1}[c] - dt xdot_i[c] = 0 for node i >= 1 and state component c.
+struct EulerElement {
+  static constexpr int kVars = 3;
+  static constexpr bool kLinear = true;
+  TranscriptionLayout layout;
+  double dt;
+  int num_elements() const { return (layout.num_nodes - 1) * layout.state_size(); }
+  int rows_per_element() const { return 1; }
+  int Node(int e) const { return 1 + e / layout.state_size(); }
+  int Component(int e) const { return e % layout.state_size(); }
+  void Variables(int e, int* index) const {
+    index[0] = layout.State(Node(e), Component(e));
+    index[1] = layout.State(Node(e) - 1, Component(e));
+    index[2] = layout.Velocity(Node(e), Component(e));
+  }
+  void RowBounds(int, int, double* lo, double* hi) const { *lo = *hi = 0; }
+  template <class T>
+  void Evaluate(int, const T* v, T* out) const {
+    out[0] = v[0] - v[1] - dt * v[2];
+  }
+  std::string Label(int e, int) const {
+    return Step(Node(e)) + ": Euler step of state " + std::to_string(Component(e));
+  }
+};
+
+// Elements over (node >= 1, base j): the common indexing of the per-base blocks.
+struct PerNodeBase {
+  TranscriptionLayout layout;
+  int num_elements() const { return (layout.num_nodes - 1) * layout.num_bases; }
+  int Node(int e) const { return 1 + e / layout.num_bases; }
+  int Base(int e) const { return e % layout.num_bases; }
+};
+
+// Cable length |A_j - p| (Eq. 16).
+struct CableLengthElement : PerNodeBase {
+  static constexpr int kVars = 5;
+  std::vector<double> exit_height;
+  double length_min, length_max;
+  int rows_per_element() const { return 1; }
+  void Variables(int e, int* index) const {
+    for (int a = 0; a < 3; ++a) index[a] = layout.Platform(Node(e), a);
+    for (int a = 0; a < 2; ++a) index[3 + a] = layout.Base(Node(e), Base(e), a);
+  }
+  void RowBounds(int, int, double* lo, double* hi) const { *lo = length_min, *hi = length_max; }
+  template <class T>
+  void Evaluate(int e, const T* v, T* out) const {
+    out[0] = MakeCable(ad::V3<T>(v[0], v[1], v[2]), v[3], v[4], exit_height[Base(e)]).length;
+  }
+  std::string Label(int e, int) const {
+    return Step(Node(e)) + ": cable " + std::to_string(Base(e) + 1) + " length";
+  }
+};
+
+// Tipping about one footprint edge with the capacity tau_j: a_o + b_o(u_j) tau_j <= 0 (Eq. 5-6).
+struct TippingElement {
+  static constexpr int kVars = 6;
+  TranscriptionLayout layout;
+  std::vector<TippingModel> tipping;
+  std::vector<std::pair<int, int>> base_edge;  // (base, edge) of each element within a node
+  int num_elements() const { return (layout.num_nodes - 1) * static_cast<int>(base_edge.size()); }
+  int rows_per_element() const { return 1; }
+  int Node(int e) const { return 1 + e / static_cast<int>(base_edge.size()); }
+  const std::pair<int, int>& Which(int e) const { return base_edge[e % base_edge.size()]; }
+  void Variables(int e, int* index) const {
+    const int j = Which(e).first;
+    for (int a = 0; a < 3; ++a) index[a] = layout.Platform(Node(e), a);
+    for (int a = 0; a < 2; ++a) index[3 + a] = layout.Base(Node(e), j, a);
+    index[5] = layout.Capacity(Node(e), j);
+  }
+  void RowBounds(int, int, double* lo, double* hi) const { *lo = -nlp::kInfinity, *hi = 0; }
+  template <class T>
+  void Evaluate(int e, const T* v, T* out) const {
+    const auto [j, o] = Which(e);
+    const TippingModel& model = tipping[j];
+    const ad::V3<T> u = MakeCable(ad::V3<T>(v[0], v[1], v[2]), v[3], v[4], model.exit_height).u;
+    out[0] = model.edges[o].gravity_moment + TippingCableCoefficient(model, model.edges[o], u) * v[5];
+  }
+  std::string Label(int e, int) const {
+    return Step(Node(e)) + ": base " + std::to_string(Which(e).first + 1) + " tipping about edge " +
+           std::to_string(Which(e).second + 1);
+  }
+};
+
+// Squared distance between two bases (Eq. 17, squared to stay smooth).
+struct BaseDistanceElement {
+  static constexpr int kVars = 4;
+  TranscriptionLayout layout;
+  std::vector<std::pair<int, int>> pairs;
+  double min_distance;
+  int num_elements() const { return (layout.num_nodes - 1) * static_cast<int>(pairs.size()); }
+  int rows_per_element() const { return 1; }
+  int Node(int e) const { return 1 + e / static_cast<int>(pairs.size()); }
+  const std::pair<int, int>& Pair(int e) const { return pairs[e % pairs.size()]; }
+  void Variables(int e, int* index) const {
+    for (int a = 0; a < 2; ++a) {
+      index[a] = layout.Base(Node(e), Pair(e).first, a);
+      index[2 + a] = layout.Base(Node(e), Pair(e).second, a);
+    }
+  }
+  void RowBounds(int, int, double* lo, double* hi) const {
+    *lo = min_distance * min_distance, *hi = nlp::kInfinity;
+  }
+  template <class T>
+  void Evaluate(int, const T* v, T* out) const {
+    const T dx = v[0] - v[2], dy = v[1] - v[3];
+    out[0] = dx * dx + dy * dy;
+  }
+  std::string Label(int e, int) const {
+    return Step(Node(e)) + ": distance of bases " + std::to_string(Pair(e).first + 1) + " and " +
+           std::to_string(Pair(e).second + 1) + " (squared)";
+  }
+};
+
+// A base outside a keep-out region (Eq. 18).
+struct ClearanceElement {
+  static constexpr int kVars = 2;
+  TranscriptionLayout layout;
+  std::vector<std::pair<int, KeepOutRegion>> base_region;  // per node: (base, region)
+  int num_elements() const { return (layout.num_nodes - 1) * static_cast<int>(base_region.size()); }
+  int rows_per_element() const { return 1; }
+  int Node(int e) const { return 1 + e / static_cast<int>(base_region.size()); }
+  const std::pair<int, KeepOutRegion>& Which(int e) const {
+    return base_region[e % base_region.size()];
+  }
+  void Variables(int e, int* index) const {
+    for (int a = 0; a < 2; ++a) index[a] = layout.Base(Node(e), Which(e).first, a);
+  }
+  void RowBounds(int, int, double* lo, double* hi) const { *lo = 1.0, *hi = nlp::kInfinity; }
+  template <class T>
+  void Evaluate(int e, const T* v, T* out) const {
+    out[0] = Which(e).second.Radius(v[0], v[1]);
+  }
+  std::string Label(int e, int) const {
+    return Step(Node(e)) + ": base " + std::to_string(Which(e).first + 1) + " clear of " +
+           Which(e).second.name;
+  }
+};
+
+// Epigraph of the capacity margin at one node: for every facet (a, b, sign) and RWS vertex,
+// s(p, b, tau) - mu >= 0, with the facet offsets smoothed by ad::SmoothPositivePart.
+template <int M>
+struct WrenchMarginElement {
+  static constexpr int kVars = 3 + 3 * M + 1;
+  TranscriptionLayout layout;
+  std::vector<double> exit_height;
+  double tension_min;
+  std::vector<Eigen::Vector3d> vertices;
+  int num_elements() const { return layout.num_nodes - 1; }
+  int rows_per_element() const { return M * (M - 1) * static_cast<int>(vertices.size()); }
+  void Variables(int e, int* index) const {
+    const int node = e + 1;
+    for (int c = 0; c < layout.state_size(); ++c) index[c] = layout.State(node, c);
+    for (int j = 0; j < M; ++j) index[3 + 2 * M + j] = layout.Capacity(node, j);
+    index[3 + 3 * M] = layout.Margin(node);
+  }
+  void RowBounds(int, int, double* lo, double* hi) const { *lo = 0, *hi = nlp::kInfinity; }
+  template <class T>
+  void Evaluate(int, const T* v, T* out) const {
+    const ad::V3<T> p(v[0], v[1], v[2]);
+    ad::V3<T> u[M];
+    T lo[M], hi[M];
+    for (int j = 0; j < M; ++j) {
+      u[j] = MakeCable(p, v[3 + 2 * j], v[4 + 2 * j], exit_height[j]).u;
+      lo[j] = T(tension_min);
+      hi[j] = v[3 + 2 * M + j];
+    }
+    const T& mu = v[3 + 3 * M];
+    auto smooth = [](const T& c) { return ad::SmoothPositivePart(c, kFacetSmoothing); };
+    auto direction = [&](int l) -> const ad::V3<T>& { return u[l]; };
+    const int nv = static_cast<int>(vertices.size());
+    int r = 0;
+    for (int a = 0; a < M; ++a) {
+      for (int b = a + 1; b < M; ++b) {
+        const ad::V3<T> c = ad::Cross(u[a], u[b]);
+        const ad::V3<T> n = c * (T(1.0) / ad::Norm(c));
+        T plus, minus;
+        SupportBothSigns(n, direction, lo, hi, M, a, b, smooth, &plus, &minus);
+        // Rows of +n, then of -n, one per RWS vertex.
+        for (int d = 0; d < nv; ++d) {
+          const T along = ad::Dot(n, vertices[d]);
+          out[r + d] = plus - along - mu;
+          out[r + nv + d] = minus + along - mu;
+        }
+        r += 2 * nv;
+      }
+    }
+  }
+  std::string Label(int e, int r) const {
+    const int per_facet = static_cast<int>(vertices.size());
+    return Step(e + 1) + ": capacity margin, facet " + std::to_string(r / per_facet) +
+           ", RWS vertex " + std::to_string(r % per_facet);
+  }
+};
+
+// -k1 mu_i (Eq. 13, first term).
+struct MarginCostElement {
+  static constexpr int kVars = 1;
+  static constexpr bool kLinear = true;
+  TranscriptionLayout layout;
+  double weight;
+  int num_elements() const { return layout.num_nodes - 1; }
+  int rows_per_element() const { return 1; }
+  void Variables(int e, int* index) const { index[0] = layout.Margin(e + 1); }
+  void RowBounds(int, int, double*, double*) const {}
+  template <class T>
+  void Evaluate(int, const T* v, T* out) const {
+    out[0] = -weight * v[0];
+  }
+  std::string Label(int e, int) const { return Step(e + 1) + ": margin cost"; }
+};
+
+// k2 |b_j,i - b_j,i-1|^2 = k2 dt^2 |bdot_j,i|^2 (Eq. 13, second term, through Eq. 11).
+struct BaseMotionCostElement : PerNodeBase {
+  static constexpr int kVars = 2;
+  double weight, dt;
+  int rows_per_element() const { return 1; }
+  void Variables(int e, int* index) const {
+    for (int a = 0; a < 2; ++a) index[a] = layout.Velocity(Node(e), 3 + 2 * Base(e) + a);
+  }
+  void RowBounds(int, int, double*, double*) const {}
+  template <class T>
+  void Evaluate(int, const T* v, T* out) const {
+    out[0] = (weight * dt * dt) * (v[0] * v[0] + v[1] * v[1]);
+  }
+  std::string Label(int e, int) const { return Step(Node(e)) + ": base motion cost"; }
+};
+
+}  // namespace mcdpr::detail

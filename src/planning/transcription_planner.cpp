@@ -1,0 +1,89 @@
+#include "mcdpr/planning/transcription_planner.h"
+
+#include <sstream>
+
+#include "mcdpr/planning/initial_guess.h"
+#include "mcdpr/planning/transcription.h"
+
+namespace mcdpr {
+namespace {
+
+std::string Num(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
+}
+
+PlanStatus StatusOf(SolverStatus solver, bool constraints_hold) {
+  if (constraints_hold) return solver == SolverStatus::kSolved ? PlanStatus::kOptimal : PlanStatus::kFeasible;
+  switch (solver) {
+    case SolverStatus::kSolved:
+    case SolverStatus::kAcceptable:
+    case SolverStatus::kInfeasible: return PlanStatus::kInfeasible;
+    default: return PlanStatus::kFailed;
+  }
+}
+
+}  // namespace
+
+std::vector<Violation> UnreachableWaypoints(const Scenario& s) {
+  std::vector<Violation> out;
+  for (const Waypoint& w : s.task.waypoints) {
+    for (int j = 0; j < s.robot.num_bases(); ++j) {
+      // Every cable reaches down from its exit height: it is at least that much long.
+      const double shortest = std::abs(s.robot.bases[j].exit_height - w.position.z());
+      if (shortest > s.robot.cables.length_max) {
+        out.push_back({w.step, "cable_length", shortest - s.robot.cables.length_max,
+                       "waypoint " + w.name + " (step " + std::to_string(w.step) + "): cable " +
+                           std::to_string(j + 1) + " length >= " + Num(shortest) +
+                           " m > length_max " + Num(s.robot.cables.length_max) + " m"});
+      }
+    }
+  }
+  return out;
+}
+
+Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& options) const {
+  const WrenchModel model(s.robot, MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity,
+                                                         s.task.disturbance));
+  TranscriptionLayout layout;
+  const TranscriptionSpec spec = TaskSpec(s);
+  const std::unique_ptr<nlp::Problem> problem = BuildTranscription(s, model, spec, &layout);
+
+  // A waypoint out of the cables' reach is infeasible whatever the bases do: no solve needed.
+  const std::vector<Violation> unreachable = UnreachableWaypoints(s);
+  if (!unreachable.empty()) {
+    Plan plan = MakePlan(s, model, StraightFormationGuess(s).nodes);
+    plan.planner = name();
+    plan.initial_guess = "straight formation (not solved: a waypoint is out of reach)";
+    plan.status = PlanStatus::kInfeasible;
+    plan.violations.insert(plan.violations.begin(), unreachable.begin(), unreachable.end());
+    return plan;
+  }
+
+  InitialGuess guess;
+  if (options.warm_start) {
+    guess = {*options.warm_start, "warm start"};
+  } else {
+    SolverOptions quiet = options.solver;
+    quiet.print_level = 0;
+    quiet.on_iteration = nullptr;
+    guess = RoutedGuess(s, model, solver_, quiet);
+  }
+  FillInitialPoint(s, model, layout, guess.nodes, spec.dt, problem->initial_point());
+
+  SolverOptions solve_options = options.solver;
+  solve_options.on_iteration = options.on_iteration;
+  const SolverResult result = solver_(*problem, solve_options);
+
+  Plan plan = MakePlan(s, model,
+                       result.x.empty() ? guess.nodes : NodesOf(layout, result.x.data()));
+  plan.planner = name();
+  plan.initial_guess = guess.method;
+  plan.solver = {result.solver, result.iterations, result.wall_time_s, result.message};
+  plan.status = StatusOf(result.status, plan.violations.empty());
+  return plan;
+}
+
+}  // namespace mcdpr

@@ -1,0 +1,230 @@
+#include "mcdpr/solvers/ipopt_solver.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+
+namespace mcdpr {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Ipopt::Index;
+using Ipopt::Number;
+
+class ProblemAdapter : public Ipopt::TNLP {
+ public:
+  ProblemAdapter(const nlp::Problem& problem, const SolverOptions& options, SolverResult& result)
+      : problem_(problem), options_(options), result_(result), start_(Clock::now()) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_hess,
+                    IndexStyleEnum& style) override {
+    n = problem_.num_variables();
+    m = problem_.num_constraints();
+    nnz_jac = problem_.JacobianNonzeros();
+    nnz_hess = problem_.HessianNonzeros();
+    style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index, Number* g_l,
+                       Number* g_u) override {
+    std::copy_n(problem_.variable_lower().data(), n, x_l);
+    std::copy_n(problem_.variable_upper().data(), n, x_u);
+    problem_.ConstraintBounds(g_l, g_u);
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool,
+                          Number*) override {
+    if (init_x) std::copy_n(problem_.initial_point().data(), n, x);
+    return true;
+  }
+
+  bool eval_f(Index, const Number* x, bool, Number& f) override {
+    f = problem_.Objective(x);
+    return std::isfinite(f);
+  }
+
+  bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
+    problem_.ObjectiveGradient(x, grad);
+    return AllFinite(grad, n);
+  }
+
+  bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
+    problem_.Constraints(x, g);
+    return AllFinite(g, m);
+  }
+
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index nnz, Index* rows, Index* cols,
+                  Number* values) override {
+    if (values == nullptr) {
+      problem_.JacobianStructure(rows, cols);
+      return true;
+    }
+    problem_.JacobianValues(x, values);
+    return AllFinite(values, nnz);
+  }
+
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
+              Index nnz, Index* rows, Index* cols, Number* values) override {
+    if (values == nullptr) {
+      problem_.HessianStructure(rows, cols);
+      return true;
+    }
+    problem_.HessianValues(x, obj_factor, lambda, values);
+    return AllFinite(values, nnz);
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj_value, Number inf_pr,
+                             Number inf_du, Number, Number, Number, Number, Number, Index,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    if (options_.time_limit_s > 0 && elapsed > options_.time_limit_s) {
+      timed_out_ = true;
+      return false;
+    }
+    if (options_.on_iteration &&
+        !options_.on_iteration(IterationInfo{iter, obj_value, inf_pr, inf_du, elapsed})) {
+      interrupted_ = true;
+      return false;
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
+                         const Number*, Index, const Number*, const Number*, Number obj_value,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    if (x != nullptr) result_.x.assign(x, x + n);
+    result_.objective = obj_value;
+    final_status_ = status;
+  }
+
+  bool timed_out() const { return timed_out_; }
+  bool interrupted() const { return interrupted_; }
+
+ private:
+  static bool AllFinite(const Number* v, Index n) {
+    for (Index i = 0; i < n; ++i) {
+      if (!std::isfinite(v[i])) return false;
+    }
+    return true;
+  }
+
+  const nlp::Problem& problem_;
+  const SolverOptions& options_;
+  SolverResult& result_;
+  Clock::time_point start_;
+  bool timed_out_ = false;
+  bool interrupted_ = false;
+  Ipopt::SolverReturn final_status_ = Ipopt::INTERNAL_ERROR;
+};
+
+std::string ReturnName(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "Unknown_Status";
+}
+
+// Applies the options; returns what IPOPT rejected, or "" when all were taken.
+std::string Configure(Ipopt::IpoptApplication& app, const SolverOptions& options) {
+  // IPOPT reports rejected options on its console journal; mcdpr reports them itself.
+  if (options.print_level == 0) app.Jnlst()->DeleteAllJournals();
+  Ipopt::OptionsList& o = *app.Options();
+  o.SetIntegerValue("print_level", options.print_level);
+  o.SetStringValue("sb", "yes");  // no banner
+  o.SetNumericValue("tol", options.tolerance);
+  o.SetNumericValue("constr_viol_tol", options.constraint_tolerance);
+  o.SetIntegerValue("max_iter", options.max_iterations);
+  o.SetStringValue("mu_strategy", "adaptive");
+  if (options.print_level >= 5) o.SetStringValue("print_timing_statistics", "yes");
+  if (options.limited_memory) o.SetStringValue("hessian_approximation", "limited-memory");
+  for (const auto& [key, value] : options.extra) {
+    // IPOPT's option types: an integer, a number, else a string (it rejects the wrong kind).
+    char* end = nullptr;
+    const long as_int = std::strtol(value.c_str(), &end, 10);
+    bool ok;
+    if (!value.empty() && *end == '\0') {
+      ok = o.SetIntegerValue(key, static_cast<Index>(as_int));
+    } else if (const double as_num = std::strtod(value.c_str(), &end);
+               !value.empty() && *end == '\0') {
+      ok = o.SetNumericValue(key, as_num);
+    } else {
+      ok = o.SetStringValue(key, value);
+    }
+    if (!ok) return "IPOPT rejected the option " + key + "=" + value;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string ValidateIpoptOptions(const SolverOptions& options) {
+  if (const std::string bad = options.Validate(); !bad.empty()) return bad;
+  SolverOptions quiet = options;
+  quiet.print_level = 0;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  return Configure(*app, quiet);
+}
+
+SolverResult SolveWithIpopt(const nlp::Problem& problem, const SolverOptions& options) {
+  SolverResult result;
+  result.solver = "ipopt";
+  const std::string invalid = options.Validate();
+  if (!invalid.empty()) {
+    result.message = "invalid solver options: " + invalid;
+    return result;
+  }
+  const auto start = Clock::now();
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  if (const std::string bad = Configure(*app, options); !bad.empty()) {
+    result.message = bad;
+    return result;
+  }
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    result.message = "IPOPT failed to initialise";
+    return result;
+  }
+  Ipopt::SmartPtr<ProblemAdapter> adapter = new ProblemAdapter(problem, options, result);
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(adapter);
+  result.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
+  result.message = ReturnName(status);
+  if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); IsValid(stats)) {
+    result.iterations = stats->IterationCount();
+  }
+  switch (status) {
+    case Ipopt::Solve_Succeeded: result.status = SolverStatus::kSolved; break;
+    case Ipopt::Solved_To_Acceptable_Level: result.status = SolverStatus::kAcceptable; break;
+    case Ipopt::Infeasible_Problem_Detected: result.status = SolverStatus::kInfeasible; break;
+    case Ipopt::Maximum_Iterations_Exceeded: result.status = SolverStatus::kIterationLimit; break;
+    case Ipopt::Maximum_CpuTime_Exceeded: result.status = SolverStatus::kTimeLimit; break;
+    case Ipopt::User_Requested_Stop:
+      result.status = adapter->timed_out() ? SolverStatus::kTimeLimit : SolverStatus::kInterrupted;
+      break;
+    default: result.status = SolverStatus::kFailed; break;
+  }
+  return result;
+}
+
+}  // namespace mcdpr
