@@ -29,3 +29,9 @@ target_link_libraries(test_scenario_loader PRIVATE mcdpr::core mcdpr::io)
 
 mcdpr_test(test_cli test_cli.cpp)
 add_dependencies(test_cli mcdpr)
+
+mcdpr_test(test_transcription test_transcription.cpp)
+target_link_libraries(test_transcription PRIVATE mcdpr::core mcdpr::io)
+
+mcdpr_test(test_planner test_planner.cpp)
+target_link_libraries(test_planner PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt)

@@ -1,0 +1,86 @@
+// Checks a Component's Jacobian and Hessian against central finite differences of its own
+// values, and that every nonzero lies inside its declared sparsity pattern.
+#pragma once
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "mcdpr/nlp/component.h"
+
+namespace mcdpr::testing {
+
+struct DerivativeReport {
+  double jacobian_error = 0;  // max |exact - FD| over all entries, relative to max(1, |FD|)
+  double hessian_error = 0;
+  int outside_pattern = 0;    // FD entries above 1e-7 that the pattern does not declare
+};
+
+inline Eigen::MatrixXd DenseJacobian(const nlp::Component& c, int n, const double* x,
+                                     Eigen::MatrixXi* pattern = nullptr) {
+  const int nnz = c.JacobianNonzeros();
+  std::vector<int> rows(nnz), cols(nnz);
+  std::vector<double> values(nnz);
+  c.JacobianStructure(rows.data(), cols.data());
+  c.JacobianValues(x, values.data());
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(c.rows(), n);
+  if (pattern) *pattern = Eigen::MatrixXi::Zero(c.rows(), n);
+  for (int k = 0; k < nnz; ++k) {
+    j(rows[k], cols[k]) += values[k];
+    if (pattern) (*pattern)(rows[k], cols[k]) = 1;
+  }
+  return j;
+}
+
+inline DerivativeReport CheckDerivatives(const nlp::Component& c, const std::vector<double>& x0,
+                                         const std::vector<double>& weights) {
+  const int n = static_cast<int>(x0.size());
+  const double base = std::cbrt(std::numeric_limits<double>::epsilon());
+  DerivativeReport report;
+  Eigen::MatrixXi pattern;
+  const Eigen::MatrixXd jac = DenseJacobian(c, n, x0.data(), &pattern);
+  const Eigen::Map<const Eigen::VectorXd> w(weights.data(), c.rows());
+  // Hessian of sum_r w_r g_r, declared lower triangle mirrored.
+  Eigen::MatrixXd hess = Eigen::MatrixXd::Zero(n, n);
+  {
+    const int nnz = c.HessianNonzeros();
+    std::vector<int> rows(nnz), cols(nnz);
+    std::vector<double> values(nnz);
+    c.HessianStructure(rows.data(), cols.data());
+    c.HessianValues(x0.data(), weights.data(), values.data());
+    for (int k = 0; k < nnz; ++k) {
+      if (rows[k] < cols[k]) {
+        report.hessian_error = std::numeric_limits<double>::infinity();  // not lower triangle
+        return report;
+      }
+      hess(rows[k], cols[k]) += values[k];
+      if (rows[k] != cols[k]) hess(cols[k], rows[k]) += values[k];
+    }
+  }
+  std::vector<double> gp(c.rows()), gm(c.rows());
+  for (int i = 0; i < n; ++i) {
+    const double h = base * std::max(1.0, std::abs(x0[i]));
+    std::vector<double> xp = x0, xm = x0;
+    xp[i] += h;
+    xm[i] -= h;
+    c.Values(xp.data(), gp.data());
+    c.Values(xm.data(), gm.data());
+    for (int r = 0; r < c.rows(); ++r) {
+      const double fd = (gp[r] - gm[r]) / (2 * h);
+      report.jacobian_error =
+          std::max(report.jacobian_error, std::abs(jac(r, i) - fd) / std::max(1.0, std::abs(fd)));
+      if (std::abs(fd) > 1e-7 && !pattern(r, i)) ++report.outside_pattern;
+    }
+    const Eigen::VectorXd dp = DenseJacobian(c, n, xp.data()).transpose() * w;
+    const Eigen::VectorXd dm = DenseJacobian(c, n, xm.data()).transpose() * w;
+    const Eigen::VectorXd column = (dp - dm) / (2 * h);
+    for (int k = 0; k < n; ++k) {
+      report.hessian_error = std::max(report.hessian_error, std::abs(hess(k, i) - column[k]) /
+                                                                std::max(1.0, std::abs(column[k])));
+    }
+  }
+  return report;
+}
+
+}  // namespace mcdpr::testing

@@ -1,0 +1,145 @@
+// The direct-transcription planner end to end on the bundled scenarios and on constructed ones.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "mcdpr/io/plan_file.h"
+#include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/planning/initial_guess.h"
+#include "mcdpr/planning/plan_check.h"
+#include "mcdpr/planning/transcription_planner.h"
+#include "mcdpr/solvers/ipopt_solver.h"
+
+namespace mcdpr {
+namespace {
+
+Scenario Load(const std::string& file) {
+  return io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/" + file);
+}
+
+WrenchModel ModelOf(const Scenario& s) {
+  return WrenchModel(s.robot, MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity,
+                                                    s.task.disturbance));
+}
+
+// Plans are cached: several tests look at the same plan.
+const Plan& PlanOf(const std::string& file) {
+  static std::map<std::string, Plan> cache;
+  auto it = cache.find(file);
+  if (it == cache.end()) {
+    it = cache.emplace(file, TranscriptionPlanner(SolveWithIpopt).Solve(Load(file), {})).first;
+  }
+  return it->second;
+}
+
+class BundledScenario : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BundledScenario, PlansToOptimalAndPassesTheIndependentCheck) {
+  const Scenario s = Load(GetParam());
+  const Plan& plan = PlanOf(GetParam());
+  ASSERT_EQ(plan.status, PlanStatus::kOptimal) << plan.solver.message;
+  // Re-read the nodes from the written plan file and check them from the scenario alone.
+  const nlohmann::json j = io::PlanToJson(s, plan);
+  ASSERT_EQ(j["nodes"].size(), static_cast<std::size_t>(s.task.steps));
+  std::vector<Eigen::VectorXd> nodes;
+  for (const auto& n : j["nodes"]) {
+    Eigen::VectorXd x(3 + 2 * s.robot.num_bases());
+    for (int a = 0; a < 3; ++a) x[a] = n["platform"][a];
+    for (int b = 0; b < s.robot.num_bases(); ++b) {
+      x[3 + 2 * b] = n["bases"][b][0];
+      x[4 + 2 * b] = n["bases"][b][1];
+    }
+    nodes.push_back(x);
+  }
+  const WrenchModel model = ModelOf(s);
+  const std::vector<Violation> violations = CheckNodes(s, model, nodes);
+  for (const Violation& v : violations) ADD_FAILURE() << v.message;
+  // The written mu is the exact one, and every tension vector balances the weight in bounds.
+  for (std::size_t i = 1; i < nodes.size(); ++i) {
+    const PoseEvaluation e = model.Evaluate(nodes[i]);
+    EXPECT_NEAR(j["nodes"][i]["capacity_margin"].get<double>(), e.margin.value, 1e-9);
+    EXPECT_GT(e.margin.value, 0);
+    const std::vector<double> t = j["nodes"][i]["tensions"];
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    for (int c = 0; c < s.robot.num_bases(); ++c) {
+      f += e.cables[c].direction * t[c];
+      EXPECT_GE(t[c], e.cables[c].interval.lo - 1e-12);
+      EXPECT_LE(t[c], e.cables[c].interval.hi + 1e-12);
+    }
+    EXPECT_LT((f - model.rws().center).norm(), 1e-9);
+  }
+  EXPECT_NEAR(j["objective"].get<double>(), Objective(s, nodes, plan.margins), 1e-9);
+}
+
+TEST_P(BundledScenario, OptimumIsBetterThanTheInitialGuess) {
+  const Scenario s = Load(GetParam());
+  const WrenchModel model = ModelOf(s);
+  const InitialGuess guess = RoutedGuess(s, model, SolveWithIpopt, SolverOptions{});
+  const Plan at_guess = MakePlan(s, model, guess.nodes);
+  EXPECT_LT(PlanOf(GetParam()).objective, at_guess.objective);
+}
+
+TEST_P(BundledScenario, IsDeterministic) {
+  const Scenario s = Load(GetParam());
+  const Plan again = TranscriptionPlanner(SolveWithIpopt).Solve(s, {});
+  const Plan& first = PlanOf(GetParam());
+  ASSERT_EQ(again.nodes.size(), first.nodes.size());
+  for (std::size_t i = 0; i < first.nodes.size(); ++i) {
+    EXPECT_EQ(again.nodes[i], first.nodes[i]) << "node " << i;
+  }
+  EXPECT_EQ(again.objective, first.objective);
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, BundledScenario,
+                         ::testing::Values("mopick_scenario1.yaml", "mopick_scenario2.yaml"));
+
+TEST(Planner, StraightFormationIsBlockedInScenarioOneYetThePlanIsFeasible) {
+  const Scenario s = Load("mopick_scenario1.yaml");
+  const std::vector<Violation> straight = CheckNodes(s, ModelOf(s), StraightFormationGuess(s).nodes);
+  int clearance = 0;
+  for (const Violation& v : straight) clearance += v.kind == "clearance";
+  EXPECT_GT(clearance, 0) << "the straight formation should run into the inflated obstacles";
+  EXPECT_TRUE(PlanOf("mopick_scenario1.yaml").violations.empty());
+}
+
+TEST(Planner, WaypointOutOfReachIsInfeasibleWithTheReason) {
+  Scenario s = Load("mopick_scenario1.yaml");
+  s.robot.cables.length_max = 0.6;  // P2 is 0.35 m below the exit points... make it 0.7 m
+  s.task.waypoints[1].position.z() = 0.5;
+  const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, {});
+  EXPECT_EQ(plan.status, PlanStatus::kInfeasible);
+  ASSERT_FALSE(plan.violations.empty());
+  EXPECT_EQ(plan.violations[0].message,
+            "waypoint P2 (step 32): cable 1 length >= 0.7 m > length_max 0.6 m");
+}
+
+TEST(Planner, SixBases) {
+  Scenario s = Load("mopick_scenario2.yaml");
+  const BaseSpec model = s.robot.bases[0];
+  s.robot.bases.clear();
+  for (int j = 0; j < 6; ++j) {
+    BaseSpec b = model;
+    b.name = "M" + std::to_string(j + 1);
+    const double a = M_PI / 3 * j;
+    b.start = s.task.start.head<2>() + 0.9 * Eigen::Vector2d(std::cos(a), std::sin(a));
+    s.robot.bases.push_back(b);
+  }
+  const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, {});
+  for (const Violation& v : plan.violations) ADD_FAILURE() << v.message;
+  EXPECT_TRUE(plan.status == PlanStatus::kOptimal || plan.status == PlanStatus::kFeasible)
+      << ToString(plan.status) << " " << plan.solver.message;
+  EXPECT_EQ(plan.nodes.front().size(), 15);
+}
+
+TEST(Planner, WarmStartFromItsOwnPlanConvergesQuickly) {
+  const Scenario s = Load("mopick_scenario2.yaml");
+  PlannerOptions options;
+  options.warm_start = PlanOf("mopick_scenario2.yaml").nodes;
+  const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, options);
+  EXPECT_EQ(plan.status, PlanStatus::kOptimal);
+  EXPECT_EQ(plan.initial_guess, "warm start");
+  EXPECT_LE(plan.objective, PlanOf("mopick_scenario2.yaml").objective + 1e-6);
+}
+
+}  // namespace
+}  // namespace mcdpr
