@@ -8,3 +8,8 @@ add_executable(bench_transcription bench_transcription.cpp)
 target_link_libraries(bench_transcription PRIVATE mcdpr::core mcdpr::io benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(bench_transcription PRIVATE MCDPR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 target_compile_options(bench_transcription PRIVATE ${MCDPR_WARNINGS})
+
+add_executable(bench_planner bench_planner.cpp)
+target_link_libraries(bench_planner PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(bench_planner PRIVATE MCDPR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+target_compile_options(bench_planner PRIVATE ${MCDPR_WARNINGS})

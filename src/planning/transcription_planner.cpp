@@ -1,5 +1,6 @@
 #include "mcdpr/planning/transcription_planner.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "mcdpr/planning/initial_guess.h"
@@ -7,6 +8,8 @@
 
 namespace mcdpr {
 namespace {
+
+constexpr double kKeyPoseTolerance = 1e-4;
 
 std::string Num(double v) {
   std::ostringstream s;
@@ -66,9 +69,11 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
   if (options.warm_start) {
     guess = {*options.warm_start, "warm start"};
   } else {
+    // The key poses only seed the main solve: a looser tolerance is enough for them.
     SolverOptions quiet = options.solver;
     quiet.print_level = 0;
     quiet.on_iteration = nullptr;
+    quiet.tolerance = std::max(quiet.tolerance, kKeyPoseTolerance);
     guess = RoutedGuess(s, model, solver_, quiet);
   }
   FillInitialPoint(s, model, layout, guess.nodes, spec.dt, problem->initial_point());

@@ -158,6 +158,9 @@ std::string Configure(Ipopt::IpoptApplication& app, const SolverOptions& options
   o.SetNumericValue("constr_viol_tol", options.constraint_tolerance);
   o.SetIntegerValue("max_iter", options.max_iterations);
   o.SetStringValue("mu_strategy", "adaptive");
+  // Quasi-minimum-degree ordering: measured about 18 % faster than MUMPS's automatic choice on
+  // the transcription's KKT systems (docs/benchmarks.md). A later `extra` entry overrides it.
+  o.SetIntegerValue("mumps_pivot_order", 6);
   if (options.print_level >= 5) o.SetStringValue("print_timing_statistics", "yes");
   if (options.limited_memory) o.SetStringValue("hessian_approximation", "limited-memory");
   for (const auto& [key, value] : options.extra) {

@@ -33,21 +33,42 @@ template <int K>
 struct Jet2 {
   using Vec = Eigen::Matrix<double, K, 1>;
   using Mat = Eigen::Matrix<double, K, K>;
+  // The Hessian is symmetric: only its lower triangle is kept, row by row, (r, c) with c <= r
+  // at r (r + 1) / 2 + c. This halves the work of every operation.
+  static constexpr int kPacked = K * (K + 1) / 2;
+  using Packed = Eigen::Matrix<double, kPacked, 1>;
   double a = 0;
   Vec g = Vec::Zero();
-  Mat h = Mat::Zero();
+  Packed h = Packed::Zero();
 
   Jet2() = default;
   Jet2(double value) : a(value) {}  // NOLINT
-  Jet2(double value, const Vec& grad, const Mat& hess) : a(value), g(grad), h(hess) {}
+  Jet2(double value, const Vec& grad, const Packed& hess) : a(value), g(grad), h(hess) {}
   static Jet2 Variable(double value, int i) {
     Jet2 j(value);
     j.g[i] = 1.0;
     return j;
   }
+  static constexpr int Index(int r, int c) { return r * (r + 1) / 2 + c; }
+  double Hessian(int r, int c) const { return r >= c ? h[Index(r, c)] : h[Index(c, r)]; }
+  Mat HessianMatrix() const {
+    Mat m;
+    for (int r = 0; r < K; ++r) {
+      for (int c = 0; c < K; ++c) m(r, c) = Hessian(r, c);
+    }
+    return m;
+  }
+  // Packed lower triangle of x y^T + y x^T.
+  static Packed SymmetricOuter(const Vec& x, const Vec& y) {
+    Packed out;
+    for (int r = 0, k = 0; r < K; ++r) {
+      for (int c = 0; c <= r; ++c, ++k) out[k] = x[r] * y[c] + y[r] * x[c];
+    }
+    return out;
+  }
   // Applies a scalar function with derivatives d1, d2 (second-order chain rule).
   Jet2 Chain(double value, double d1, double d2) const {
-    return Jet2(value, d1 * g, d1 * h + d2 * g * g.transpose());
+    return Jet2(value, d1 * g, d1 * h + (0.5 * d2) * SymmetricOuter(g, g));
   }
 };
 
@@ -145,8 +166,8 @@ Jet2<K> operator-(const Jet2<K>& x) {
 }
 template <int K>
 Jet2<K> operator*(const Jet2<K>& x, const Jet2<K>& y) {
-  typename Jet2<K>::Mat cross = x.g * y.g.transpose();
-  return {x.a * y.a, y.a * x.g + x.a * y.g, y.a * x.h + x.a * y.h + cross + cross.transpose()};
+  return {x.a * y.a, y.a * x.g + x.a * y.g,
+          y.a * x.h + x.a * y.h + Jet2<K>::SymmetricOuter(x.g, y.g)};
 }
 template <int K>
 Jet2<K> operator/(const Jet2<K>& x, const Jet2<K>& y) {

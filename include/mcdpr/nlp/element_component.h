@@ -134,14 +134,13 @@ class ElementComponent : public Component {
       std::array<J, K> v;
       for (int k = 0; k < K; ++k) v[k] = J::Variable(x[index_[e][k]], k);
       element_.Evaluate(e, v.data(), out.data());
-      typename J::Mat h = J::Mat::Zero();
+      // Packed lower triangles share the (a, b <= a) order of HessianStructure.
+      typename J::Packed h = J::Packed::Zero();
       for (int r = 0; r < rows_per_element_; ++r) {
         const double w = sum_ ? weights[0] : weights[e * rows_per_element_ + r];
         if (w != 0) h += w * out[r].h;
       }
-      for (int a = 0; a < K; ++a) {
-        for (int b = 0; b <= a; ++b) values[n++] = h(a, b);
-      }
+      for (int k = 0; k < J::kPacked; ++k) values[n++] = h[k];
     }
   }
 

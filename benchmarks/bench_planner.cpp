@@ -1,0 +1,51 @@
+// Whole plans: scenario 1, scenario 2, and scenario 1 on finer grids (N-1 times 2, 4, 8, dt
+// divided alike, waypoints at the same times). Reports wall time, IPOPT iterations, objective.
+#include <benchmark/benchmark.h>
+
+#include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/model/resample.h"
+#include "mcdpr/planning/initial_guess.h"
+#include "mcdpr/planning/transcription_planner.h"
+#include "mcdpr/solvers/ipopt_solver.h"
+
+namespace mcdpr {
+namespace {
+
+void PlanBenchmark(benchmark::State& state, const char* file, int refine) {
+  Scenario s = io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/" + file);
+  if (refine > 1) s = Resampled(s, (s.task.steps - 1) * refine + 1, s.task.dt / refine);
+  const TranscriptionPlanner planner(SolveWithIpopt);
+  Plan plan;
+  for (auto _ : state) plan = planner.Solve(s, {});
+  state.counters["N"] = s.task.steps;
+  state.counters["ipopt_iterations"] = plan.solver.iterations;
+  state.counters["ipopt_s"] = plan.solver.wall_time_s;
+  state.counters["objective"] = plan.objective;
+  state.counters["optimal"] = plan.status == PlanStatus::kOptimal;
+}
+
+BENCHMARK_CAPTURE(PlanBenchmark, scenario1, "mopick_scenario1.yaml", 1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(PlanBenchmark, scenario2, "mopick_scenario2.yaml", 1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(PlanBenchmark, scenario1_Nx2, "mopick_scenario1.yaml", 2)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(PlanBenchmark, scenario1_Nx4, "mopick_scenario1.yaml", 4)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(PlanBenchmark, scenario1_Nx8, "mopick_scenario1.yaml", 8)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+}  // namespace mcdpr
+
+namespace mcdpr {
+namespace {
+
+// The routed initial guess alone (key-pose solves and grid routes) of scenario 1.
+void BM_RoutedGuess(benchmark::State& state) {
+  const Scenario s = io::LoadScenarioFile(MCDPR_EXAMPLES_DIR "/mopick_scenario1.yaml");
+  const WrenchModel model(s.robot, MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity,
+                                                         s.task.disturbance));
+  SolverOptions options;
+  options.tolerance = 1e-4;
+  for (auto _ : state) benchmark::DoNotOptimize(RoutedGuess(s, model, SolveWithIpopt, options));
+}
+BENCHMARK(BM_RoutedGuess)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace mcdpr
