@@ -70,7 +70,8 @@ int RunPlan(const PlanOptions& o) {
   if (!o.init.empty()) {
     options.warm_start = io::ReadPlanNodes(o.init, scenario.robot.num_bases());
     if (static_cast<int>(options.warm_start->size()) != scenario.task.steps) {
-      throw io::ScenarioError(o.init + ": nodes: has " + std::to_string(options.warm_start->size()) +
+      throw io::ScenarioError(o.init + ": nodes: has " +
+                              std::to_string(options.warm_start->size()) +
                               " nodes, the task has N = " + std::to_string(scenario.task.steps));
     }
   }
@@ -114,15 +115,18 @@ void AddPlanCommand(CLI::App& app, std::function<int()>& run) {
       ->check(CLI::Range(2, kMaxSteps));
   cmd->add_option("--dt", o->dt, "Euler step, s (default: keep the task's duration)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--k1", o->k1, "Weight of the capacity margin term")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--k1", o->k1, "Weight of the capacity margin term")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--k2", o->k2, "Weight of the base motion term")->check(CLI::NonNegativeNumber);
   cmd->add_option("--tol", o->tolerance, "IPOPT tolerance")->check(CLI::PositiveNumber);
-  cmd->add_option("--max-iter", o->max_iterations, "IPOPT iteration limit")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-iter", o->max_iterations, "IPOPT iteration limit")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--time-limit", o->time_limit, "Wall-clock limit of the solve, s")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--hessian", o->hessian, "Exact Hessian or IPOPT's L-BFGS approximation")
       ->check(CLI::IsMember({"exact", "limited-memory"}));
-  cmd->add_option("--ipopt-option", o->ipopt_options, "Any IPOPT option as NAME=VALUE (repeatable)");
+  cmd->add_option("--ipopt-option", o->ipopt_options,
+                  "Any IPOPT option as NAME=VALUE (repeatable)");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr");
   cmd->add_flag("-v,--verbose", o->verbose, "IPOPT's own iteration output");
   cmd->callback([o, &run] { run = [o] { return RunPlan(*o); }; });

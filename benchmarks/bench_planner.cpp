@@ -24,11 +24,21 @@ void PlanBenchmark(benchmark::State& state, const char* file, int refine) {
   state.counters["optimal"] = plan.status == PlanStatus::kOptimal;
 }
 
-BENCHMARK_CAPTURE(PlanBenchmark, scenario1, "mopick_scenario1.yaml", 1)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(PlanBenchmark, scenario2, "mopick_scenario2.yaml", 1)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(PlanBenchmark, scenario1_Nx2, "mopick_scenario1.yaml", 2)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(PlanBenchmark, scenario1_Nx4, "mopick_scenario1.yaml", 4)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(PlanBenchmark, scenario1_Nx8, "mopick_scenario1.yaml", 8)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(PlanBenchmark, scenario1, "mopick_scenario1.yaml", 1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(PlanBenchmark, scenario2, "mopick_scenario2.yaml", 1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(PlanBenchmark, scenario1_Nx2, "mopick_scenario1.yaml", 2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(PlanBenchmark, scenario1_Nx4, "mopick_scenario1.yaml", 4)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(PlanBenchmark, scenario1_Nx8, "mopick_scenario1.yaml", 8)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace mcdpr
@@ -39,8 +49,8 @@ namespace {
 // The routed initial guess alone (key-pose solves and grid routes) of scenario 1.
 void BM_RoutedGuess(benchmark::State& state) {
   const Scenario s = io::LoadScenarioFile(MCDPR_EXAMPLES_DIR "/mopick_scenario1.yaml");
-  const WrenchModel model(s.robot, MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity,
-                                                         s.task.disturbance));
+  const WrenchModel model(
+      s.robot, MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity, s.task.disturbance));
   SolverOptions options;
   options.tolerance = 1e-4;
   for (auto _ : state) benchmark::DoNotOptimize(RoutedGuess(s, model, SolveWithIpopt, options));

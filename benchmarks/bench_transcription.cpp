@@ -10,11 +10,12 @@ namespace {
 
 struct Fixture {
   Scenario scenario = io::LoadScenarioFile(MCDPR_EXAMPLES_DIR "/mopick_scenario1.yaml");
-  WrenchModel model{scenario.robot, MakeRequiredWrenchSet(scenario.robot.platform_mass,
-                                                          scenario.robot.gravity,
-                                                          scenario.task.disturbance)};
+  WrenchModel model{scenario.robot,
+                    MakeRequiredWrenchSet(scenario.robot.platform_mass, scenario.robot.gravity,
+                                          scenario.task.disturbance)};
   TranscriptionLayout layout;
-  std::unique_ptr<nlp::Problem> problem = BuildTranscription(scenario, model, TaskSpec(scenario), &layout);
+  std::unique_ptr<nlp::Problem> problem =
+      BuildTranscription(scenario, model, TaskSpec(scenario), &layout);
   Fixture() {
     FillInitialPoint(scenario, model, layout, StraightFormationGuess(scenario).nodes,
                      scenario.task.dt, problem->initial_point());

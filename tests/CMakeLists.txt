@@ -35,3 +35,6 @@ target_link_libraries(test_transcription PRIVATE mcdpr::core mcdpr::io)
 
 mcdpr_test(test_planner test_planner.cpp)
 target_link_libraries(test_planner PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt)
+
+mcdpr_test(test_keep_out test_keep_out.cpp)
+target_link_libraries(test_keep_out PRIVATE mcdpr::core)

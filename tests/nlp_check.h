@@ -14,7 +14,7 @@ namespace mcdpr::testing {
 struct DerivativeReport {
   double jacobian_error = 0;  // max |exact - FD| over all entries, relative to max(1, |FD|)
   double hessian_error = 0;
-  int outside_pattern = 0;    // FD entries above 1e-7 that the pattern does not declare
+  int outside_pattern = 0;  // FD entries above 1e-7 that the pattern does not declare
 };
 
 inline Eigen::MatrixXd DenseJacobian(const nlp::Component& c, int n, const double* x,

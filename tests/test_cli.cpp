@@ -59,4 +59,84 @@ TEST(CliEvaluate, BadInputExitsTwoWithPosition) {
   EXPECT_NE(r.out.find("/nonexistent.yaml: cannot read"), std::string::npos) << r.out;
 }
 
+std::string Slurp(const std::string& path) {
+  FILE* f = fopen(path.c_str(), "rb");
+  if (!f) return "";
+  std::string s;
+  std::array<char, 4096> buf;
+  for (size_t n; (n = fread(buf.data(), 1, buf.size(), f)) > 0;) s.append(buf.data(), n);
+  fclose(f);
+  return s;
+}
+
+void WriteText(const std::string& path, const std::string& text) {
+  FILE* f = fopen(path.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  fputs(text.c_str(), f);
+  fclose(f);
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(CliPlan, WritesAPlanFileAndExitsZero) {
+  const std::string out = ::testing::TempDir() + "/plan_ok";
+  const Result r = RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + out + " --quiet");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("mopick_scenario2: optimal"), std::string::npos) << r.out;
+  const std::string plan = Slurp(out + "/plan.json");
+  EXPECT_NE(plan.find("\"format\": \"mcdpr-plan/1\""), std::string::npos);
+  EXPECT_NE(plan.find("\"status\": \"optimal\""), std::string::npos);
+  EXPECT_NE(plan.find("\"step\": 81"), std::string::npos);
+  EXPECT_EQ(plan.find("\"step\": 82"), std::string::npos);
+}
+
+TEST(CliPlan, ProgressGoesToStderrUnlessQuiet) {
+  const std::string out = ::testing::TempDir() + "/plan_progress";
+  const Result r =
+      RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + out + " --max-iter 3");
+  EXPECT_NE(r.out.find("iter    3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("violation"), std::string::npos) << r.out;
+}
+
+TEST(CliPlan, BadInputExitsTwoAndWritesNothing) {
+  const std::string dir = ::testing::TempDir() + "/plan_bad";
+  const std::string bad = ::testing::TempDir() + "/bad_scenario.yaml";
+  WriteText(bad, Replace(Slurp(kExamples + "/mopick_scenario1.yaml"), "length_max: 2.5",
+                         "length_max: 0.1"));
+  const Result r = RunCli("plan " + bad + " -o " + dir);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("robot.cables.length_max: must be > length_min"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(Slurp(dir + "/plan.json"), "");
+}
+
+TEST(CliPlan, UnreachableWaypointExitsThreeWithTheReason) {
+  const std::string dir = ::testing::TempDir() + "/plan_unreachable";
+  const std::string file = ::testing::TempDir() + "/unreachable.yaml";
+  std::string text = Slurp(kExamples + "/mopick_scenario1.yaml");
+  text = Replace(text, "length_max: 2.5", "length_max: 0.6");
+  text = Replace(text, "position: [5.4, 3.4, 0.85]", "position: [5.4, 3.4, 0.5]");
+  WriteText(file, text);
+  const Result r = RunCli("plan " + file + " -o " + dir + " -q");
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("infeasible"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("waypoint P2 (step 32): cable 1 length >= 0.7 m > length_max 0.6 m"),
+            std::string::npos)
+      << r.out;
+  // The plan file records the verdict and the reason.
+  EXPECT_NE(Slurp(dir + "/plan.json").find("\"status\": \"infeasible\""), std::string::npos);
+}
+
+TEST(CliPlan, RejectsAnUnknownIpoptOption) {
+  const Result r = RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " +
+                          ::testing::TempDir() + "/plan_opt --ipopt-option no_such_option=1");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("IPOPT rejected the option no_such_option=1"), std::string::npos) << r.out;
+}
+
 }  // namespace

@@ -29,7 +29,8 @@ TEST(Jet, GradientAndHessianMatchFiniteDifferences) {
     auto gi = [&](const Eigen::VectorXd& v) {
       return Sample(J1::Variable(v[0], 0), J1::Variable(v[1], 1), J1::Variable(v[2], 2)).g[i];
     };
-    EXPECT_LT((r2.HessianMatrix().row(i).transpose() - testing::CentralGradient(gi, x0)).norm(), 1e-7);
+    EXPECT_LT((r2.HessianMatrix().row(i).transpose() - testing::CentralGradient(gi, x0)).norm(),
+              1e-7);
   }
 }
 

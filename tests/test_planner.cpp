@@ -18,8 +18,8 @@ Scenario Load(const std::string& file) {
 }
 
 WrenchModel ModelOf(const Scenario& s) {
-  return WrenchModel(s.robot, MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity,
-                                                    s.task.disturbance));
+  return WrenchModel(
+      s.robot, MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity, s.task.disturbance));
 }
 
 // Plans are cached: several tests look at the same plan.
@@ -95,7 +95,8 @@ INSTANTIATE_TEST_SUITE_P(Examples, BundledScenario,
 
 TEST(Planner, StraightFormationIsBlockedInScenarioOneYetThePlanIsFeasible) {
   const Scenario s = Load("mopick_scenario1.yaml");
-  const std::vector<Violation> straight = CheckNodes(s, ModelOf(s), StraightFormationGuess(s).nodes);
+  const std::vector<Violation> straight =
+      CheckNodes(s, ModelOf(s), StraightFormationGuess(s).nodes);
   int clearance = 0;
   for (const Violation& v : straight) clearance += v.kind == "clearance";
   EXPECT_GT(clearance, 0) << "the straight formation should run into the inflated obstacles";

@@ -30,9 +30,12 @@ struct Built {
 };
 
 Built Build(const Scenario& s) {
-  Built b{s, WrenchModel(s.robot, MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity,
-                                                         s.task.disturbance)),
-          {}, nullptr, {}};
+  Built b{s,
+          WrenchModel(s.robot, MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity,
+                                                     s.task.disturbance)),
+          {},
+          nullptr,
+          {}};
   b.problem = BuildTranscription(s, b.model, TaskSpec(s), &b.layout);
   b.x = b.problem->initial_point();
   FillInitialPoint(s, b.model, b.layout, StraightFormationGuess(s).nodes, s.task.dt, b.x);
@@ -46,7 +49,8 @@ Built Build(const Scenario& s) {
 class EveryBlock : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(EveryBlock, DerivativesMatchFiniteDifferencesAndPattern) {
-  for (const Eigen::Vector3d& disturbance : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.5, 0.3, 1)}) {
+  for (const Eigen::Vector3d& disturbance :
+       {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.5, 0.3, 1)}) {
     const Built b = Build(Small(GetParam(), disturbance));
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> weight(-1.0, 1.0);
@@ -94,12 +98,14 @@ class BrokenBlock : public nlp::Component {
 };
 
 TEST(DerivativeChecker, CatchesAWrongJacobian) {
-  const testing::DerivativeReport r = testing::CheckDerivatives(BrokenBlock(false), {0.7, 1.3, 2.0}, {1.0});
+  const testing::DerivativeReport r =
+      testing::CheckDerivatives(BrokenBlock(false), {0.7, 1.3, 2.0}, {1.0});
   EXPECT_GT(r.jacobian_error, 0.1);
 }
 
 TEST(DerivativeChecker, CatchesAnEntryOutsideThePattern) {
-  const testing::DerivativeReport r = testing::CheckDerivatives(BrokenBlock(true), {0.7, 1.3, 2.0}, {1.0});
+  const testing::DerivativeReport r =
+      testing::CheckDerivatives(BrokenBlock(true), {0.7, 1.3, 2.0}, {1.0});
   EXPECT_GT(r.outside_pattern, 0);
 }
 

@@ -26,13 +26,14 @@ nlohmann::json PlanToJson(const Scenario& s, const Plan& plan) {
     nlohmann::json bases = nlohmann::json::array();
     for (int b = 0; b < s.robot.num_bases(); ++b) bases.push_back({x[3 + 2 * b], x[4 + 2 * b]});
     const Eigen::VectorXd& t = plan.tensions[i];
-    nodes.push_back({{"step", i + 1},
-                     {"t", static_cast<double>(i) * plan.dt},
-                     {"platform", {x[0], x[1], x[2]}},
-                     {"bases", bases},
-                     {"capacity_margin", Finite(plan.margins[i])},
-                     {"tensions", t.size() ? nlohmann::json(std::vector<double>(t.data(), t.data() + t.size()))
-                                           : nlohmann::json()}});
+    nodes.push_back(
+        {{"step", i + 1},
+         {"t", static_cast<double>(i) * plan.dt},
+         {"platform", {x[0], x[1], x[2]}},
+         {"bases", bases},
+         {"capacity_margin", Finite(plan.margins[i])},
+         {"tensions", t.size() ? nlohmann::json(std::vector<double>(t.data(), t.data() + t.size()))
+                               : nlohmann::json()}});
   }
   j["nodes"] = nodes;
   j["solver"] = {{"name", plan.solver.name},
@@ -42,7 +43,8 @@ nlohmann::json PlanToJson(const Scenario& s, const Plan& plan) {
   j["initial_guess"] = plan.initial_guess;
   nlohmann::json violations = nlohmann::json::array();
   for (const Violation& v : plan.violations) {
-    violations.push_back({{"step", v.step}, {"kind", v.kind}, {"amount", v.amount}, {"message", v.message}});
+    violations.push_back(
+        {{"step", v.step}, {"kind", v.kind}, {"amount", v.amount}, {"message", v.message}});
   }
   j["violations"] = violations;
   return j;
@@ -60,7 +62,8 @@ std::vector<Eigen::VectorXd> ReadPlanNodes(const std::string& path, int num_base
   auto fail = [&](const std::string& key, const std::string& what) {
     throw ScenarioError(path + ": " + key + ": " + what);
   };
-  if (!j.is_object() || j.value("format", "") != "mcdpr-plan/1") fail("format", "must be 'mcdpr-plan/1'");
+  if (!j.is_object() || j.value("format", "") != "mcdpr-plan/1")
+    fail("format", "must be 'mcdpr-plan/1'");
   if (!j.contains("nodes") || !j["nodes"].is_array()) fail("nodes", "missing or not a list");
   std::vector<Eigen::VectorXd> nodes;
   for (std::size_t i = 0; i < j["nodes"].size(); ++i) {
@@ -70,8 +73,8 @@ std::vector<Eigen::VectorXd> ReadPlanNodes(const std::string& path, int num_base
     try {
       for (int a = 0; a < 3; ++a) x[a] = n.at("platform").at(a).get<double>();
       if (n.at("bases").size() != static_cast<std::size_t>(num_bases)) {
-        fail(key + ".bases", "has " + std::to_string(n.at("bases").size()) + " bases, the scenario " +
-                                 std::to_string(num_bases));
+        fail(key + ".bases", "has " + std::to_string(n.at("bases").size()) +
+                                 " bases, the scenario " + std::to_string(num_bases));
       }
       for (int b = 0; b < num_bases; ++b) {
         for (int a = 0; a < 2; ++a) x[3 + 2 * b + a] = n.at("bases").at(b).at(a).get<double>();

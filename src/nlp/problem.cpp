@@ -100,7 +100,8 @@ void Problem::BuildHessianMap() const {
   std::map<std::pair<int, int>, int> merged;
   hessian_slot_.resize(total);
   for (int k = 0; k < total; ++k) {
-    const auto [it, inserted] = merged.try_emplace({rows[k], cols[k]}, static_cast<int>(merged.size()));
+    const auto [it, inserted] =
+        merged.try_emplace({rows[k], cols[k]}, static_cast<int>(merged.size()));
     if (inserted) {
       hessian_rows_.push_back(rows[k]);
       hessian_cols_.push_back(cols[k]);
@@ -135,7 +136,8 @@ void Problem::HessianValues(const double* x, double objective_factor, const doub
     block += constraints_[c]->HessianNonzeros();
   }
   std::fill(values, values + hessian_rows_.size(), 0.0);
-  for (std::size_t k = 0; k < hessian_slot_.size(); ++k) values[hessian_slot_[k]] += hessian_scratch_[k];
+  for (std::size_t k = 0; k < hessian_slot_.size(); ++k)
+    values[hessian_slot_[k]] += hessian_scratch_[k];
 }
 
 const Component& Problem::ConstraintOfRow(int row, int* local_row) const {

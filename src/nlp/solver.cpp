@@ -13,13 +13,20 @@ std::string SolverOptions::Validate() const {
 
 std::string ToString(SolverStatus status) {
   switch (status) {
-    case SolverStatus::kSolved: return "solved";
-    case SolverStatus::kAcceptable: return "acceptable";
-    case SolverStatus::kInfeasible: return "infeasible";
-    case SolverStatus::kIterationLimit: return "iteration_limit";
-    case SolverStatus::kTimeLimit: return "time_limit";
-    case SolverStatus::kInterrupted: return "interrupted";
-    case SolverStatus::kFailed: return "failed";
+    case SolverStatus::kSolved:
+      return "solved";
+    case SolverStatus::kAcceptable:
+      return "acceptable";
+    case SolverStatus::kInfeasible:
+      return "infeasible";
+    case SolverStatus::kIterationLimit:
+      return "iteration_limit";
+    case SolverStatus::kTimeLimit:
+      return "time_limit";
+    case SolverStatus::kInterrupted:
+      return "interrupted";
+    case SolverStatus::kFailed:
+      return "failed";
   }
   return "failed";
 }

@@ -105,7 +105,8 @@ std::optional<std::vector<Eigen::Vector2d>> OccupancyGrid::ShortestPath(
 std::vector<Eigen::Vector2d> ResampleByArcLength(const std::vector<Eigen::Vector2d>& path,
                                                  int count) {
   std::vector<double> s = {0};
-  for (std::size_t i = 1; i < path.size(); ++i) s.push_back(s.back() + (path[i] - path[i - 1]).norm());
+  for (std::size_t i = 1; i < path.size(); ++i)
+    s.push_back(s.back() + (path[i] - path[i - 1]).norm());
   std::vector<Eigen::Vector2d> out;
   std::size_t seg = 1;
   for (int k = 0; k < count; ++k) {

@@ -94,15 +94,17 @@ InitialGuess RoutedGuess(const Scenario& s, const WrenchModel& model, const NlpS
   const int p = s.robot.num_bases();
   std::vector<OccupancyGrid> grids;
   for (int j = 0; j < p; ++j) {
-    grids.emplace_back(s.environment.floor_min, s.environment.floor_max,
-                       MakeKeepOutRegions(s.environment, Inflation(s.robot.bases[j], s.environment)),
-                       kRouteResolution);
+    grids.emplace_back(
+        s.environment.floor_min, s.environment.floor_max,
+        MakeKeepOutRegions(s.environment, Inflation(s.robot.bases[j], s.environment)),
+        kRouteResolution);
   }
   const auto keys = KeyPlatform(s);
   Eigen::VectorXd previous = StartState(s);
   for (std::size_t k = 1; k < keys.size(); ++k) {
     const int n0 = keys[k - 1].first, n1 = keys[k].first;
-    const Eigen::VectorXd key = KeyPose(s, model, solver, options, previous, keys[k].second, n1 - n0);
+    const Eigen::VectorXd key =
+        KeyPose(s, model, solver, options, previous, keys[k].second, n1 - n0);
     for (int j = 0; j < p; ++j) {
       const Eigen::Vector2d a = previous.segment<2>(3 + 2 * j), b = key.segment<2>(3 + 2 * j);
       const auto route = grids[j].ShortestPath(a, b);

@@ -1,6 +1,7 @@
 #include "mcdpr/planning/keep_out_region.h"
 
 #include <cmath>
+#include <limits>
 
 namespace mcdpr {
 namespace {
@@ -11,21 +12,38 @@ std::vector<Eigen::Vector2d> RoundedRectangleQuadrant(const Eigen::Vector2d& h, 
   constexpr int kSamples = 400;
   for (int i = 0; i <= kSamples; ++i) {
     const double s = static_cast<double>(i) / kSamples;
-    pts.emplace_back(h.x() + r, s * h.y());                              // right side
-    pts.emplace_back(s * h.x(), h.y() + r);                              // top side
-    const double a = 0.5 * M_PI * s;                                     // corner arc
+    pts.emplace_back(h.x() + r, s * h.y());  // right side
+    pts.emplace_back(s * h.x(), h.y() + r);  // top side
+    const double a = 0.5 * M_PI * s;         // corner arc
     pts.emplace_back(h.x() + r * std::cos(a), h.y() + r * std::sin(a));
   }
   return pts;
 }
 
+// Largest clearance (m) of the superellipse's boundary from the exact inflated table: how much
+// the smooth region over-inflates, first quadrant by symmetry.
+double WorstExcess(const KeepOutRegion& r, const Eigen::Vector2d& half, double inflation) {
+  double worst = 0;
+  constexpr int kSamples = 400;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double t = 0.5 * M_PI * i / kSamples;
+    const Eigen::Vector2d q(r.semi_axes.x() * std::pow(std::cos(t), 2.0 / r.exponent),
+                            r.semi_axes.y() * std::pow(std::sin(t), 2.0 / r.exponent));
+    const Eigen::Vector2d outside = (q - half).cwiseMax(Eigen::Vector2d::Zero());
+    worst = std::max(worst, outside.norm() - inflation);
+  }
+  return worst;
+}
+
+// The superellipse, over even q up to 16, that contains the rounded rectangle and over-inflates
+// it least.
 KeepOutRegion EnclosingSuperellipse(const Table& table, double inflation) {
   const Eigen::Vector2d half = 0.5 * table.size;
   const Eigen::Vector2d outer = half.array() + inflation;
   const std::vector<Eigen::Vector2d> boundary = RoundedRectangleQuadrant(half, inflation);
   KeepOutRegion best;
-  double best_area = std::numeric_limits<double>::infinity();
-  for (int q : {4, 6, 8, 10}) {
+  double best_excess = std::numeric_limits<double>::infinity();
+  for (int q = 4; q <= 16; q += 2) {
     KeepOutRegion region{table.name, table.center, outer, q};
     // Scale the axes so every boundary point of the exact region lies inside.
     double scale = 0;
@@ -33,9 +51,8 @@ KeepOutRegion EnclosingSuperellipse(const Table& table, double inflation) {
       scale = std::max(scale, region.Radius(table.center.x() + b.x(), table.center.y() + b.y()));
     }
     region.semi_axes = outer * (scale * (1 + 1e-9));
-    const double area = 4 * region.semi_axes.prod() * std::pow(std::tgamma(1 + 1.0 / q), 2) /
-                        std::tgamma(1 + 2.0 / q);
-    if (area < best_area) best_area = area, best = region;
+    const double excess = WorstExcess(region, half, inflation);
+    if (excess < best_excess) best_excess = excess, best = region;
   }
   return best;
 }

@@ -6,10 +6,14 @@ namespace mcdpr {
 
 std::string ToString(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kOptimal: return "optimal";
-    case PlanStatus::kFeasible: return "feasible";
-    case PlanStatus::kInfeasible: return "infeasible";
-    case PlanStatus::kFailed: return "failed";
+    case PlanStatus::kOptimal:
+      return "optimal";
+    case PlanStatus::kFeasible:
+      return "feasible";
+    case PlanStatus::kInfeasible:
+      return "infeasible";
+    case PlanStatus::kFailed:
+      return "failed";
   }
   return "failed";
 }

@@ -22,7 +22,8 @@ class Collector {
   // Where: "waypoint P2 (step 32)" at a waypoint's step, else "step 17".
   std::string Where(int node) const {
     for (const Waypoint& w : s_.task.waypoints) {
-      if (w.step == node + 1) return "waypoint " + w.name + " (step " + std::to_string(node + 1) + ")";
+      if (w.step == node + 1)
+        return "waypoint " + w.name + " (step " + std::to_string(node + 1) + ")";
     }
     return "step " + std::to_string(node + 1);
   }
@@ -68,7 +69,8 @@ std::vector<Violation> CheckNodes(const Scenario& s, const WrenchModel& model,
     const Eigen::VectorXd& x = nodes[i];
     const Eigen::Vector3d pos = x.head<3>();
     if (i == 0) {
-      c.Upper(0, "start", "platform distance to task.start", (pos - s.task.start).norm(), "tolerance", 0, " m");
+      c.Upper(0, "start", "platform distance to task.start", (pos - s.task.start).norm(),
+              "tolerance", 0, " m");
       for (int j = 0; j < p; ++j) {
         c.Upper(0, "start", "base " + s.robot.bases[j].name + " distance to its start",
                 (x.segment<2>(3 + 2 * j) - s.robot.bases[j].start).norm(), "tolerance", 0, " m");
@@ -76,7 +78,8 @@ std::vector<Violation> CheckNodes(const Scenario& s, const WrenchModel& model,
     }
     for (const Waypoint& w : s.task.waypoints) {
       if (w.step == i + 1) {
-        c.Upper(i, "waypoint", "platform distance to " + w.name, (pos - w.position).norm(), "tolerance", 0, " m");
+        c.Upper(i, "waypoint", "platform distance to " + w.name, (pos - w.position).norm(),
+                "tolerance", 0, " m");
       }
     }
     const char* axes = "xy";
@@ -107,21 +110,27 @@ std::vector<Violation> CheckNodes(const Scenario& s, const WrenchModel& model,
     const PoseEvaluation e = model.Evaluate(x);
     for (int j = 0; j < p; ++j) {
       const std::string cable = "cable " + std::to_string(j + 1) + " length";
-      c.Lower(i, "cable_length", cable, e.cables[j].length, "length_min", s.robot.cables.length_min, " m");
-      c.Upper(i, "cable_length", cable, e.cables[j].length, "length_max", s.robot.cables.length_max, " m");
+      c.Lower(i, "cable_length", cable, e.cables[j].length, "length_min", s.robot.cables.length_min,
+              " m");
+      c.Upper(i, "cable_length", cable, e.cables[j].length, "length_max", s.robot.cables.length_max,
+              " m");
       const Eigen::Vector2d b = x.segment<2>(3 + 2 * j);
       for (int h = 0; h < j; ++h) {
         c.Lower(i, "base_distance",
                 "distance of bases " + s.robot.bases[h].name + " and " + s.robot.bases[j].name,
-                (b - x.segment<2>(3 + 2 * h)).norm(), "min_base_distance", s.robot.min_base_distance, " m");
+                (b - x.segment<2>(3 + 2 * h)).norm(), "min_base_distance",
+                s.robot.min_base_distance, " m");
       }
       int nearest = -1;
-      const double clearance = InflatedClearance(b, Inflation(s.robot.bases[j], env), env, &nearest);
+      const double clearance =
+          InflatedClearance(b, Inflation(s.robot.bases[j], env), env, &nearest);
       c.Lower(i, "clearance",
-              "base " + s.robot.bases[j].name + " clearance to the inflated " + ObstacleName(env, nearest),
+              "base " + s.robot.bases[j].name + " clearance to the inflated " +
+                  ObstacleName(env, nearest),
               clearance, "zero", 0.0, " m");
       if (e.cables[j].interval.empty()) {
-        c.add(i, "tipping", 1.0, "base " + s.robot.bases[j].name + " tips whatever its cable tension");
+        c.add(i, "tipping", 1.0,
+              "base " + s.robot.bases[j].name + " tips whatever its cable tension");
       }
     }
     if (std::isfinite(e.margin.value)) {

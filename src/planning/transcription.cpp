@@ -50,12 +50,18 @@ std::unique_ptr<nlp::Component> WrenchBlock(const TranscriptionLayout& layout,
 std::unique_ptr<nlp::Component> WrenchBlockFor(const TranscriptionLayout& layout,
                                                const WrenchModel& model) {
   switch (layout.num_bases) {
-    case 3: return WrenchBlock<3>(layout, model);
-    case 4: return WrenchBlock<4>(layout, model);
-    case 5: return WrenchBlock<5>(layout, model);
-    case 6: return WrenchBlock<6>(layout, model);
-    case 7: return WrenchBlock<7>(layout, model);
-    case 8: return WrenchBlock<8>(layout, model);
+    case 3:
+      return WrenchBlock<3>(layout, model);
+    case 4:
+      return WrenchBlock<4>(layout, model);
+    case 5:
+      return WrenchBlock<5>(layout, model);
+    case 6:
+      return WrenchBlock<6>(layout, model);
+    case 7:
+      return WrenchBlock<7>(layout, model);
+    case 8:
+      return WrenchBlock<8>(layout, model);
     default:
       throw std::logic_error("WrenchBlockFor: unsupported base count");
   }
@@ -72,7 +78,8 @@ TranscriptionSpec TaskSpec(const Scenario& s) {
   for (int j = 0; j < s.robot.num_bases(); ++j) {
     spec.start.segment<2>(3 + 2 * j) = s.robot.bases[j].start;
   }
-  for (const Waypoint& w : s.task.waypoints) spec.platform_fixed.emplace_back(w.step - 1, w.position);
+  for (const Waypoint& w : s.task.waypoints)
+    spec.platform_fixed.emplace_back(w.step - 1, w.position);
   spec.max_speed_platform = s.planner.max_speed_platform;
   spec.max_speed_base = s.planner.max_speed_base;
   spec.weight_margin = s.planner.weight_capacity_margin;
@@ -132,7 +139,8 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
     }
   }
   for (const auto& [node, position] : spec.platform_fixed) {
-    for (int a = 0; a < 3; ++a) lo[layout.Platform(node, a)] = hi[layout.Platform(node, a)] = position[a];
+    for (int a = 0; a < 3; ++a)
+      lo[layout.Platform(node, a)] = hi[layout.Platform(node, a)] = position[a];
   }
 
   problem->AddConstraint(Block("euler", EulerElement{layout, spec.dt}));
@@ -156,7 +164,8 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
       clearance.base_region.emplace_back(j, r);
     }
   }
-  if (!clearance.base_region.empty()) problem->AddConstraint(Block("clearance", std::move(clearance)));
+  if (!clearance.base_region.empty())
+    problem->AddConstraint(Block("clearance", std::move(clearance)));
 
   TippingElement tipping{layout, {}, {}};
   for (int j = 0; j < p; ++j) {

@@ -91,7 +91,8 @@ struct TippingElement {
     const auto [j, o] = Which(e);
     const TippingModel& model = tipping[j];
     const ad::V3<T> u = MakeCable(ad::V3<T>(v[0], v[1], v[2]), v[3], v[4], model.exit_height).u;
-    out[0] = model.edges[o].gravity_moment + TippingCableCoefficient(model, model.edges[o], u) * v[5];
+    out[0] =
+        model.edges[o].gravity_moment + TippingCableCoefficient(model, model.edges[o], u) * v[5];
   }
   std::string Label(int e, int) const {
     return Step(Node(e)) + ": base " + std::to_string(Which(e).first + 1) + " tipping about edge " +

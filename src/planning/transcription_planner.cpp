@@ -1,6 +1,5 @@
 #include "mcdpr/planning/transcription_planner.h"
 
-#include <algorithm>
 #include <sstream>
 
 #include "mcdpr/planning/initial_guess.h"
@@ -19,12 +18,15 @@ std::string Num(double v) {
 }
 
 PlanStatus StatusOf(SolverStatus solver, bool constraints_hold) {
-  if (constraints_hold) return solver == SolverStatus::kSolved ? PlanStatus::kOptimal : PlanStatus::kFeasible;
+  if (constraints_hold)
+    return solver == SolverStatus::kSolved ? PlanStatus::kOptimal : PlanStatus::kFeasible;
   switch (solver) {
     case SolverStatus::kSolved:
     case SolverStatus::kAcceptable:
-    case SolverStatus::kInfeasible: return PlanStatus::kInfeasible;
-    default: return PlanStatus::kFailed;
+    case SolverStatus::kInfeasible:
+      return PlanStatus::kInfeasible;
+    default:
+      return PlanStatus::kFailed;
   }
 }
 
@@ -48,8 +50,8 @@ std::vector<Violation> UnreachableWaypoints(const Scenario& s) {
 }
 
 Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& options) const {
-  const WrenchModel model(s.robot, MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity,
-                                                         s.task.disturbance));
+  const WrenchModel model(
+      s.robot, MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity, s.task.disturbance));
   TranscriptionLayout layout;
   const TranscriptionSpec spec = TaskSpec(s);
   const std::unique_ptr<nlp::Problem> problem = BuildTranscription(s, model, spec, &layout);
@@ -69,11 +71,11 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
   if (options.warm_start) {
     guess = {*options.warm_start, "warm start"};
   } else {
-    // The key poses only seed the main solve: a looser tolerance is enough for them.
-    SolverOptions quiet = options.solver;
-    quiet.print_level = 0;
-    quiet.on_iteration = nullptr;
-    quiet.tolerance = std::max(quiet.tolerance, kKeyPoseTolerance);
+    // The key poses only seed the main solve: a looser tolerance is enough for them, and the
+    // user's iteration and time limits are meant for the main solve.
+    SolverOptions quiet;
+    quiet.extra = options.solver.extra;
+    quiet.tolerance = kKeyPoseTolerance;
     guess = RoutedGuess(s, model, solver_, quiet);
   }
   FillInitialPoint(s, model, layout, guess.nodes, spec.dt, problem->initial_point());
@@ -82,8 +84,7 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
   solve_options.on_iteration = options.on_iteration;
   const SolverResult result = solver_(*problem, solve_options);
 
-  Plan plan = MakePlan(s, model,
-                       result.x.empty() ? guess.nodes : NodesOf(layout, result.x.data()));
+  Plan plan = MakePlan(s, model, result.x.empty() ? guess.nodes : NodesOf(layout, result.x.data()));
   plan.planner = name();
   plan.initial_guess = guess.method;
   plan.solver = {result.solver, result.iterations, result.wall_time_s, result.message};

@@ -3,10 +3,9 @@
 // `planner`, `initial_guess`, `violations` and `solver.message`.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "mcdpr/planning/plan.h"
 

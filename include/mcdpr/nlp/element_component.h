@@ -31,9 +31,8 @@ class ElementComponent : public Component {
   static constexpr int K = Element::kVars;
 
   ElementComponent(std::string name, Element element, Sum sum = Sum::kNo)
-      : Component(std::move(name), sum == Sum::kYes ? 1
-                                                    : element.num_elements() *
-                                                          element.rows_per_element()),
+      : Component(std::move(name),
+                  sum == Sum::kYes ? 1 : element.num_elements() * element.rows_per_element()),
         element_(std::move(element)),
         sum_(sum == Sum::kYes),
         rows_per_element_(element_.rows_per_element()),
@@ -51,7 +50,8 @@ class ElementComponent : public Component {
     }
     for (int e = 0; e < element_.num_elements(); ++e) {
       for (int r = 0; r < rows_per_element_; ++r) {
-        element_.RowBounds(e, r, &lower[e * rows_per_element_ + r], &upper[e * rows_per_element_ + r]);
+        element_.RowBounds(e, r, &lower[e * rows_per_element_ + r],
+                           &upper[e * rows_per_element_ + r]);
       }
     }
   }
@@ -91,9 +91,7 @@ class ElementComponent : public Component {
     std::vector<J> out(rows_per_element_);
     int n = 0;
     for (int e = 0; e < element_.num_elements(); ++e) {
-      std::array<J, K> v;
-      for (int k = 0; k < K; ++k) v[k] = J::Variable(x[index_[e][k]], k);
-      element_.Evaluate(e, v.data(), out.data());
+      EvaluateWithDerivatives(e, x, out.data());
       if (sum_) {
         typename J::Vec g = J::Vec::Zero();
         for (const J& o : out) g += o.g;
@@ -131,9 +129,7 @@ class ElementComponent : public Component {
     std::vector<J> out(rows_per_element_);
     int n = 0;
     for (int e = 0; e < element_.num_elements(); ++e) {
-      std::array<J, K> v;
-      for (int k = 0; k < K; ++k) v[k] = J::Variable(x[index_[e][k]], k);
-      element_.Evaluate(e, v.data(), out.data());
+      EvaluateWithDerivatives(e, x, out.data());
       // Packed lower triangles share the (a, b <= a) order of HessianStructure.
       typename J::Packed h = J::Packed::Zero();
       for (int r = 0; r < rows_per_element_; ++r) {
@@ -150,6 +146,14 @@ class ElementComponent : public Component {
   }
 
  private:
+  // Element e at x, with its K local variables seeded as the independent variables of J.
+  template <class J>
+  void EvaluateWithDerivatives(int e, const double* x, J* out) const {
+    std::array<J, K> v;
+    for (int k = 0; k < K; ++k) v[k] = J::Variable(x[index_[e][k]], k);
+    element_.Evaluate(e, v.data(), out);
+  }
+
   Element element_;
   bool sum_;
   int rows_per_element_;

@@ -23,9 +23,9 @@ struct SolverOptions {
   double tolerance = 1e-8;             // IPOPT tol
   double constraint_tolerance = 1e-8;  // IPOPT constr_viol_tol
   int max_iterations = 3000;
-  double time_limit_s = 0;             // wall-clock limit, 0: none
-  int print_level = 0;                 // IPOPT's own output, 0: silent
-  bool limited_memory = false;         // L-BFGS instead of the exact Hessian
+  double time_limit_s = 0;      // wall-clock limit, 0: none
+  int print_level = 0;          // IPOPT's own output, 0: silent
+  bool limited_memory = false;  // L-BFGS instead of the exact Hessian
   // Further solver options by name (for IPOPT: any of its options, e.g. mumps_pivot_order=6).
   std::vector<std::pair<std::string, std::string>> extra;
   // Called after every iteration; returning false stops the solve (status kInterrupted).
@@ -36,13 +36,13 @@ struct SolverOptions {
 };
 
 enum class SolverStatus {
-  kSolved,          // converged to tolerance
-  kAcceptable,      // converged to IPOPT's acceptable level
-  kInfeasible,      // IPOPT found the problem locally infeasible
+  kSolved,      // converged to tolerance
+  kAcceptable,  // converged to IPOPT's acceptable level
+  kInfeasible,  // IPOPT found the problem locally infeasible
   kIterationLimit,
   kTimeLimit,
-  kInterrupted,     // on_iteration returned false
-  kFailed,          // any other IPOPT failure (including NaN in an evaluation)
+  kInterrupted,  // on_iteration returned false
+  kFailed,       // any other IPOPT failure (including NaN in an evaluation)
 };
 
 std::string ToString(SolverStatus status);

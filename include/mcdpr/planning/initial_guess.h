@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "mcdpr/nlp/solver.h"
 #include "mcdpr/model/scenario.h"
+#include "mcdpr/nlp/solver.h"
 #include "mcdpr/wrench/wrench_model.h"
 
 namespace mcdpr {

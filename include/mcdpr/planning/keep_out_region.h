@@ -2,9 +2,10 @@
 //
 // An inflated obstacle (cylinder + base radius + safety margin) is a disc: exact. An inflated
 // table is a rectangle with rounded corners, which is not twice differentiable; it is replaced by
-// the smallest enclosing superellipse |dx/A|^q + |dy/B|^q <= 1 over q in {4, 6, 8, 10} (least
-// area), so the constraint is smooth and conservative: a point outside the superellipse is outside
-// the exact inflated table. The constraint value is the superellipse "radius"
+// an enclosing superellipse |dx/A|^q + |dy/B|^q <= 1 (even q up to 16, the one that
+// over-inflates least), so the constraint is smooth and conservative: a point outside the
+// superellipse is outside the exact inflated table. The constraint value is the superellipse
+// "radius"
 //     rho(q) = (|dx/A|^q + |dy/B|^q)^(1/q) >= 1,
 // which grows like distance / size and keeps a useful gradient far from the region.
 #pragma once

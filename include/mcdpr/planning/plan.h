@@ -22,9 +22,9 @@ std::string ToString(PlanStatus status);
 // One broken constraint, with a message such as
 // "waypoint P2 (step 32): cable 3 length 2.71 m > length_max 2.5 m".
 struct Violation {
-  int step = 0;         // 1-based node
-  std::string kind;     // cable_length, base_distance, clearance, waypoint, speed, floor, ...
-  double amount = 0;    // how far past the bound, in the constraint's unit
+  int step = 0;       // 1-based node
+  std::string kind;   // cable_length, base_distance, clearance, waypoint, speed, floor, ...
+  double amount = 0;  // how far past the bound, in the constraint's unit
   std::string message;
 };
 
@@ -40,10 +40,10 @@ struct Plan {
   std::string planner;
   PlanStatus status = PlanStatus::kFailed;
   double dt = 0;
-  std::vector<Eigen::VectorXd> nodes;   // all N states, node 1 first
-  std::vector<double> margins;          // exact mu per node, N (-inf: AWS empty)
+  std::vector<Eigen::VectorXd> nodes;     // all N states, node 1 first
+  std::vector<double> margins;            // exact mu per node, N (-inf: AWS empty)
   std::vector<Eigen::VectorXd> tensions;  // one feasible tension vector per node (empty if none)
-  double objective = 0;                 // Eq. (13) over nodes 2..N with the exact margins
+  double objective = 0;                   // Eq. (13) over nodes 2..N with the exact margins
   SolverSummary solver;
   std::vector<Violation> violations;
   std::string initial_guess;  // how the solver was started

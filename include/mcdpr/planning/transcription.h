@@ -30,9 +30,9 @@ inline constexpr double kFacetSmoothing = 1e-3;
 inline constexpr int kMaxPlannerBases = 8;
 
 struct TranscriptionSpec {
-  int num_nodes = 0;  // N
-  double dt = 0;      // s
-  Eigen::VectorXd start;  // state of node 0
+  int num_nodes = 0;                                            // N
+  double dt = 0;                                                // s
+  Eigen::VectorXd start;                                        // state of node 0
   std::vector<std::pair<int, Eigen::Vector3d>> platform_fixed;  // node -> platform position
   double max_speed_platform = 0;  // m/s per axis (may be nlp::kInfinity)
   double max_speed_base = 0;
@@ -44,8 +44,7 @@ struct TranscriptionSpec {
 TranscriptionSpec TaskSpec(const Scenario& scenario);
 
 // Builds the NLP. Throws std::invalid_argument for more than kMaxPlannerBases bases.
-std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& scenario,
-                                                 const WrenchModel& model,
+std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& scenario, const WrenchModel& model,
                                                  const TranscriptionSpec& spec,
                                                  TranscriptionLayout* layout);
 

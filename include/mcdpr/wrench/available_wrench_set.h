@@ -55,7 +55,8 @@ T FacetSignedDistance(const ad::V3<T>* u, const T* lo, const T* hi, int m, int a
   const ad::V3<T> v = ad::Cross(u[a], u[b]);
   const ad::V3<T> n = v * (sign / ad::Norm(v));
   T plus, minus;
-  SupportBothSigns(n, [&](int l) { return u[l]; }, lo, hi, m, a, b, positive_part, &plus, &minus);
+  SupportBothSigns(
+      n, [&](int l) { return u[l]; }, lo, hi, m, a, b, positive_part, &plus, &minus);
   return plus - ad::Dot(n, vertex);
 }
 
