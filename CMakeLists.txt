@@ -47,6 +47,11 @@ add_library(mcdpr_core
   src/planning/grid_path.cpp
   src/planning/initial_guess.cpp
   src/planning/transcription_planner.cpp
+  src/trajectory/cubic_spline.cpp
+  src/trajectory/motion_profile.cpp
+  src/trajectory/robot_commands.cpp
+  src/trajectory/motion_check.cpp
+  src/trajectory/motion_planning.cpp
 )
 set_target_properties(mcdpr_core PROPERTIES EXPORT_NAME core)
 add_library(mcdpr::core ALIAS mcdpr_core)
@@ -69,6 +74,7 @@ add_library(mcdpr_io
   src/io/evaluation_report.cpp
   src/io/atomic_file.cpp
   src/io/plan_file.cpp
+  src/io/motion_csv.cpp
 )
 set_target_properties(mcdpr_io PROPERTIES EXPORT_NAME io)
 add_library(mcdpr::io ALIAS mcdpr_io)

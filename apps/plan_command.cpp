@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "mcdpr/io/atomic_file.h"
+#include "mcdpr/io/motion_csv.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/resample.h"
@@ -32,6 +33,8 @@ struct PlanOptions {
   int max_iterations = 3000;
   double time_limit = 0;
   bool quiet = false;
+  double rate = kDefaultSampleRate;
+  int refinements = kDefaultRefinements;
   std::string hessian = "exact";
   std::vector<std::string> ipopt_options;
   bool verbose = false;
@@ -85,20 +88,31 @@ int RunPlan(const PlanOptions& o) {
     return !g_stop.load();
   };
   const TranscriptionPlanner planner(SolveWithIpopt);
-  const Plan plan = planner.Solve(scenario, options);
+  const MotionPlan motion = PlanMotion(planner, scenario, options, o.rate, o.refinements);
+  const Plan& plan = motion.plan;
   if (g_stop) {
     std::cerr << "interrupted: no plan written\n";
     return kExitInterrupted;
   }
   std::filesystem::create_directories(o.outdir);
-  io::WriteFileAtomically((std::filesystem::path(o.outdir) / "plan.json").string(),
-                          io::PlanToJson(scenario, plan).dump(1) + "\n");
+  const std::filesystem::path dir(o.outdir);
+  // plan.json last: a folder with a plan.json holds the whole run.
+  io::WriteFileAtomically((dir / "trajectory.csv").string(), io::TrajectoryCsv(motion));
+  io::WriteFileAtomically((dir / "wheels.csv").string(), io::WheelsCsv(motion));
+  io::WriteFileAtomically((dir / "cables.csv").string(), io::CablesCsv(motion));
+  io::WriteFileAtomically((dir / "plan.json").string(),
+                          io::PlanToJson(motion.scenario, plan).dump(1) + "\n");
   double min_mu = std::numeric_limits<double>::infinity();
   for (std::size_t i = 1; i < plan.margins.size(); ++i) min_mu = std::min(min_mu, plan.margins[i]);
-  std::printf("%s: %s, objective %.6f, min mu %.4f N, %d iterations, %.3f s solve\n",
+  std::printf("%s: %s, objective %.6f, min mu %.4f N, %d iterations, %.3f s solve, N = %d%s\n",
               scenario.name.c_str(), ToString(plan.status).c_str(), plan.objective, min_mu,
-              plan.solver.iterations, plan.solver.wall_time_s);
+              plan.solver.iterations, plan.solver.wall_time_s, motion.scenario.task.steps,
+              plan.refinements ? " (refined)" : "");
   for (const Violation& v : plan.violations) std::cerr << "violated: " << v.message << "\n";
+  for (const Violation& v : plan.motion_violations) {
+    std::cerr << "between nodes: " << v.message << "\n";
+  }
+  for (const Violation& v : plan.warnings) std::cerr << "warning: " << v.message << "\n";
   const bool planned = plan.status == PlanStatus::kOptimal || plan.status == PlanStatus::kFeasible;
   return planned ? kExitOk : kExitNotPlanned;
 }
@@ -127,6 +141,11 @@ void AddPlanCommand(CLI::App& app, std::function<int()>& run) {
       ->check(CLI::IsMember({"exact", "limited-memory"}));
   cmd->add_option("--ipopt-option", o->ipopt_options,
                   "Any IPOPT option as NAME=VALUE (repeatable)");
+  cmd->add_option("--rate", o->rate, "Sampling rate of the command files, Hz")
+      ->check(CLI::Range(1.0, 10000.0));
+  cmd->add_option("--refinements", o->refinements,
+                  "Times N may be doubled to make the motion feasible between the nodes")
+      ->check(CLI::Range(0, 4));
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr");
   cmd->add_flag("-v,--verbose", o->verbose, "IPOPT's own iteration output");
   cmd->callback([o, &run] { run = [o] { return RunPlan(*o); }; });

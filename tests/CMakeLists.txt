@@ -38,3 +38,6 @@ target_link_libraries(test_planner PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt)
 
 mcdpr_test(test_keep_out test_keep_out.cpp)
 target_link_libraries(test_keep_out PRIVATE mcdpr::core)
+
+mcdpr_test(test_trajectory test_trajectory.cpp)
+target_link_libraries(test_trajectory PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt)

@@ -93,6 +93,10 @@ TEST(CliPlan, WritesAPlanFileAndExitsZero) {
   EXPECT_NE(plan.find("\"status\": \"optimal\""), std::string::npos);
   EXPECT_NE(plan.find("\"step\": 81"), std::string::npos);
   EXPECT_EQ(plan.find("\"step\": 82"), std::string::npos);
+  EXPECT_NE(plan.find("\"motion\""), std::string::npos);
+  EXPECT_EQ(Slurp(out + "/trajectory.csv").rfind("t_s,px_m,py_m,pz_m,vx_m_s", 0), 0u);
+  EXPECT_EQ(Slurp(out + "/wheels.csv").rfind("t_s,M1_left_rad_s,M1_right_rad_s", 0), 0u);
+  EXPECT_EQ(Slurp(out + "/cables.csv").rfind("t_s,cable1_length_m,cable1_rate_m_s", 0), 0u);
 }
 
 TEST(CliPlan, ProgressGoesToStderrUnlessQuiet) {

@@ -41,12 +41,23 @@ nlohmann::json PlanToJson(const Scenario& s, const Plan& plan) {
                  {"wall_time_s", plan.solver.wall_time_s},
                  {"message", plan.solver.message}};
   j["initial_guess"] = plan.initial_guess;
-  nlohmann::json violations = nlohmann::json::array();
-  for (const Violation& v : plan.violations) {
-    violations.push_back(
-        {{"step", v.step}, {"kind", v.kind}, {"amount", v.amount}, {"message", v.message}});
+  auto list = [](const std::vector<Violation>& vs) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const Violation& v : vs) {
+      nlohmann::json item = {
+          {"step", v.step}, {"kind", v.kind}, {"amount", v.amount}, {"message", v.message}};
+      if (v.time >= 0) item["t"] = v.time;
+      out.push_back(item);
+    }
+    return out;
+  };
+  j["violations"] = list(plan.violations);
+  if (plan.motion_checked) {
+    j["motion"] = {{"feasible", plan.motion_violations.empty()},
+                   {"violations", list(plan.motion_violations)},
+                   {"warnings", list(plan.warnings)},
+                   {"refinements", plan.refinements}};
   }
-  j["violations"] = violations;
   return j;
 }
 

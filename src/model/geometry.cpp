@@ -1,5 +1,7 @@
 #include "mcdpr/model/geometry.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -37,6 +39,49 @@ std::string ObstacleName(const Environment& env, int index) {
   if (index < 0) return "none";
   if (index < tables) return "table " + env.tables[index].name;
   return "obstacle " + env.obstacles[index - tables].name;
+}
+
+bool SegmentHitsTable(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Table& table) {
+  // Slab method on the box [center - size/2, center + size/2] x [0, height].
+  const Eigen::Vector3d lo(table.center.x() - 0.5 * table.size.x(),
+                           table.center.y() - 0.5 * table.size.y(), 0.0);
+  const Eigen::Vector3d hi(table.center.x() + 0.5 * table.size.x(),
+                           table.center.y() + 0.5 * table.size.y(), table.height);
+  double t0 = 0, t1 = 1;
+  const Eigen::Vector3d d = b - a;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) < 1e-15) {
+      if (a[k] < lo[k] || a[k] > hi[k]) return false;
+      continue;
+    }
+    double ta = (lo[k] - a[k]) / d[k], tb = (hi[k] - a[k]) / d[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+bool SegmentHitsObstacle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const Obstacle& obstacle) {
+  // Clip to the cylinder's height, then the distance of the planar segment to the axis.
+  double t0 = 0, t1 = 1;
+  const Eigen::Vector3d d = b - a;
+  if (std::abs(d.z()) < 1e-15) {
+    if (a.z() < 0 || a.z() > obstacle.height) return false;
+  } else {
+    double ta = (0 - a.z()) / d.z(), tb = (obstacle.height - a.z()) / d.z();
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  const Eigen::Vector2d p0 = (a + t0 * d).head<2>(), p1 = (a + t1 * d).head<2>();
+  const Eigen::Vector2d seg = p1 - p0;
+  const double len2 = seg.squaredNorm();
+  const double s = len2 > 0 ? std::clamp((obstacle.center - p0).dot(seg) / len2, 0.0, 1.0) : 0.0;
+  return (p0 + s * seg - obstacle.center).norm() < obstacle.radius;
 }
 
 }  // namespace mcdpr

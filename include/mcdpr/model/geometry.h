@@ -23,4 +23,10 @@ double InflatedClearance(const Eigen::Vector2d& q, double inflation, const Envir
 // Name of the table or obstacle with the index returned by InflatedClearance.
 std::string ObstacleName(const Environment& env, int index);
 
+// Does the straight segment a-b (F0, m) pass through the table's box (footprint x [0, height])
+// or the obstacle's cylinder? Used to report cables that cross furniture.
+bool SegmentHitsTable(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Table& table);
+bool SegmentHitsObstacle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const Obstacle& obstacle);
+
 }  // namespace mcdpr

@@ -22,10 +22,11 @@ std::string ToString(PlanStatus status);
 // One broken constraint, with a message such as
 // "waypoint P2 (step 32): cable 3 length 2.71 m > length_max 2.5 m".
 struct Violation {
-  int step = 0;       // 1-based node
+  int step = 0;       // 1-based node (the nearest node for a sample of the motion)
   std::string kind;   // cable_length, base_distance, clearance, waypoint, speed, floor, ...
   double amount = 0;  // how far past the bound, in the constraint's unit
   std::string message;
+  double time = -1;  // s, for a sample of the continuous motion; -1 at a node
 };
 
 struct SolverSummary {
@@ -45,8 +46,13 @@ struct Plan {
   std::vector<Eigen::VectorXd> tensions;  // one feasible tension vector per node (empty if none)
   double objective = 0;                   // Eq. (13) over nodes 2..N with the exact margins
   SolverSummary solver;
-  std::vector<Violation> violations;
-  std::string initial_guess;  // how the solver was started
+  std::vector<Violation> violations;  // at the nodes
+  std::string initial_guess;          // how the solver was started
+  // The continuous motion through the nodes (trajectory/motion_check.h), when it was checked:
+  bool motion_checked = false;
+  std::vector<Violation> motion_violations;  // constraints broken between the nodes (with time)
+  std::vector<Violation> warnings;  // reported, not constraints (cables crossing furniture)
+  int refinements = 0;              // times N was doubled to repair the motion
 };
 
 // Eq. (13) at the nodes: -k1 sum_{i>=2} mu_i + k2 sum_{i>=2} sum_j |b_j,i - b_j,i-1|^2.

@@ -1,0 +1,27 @@
+// Feasibility between the nodes: every constraint checked on the sampled motion, not only at the
+// nodes (the gap the paper names in Section IV.A). Violations of one constraint over a run of
+// samples are reported once, with the time span and the worst sample.
+#pragma once
+
+#include <vector>
+
+#include "mcdpr/planning/plan.h"
+#include "mcdpr/trajectory/robot_commands.h"
+
+namespace mcdpr {
+
+struct MotionCheck {
+  std::vector<Violation> violations;  // constraints of the task broken between the nodes
+  // Cable segments A_j-P that pass through a table or obstacle volume: not a constraint of the
+  // paper's problem, reported for the user to judge.
+  std::vector<Violation> warnings;
+  int samples = 0;
+};
+
+// Per-pose constraints (plan_check.h) at every sample, the speed bounds on the spline's
+// velocities, the wheel-speed limits, and the cable/furniture crossings.
+MotionCheck CheckMotion(const Scenario& scenario, const WrenchModel& model,
+                        const std::vector<MotionSample>& samples,
+                        const std::vector<CommandSample>& commands);
+
+}  // namespace mcdpr

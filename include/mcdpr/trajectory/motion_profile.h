@@ -1,0 +1,35 @@
+// The continuous motion of Section III.B: one CubicSpline per independent state (platform x, y,
+// z and every base's x, y: 3 + 2p splines) through the N planned nodes at t_i = (i - 1) dt, with
+// zero velocity and acceleration at both ends.
+#pragma once
+
+#include <vector>
+
+#include "mcdpr/trajectory/cubic_spline.h"
+
+namespace mcdpr {
+
+// One instant of the motion: state x, velocity v and acceleration a in the layout of the
+// configuration [p; b_1; ...; b_p] (F0; m, m/s, m/s^2).
+struct MotionSample {
+  double t = 0;
+  Eigen::VectorXd x, v, a;
+};
+
+class MotionProfile {
+ public:
+  // nodes: N >= 2 states of equal size; dt > 0 (s).
+  MotionProfile(const std::vector<Eigen::VectorXd>& nodes, double dt);
+
+  double duration() const { return duration_; }
+  int state_size() const { return static_cast<int>(splines_.size()); }
+  MotionSample At(double t) const;
+  // Samples at `rate` Hz from 0 to the end, the end included.
+  std::vector<MotionSample> Sample(double rate) const;
+
+ private:
+  std::vector<CubicSpline> splines_;
+  double duration_ = 0;
+};
+
+}  // namespace mcdpr

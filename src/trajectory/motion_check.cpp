@@ -1,0 +1,130 @@
+#include "mcdpr/trajectory/motion_check.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "mcdpr/model/geometry.h"
+#include "mcdpr/planning/plan_check.h"
+
+namespace mcdpr {
+namespace {
+
+std::string TimeLabel(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "t = %.2f s", t);
+  return buf;
+}
+
+// The text of a message with its numbers blanked (names such as M2 or T1 are kept): samples
+// that break the same bound share it.
+std::string Shape(const std::string& message) {
+  std::string out;
+  const std::size_t colon = message.find(": ");
+  bool in_number = false;
+  for (std::size_t i = colon == std::string::npos ? 0 : colon; i < message.size(); ++i) {
+    const char c = message[i];
+    const bool starts = out.empty() || out.back() == ' ' || out.back() == '(';
+    const bool digit = std::isdigit(static_cast<unsigned char>(c)) != 0;
+    if (in_number && (digit || c == '.' || c == 'e' || c == '-')) continue;
+    in_number = starts && (digit || c == '-');
+    out += in_number ? '#' : c;
+  }
+  return out;
+}
+
+// One violation per constraint: its worst sample, with the span of samples that break it.
+std::vector<Violation> Grouped(const std::vector<Violation>& all) {
+  struct Group {
+    Violation worst;
+    double first, last;
+  };
+  std::map<std::string, Group> groups;
+  std::vector<std::string> order;
+  for (const Violation& v : all) {
+    const std::string key = v.kind + "|" + Shape(v.message);
+    auto it = groups.find(key);
+    if (it == groups.end()) {
+      groups.emplace(key, Group{v, v.time, v.time});
+      order.push_back(key);
+    } else {
+      it->second.last = v.time;
+      if (v.amount > it->second.worst.amount) it->second.worst = v;
+    }
+  }
+  std::vector<Violation> out;
+  for (const std::string& key : order) {
+    const Group& g = groups[key];
+    Violation v = g.worst;
+    char span[96];
+    std::snprintf(span, sizeof span, "t = %.2f..%.2f s, worst at ", g.first, g.last);
+    v.message = span + v.message;
+    out.push_back(v);
+  }
+  return out;
+}
+
+}  // namespace
+
+MotionCheck CheckMotion(const Scenario& s, const WrenchModel& model,
+                        const std::vector<MotionSample>& samples,
+                        const std::vector<CommandSample>& commands) {
+  MotionCheck result;
+  result.samples = static_cast<int>(samples.size());
+  std::vector<Violation> all, crossings;
+  const int p = s.robot.num_bases();
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const MotionSample& m = samples[k];
+    const std::string where = TimeLabel(m.t);
+    const int step = 1 + static_cast<int>(std::lround(m.t / s.task.dt));
+    // The start configuration is given; the motion's business starts after it.
+    if (m.t > 0) {
+      const std::vector<Violation> pose = CheckPose(s, model, m.x, where, step, m.t);
+      all.insert(all.end(), pose.begin(), pose.end());
+    }
+    auto add = [&](std::vector<Violation>& to, const std::string& kind, double amount,
+                   const std::string& text) {
+      to.push_back(Violation{step, kind, amount, where + ": " + text, m.t});
+    };
+    for (int c = 0; c < m.v.size(); ++c) {
+      const bool platform = c < 3;
+      const double limit = platform ? s.planner.max_speed_platform : s.planner.max_speed_base;
+      if (std::abs(m.v[c]) > limit + kCheckTolerance) {
+        char text[128];
+        std::snprintf(text, sizeof text, "%s speed along %c %.3g m/s > max_speed %.3g m/s",
+                      platform ? "platform" : ("base " + s.robot.bases[(c - 3) / 2].name).c_str(),
+                      "xyz"[platform ? c : (c - 3) % 2], std::abs(m.v[c]), limit);
+        add(all, "speed", std::abs(m.v[c]) - limit, text);
+      }
+    }
+    for (int j = 0; j < p; ++j) {
+      const BaseSpec& base = s.robot.bases[j];
+      const BaseCommand& cmd = commands[k].bases[j];
+      if (cmd.wheel_limit_exceeded) {
+        const double w = std::max(std::abs(cmd.wheel_left), std::abs(cmd.wheel_right));
+        char text[128];
+        std::snprintf(text, sizeof text,
+                      "base %s wheel speed %.3g rad/s > max_wheel_speed %.3g rad/s",
+                      base.name.c_str(), w, base.max_wheel_speed);
+        add(all, "wheel_speed", w - base.max_wheel_speed, text);
+      }
+      const Eigen::Vector3d a(m.x[3 + 2 * j], m.x[4 + 2 * j], base.exit_height);
+      const Eigen::Vector3d pos = m.x.head<3>();
+      for (const Table& t : s.environment.tables) {
+        if (SegmentHitsTable(pos, a, t))
+          add(crossings, "cable_crossing", 0,
+              "cable " + std::to_string(j + 1) + " passes through table " + t.name);
+      }
+      for (const Obstacle& o : s.environment.obstacles) {
+        if (SegmentHitsObstacle(pos, a, o))
+          add(crossings, "cable_crossing", 0,
+              "cable " + std::to_string(j + 1) + " passes through obstacle " + o.name);
+      }
+    }
+  }
+  result.violations = Grouped(all);
+  result.warnings = Grouped(crossings);
+  return result;
+}
+
+}  // namespace mcdpr

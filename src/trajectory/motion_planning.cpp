@@ -1,0 +1,50 @@
+#include "mcdpr/trajectory/motion_planning.h"
+
+#include "mcdpr/model/resample.h"
+
+namespace mcdpr {
+namespace {
+
+bool Planned(const Plan& plan) {  // the nodes meet every constraint
+  return plan.status == PlanStatus::kOptimal || plan.status == PlanStatus::kFeasible;
+}
+
+}  // namespace
+
+MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate) {
+  MotionPlan out{scenario, std::move(plan), {}, {}};
+  const WrenchModel model(
+      scenario.robot, MakeRequiredWrenchSet(scenario.robot.platform_mass, scenario.robot.gravity,
+                                            scenario.task.disturbance));
+  const MotionProfile profile(out.plan.nodes, scenario.task.dt);
+  out.samples = profile.Sample(sample_rate);
+  out.commands = MakeCommands(scenario, model, out.samples);
+  const MotionCheck check = CheckMotion(scenario, model, out.samples, out.commands);
+  out.plan.motion_checked = true;
+  out.plan.motion_violations = check.violations;
+  out.plan.warnings = check.warnings;
+  return out;
+}
+
+MotionPlan PlanMotion(const Planner& planner, const Scenario& scenario,
+                      const PlannerOptions& options, double sample_rate, int max_refinements) {
+  Scenario task = scenario;
+  PlannerOptions opts = options;
+  for (int refinement = 0;; ++refinement) {
+    Plan plan = planner.Solve(task, opts);
+    plan.refinements = refinement;
+    const bool nodes_ok = Planned(plan);
+    MotionPlan out = ProfilePlan(task, std::move(plan), sample_rate);
+    if (!nodes_ok || out.plan.motion_violations.empty() || refinement == max_refinements) {
+      return out;
+    }
+    // Twice as fine, warm-started from the motion at the new node times.
+    const MotionProfile profile(out.plan.nodes, task.task.dt);
+    task = Resampled(task, 2 * (task.task.steps - 1) + 1, task.task.dt / 2);
+    std::vector<Eigen::VectorXd> start;
+    for (int i = 0; i < task.task.steps; ++i) start.push_back(profile.At(i * task.task.dt).x);
+    opts.warm_start = start;
+  }
+}
+
+}  // namespace mcdpr

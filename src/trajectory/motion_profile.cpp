@@ -1,0 +1,42 @@
+#include "mcdpr/trajectory/motion_profile.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace mcdpr {
+
+MotionProfile::MotionProfile(const std::vector<Eigen::VectorXd>& nodes, double dt) {
+  if (nodes.size() < 2 || !(dt > 0)) {
+    throw std::invalid_argument("MotionProfile: needs at least 2 nodes and dt > 0");
+  }
+  std::vector<double> times(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) times[i] = static_cast<double>(i) * dt;
+  duration_ = times.back();
+  for (int c = 0; c < nodes.front().size(); ++c) {
+    std::vector<double> values(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i) values[i] = nodes[i][c];
+    splines_.emplace_back(times, values);
+  }
+}
+
+MotionSample MotionProfile::At(double t) const {
+  MotionSample s{t, Eigen::VectorXd(state_size()), Eigen::VectorXd(state_size()),
+                 Eigen::VectorXd(state_size())};
+  for (int c = 0; c < state_size(); ++c) {
+    s.x[c] = splines_[c].Value(t);
+    s.v[c] = splines_[c].Derivative(t);
+    s.a[c] = splines_[c].SecondDerivative(t);
+  }
+  return s;
+}
+
+std::vector<MotionSample> MotionProfile::Sample(double rate) const {
+  if (!(rate > 0)) throw std::invalid_argument("MotionProfile::Sample: rate must be > 0");
+  const int count = static_cast<int>(std::floor(duration_ * rate + 1e-9));
+  std::vector<MotionSample> out;
+  for (int k = 0; k <= count; ++k) out.push_back(At(k / rate));
+  if (out.back().t < duration_ - 1e-12) out.push_back(At(duration_));
+  return out;
+}
+
+}  // namespace mcdpr

@@ -1,0 +1,180 @@
+// Motion profiles and robot commands: the splines' boundary and continuity conditions, the
+// commands reproducing the planned paths, the command files agreeing with the motion, and the
+// check between the nodes.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <sstream>
+
+#include "mcdpr/io/motion_csv.h"
+#include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/planning/plan_check.h"
+#include "mcdpr/planning/transcription_planner.h"
+#include "mcdpr/solvers/ipopt_solver.h"
+#include "mcdpr/trajectory/motion_planning.h"
+
+namespace mcdpr {
+namespace {
+
+TEST(CubicSpline, InterpolatesWithZeroEndVelocityAndAccelerationAndIsC2) {
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> value(-2.0, 2.0), gap(0.2, 1.5);
+  std::uniform_int_distribution<int> count(2, 40);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = count(rng);
+    std::vector<double> t = {0.0}, q = {value(rng)};
+    for (int i = 1; i < n; ++i) {
+      t.push_back(t.back() + gap(rng));
+      q.push_back(value(rng));
+    }
+    const CubicSpline s(t, q);
+    for (int i = 0; i < n; ++i) ASSERT_NEAR(s.Value(t[i]), q[i], 1e-9) << trial;
+    EXPECT_NEAR(s.Derivative(t.front()), 0, 1e-9);
+    EXPECT_NEAR(s.SecondDerivative(t.front()), 0, 1e-9);
+    EXPECT_NEAR(s.Derivative(t.back()), 0, 1e-9);
+    EXPECT_NEAR(s.SecondDerivative(t.back()), 0, 1e-9);
+    // Continuity of s, s', s'' across every knot (the two extra ones included): the jump over
+    // a width of 2 delta vanishes like delta (it would stay finite across a discontinuity).
+    const double delta = 1e-7;
+    for (std::size_t k = 1; k + 1 < s.knots().size(); ++k) {
+      const double a = s.knots()[k] - delta, b = s.knots()[k] + delta;
+      EXPECT_LT(std::abs(s.Value(a) - s.Value(b)), 1e-5);
+      EXPECT_LT(std::abs(s.Derivative(a) - s.Derivative(b)), 1e-4);
+      EXPECT_LT(std::abs(s.SecondDerivative(a) - s.SecondDerivative(b)), 1e-3);
+    }
+  }
+}
+
+TEST(CubicSpline, RejectsBadInput) {
+  EXPECT_THROW(CubicSpline({0.0}, {1.0}), std::invalid_argument);
+  EXPECT_THROW(CubicSpline({0.0, 0.0}, {1.0, 2.0}), std::invalid_argument);
+  EXPECT_THROW(CubicSpline({0.0, 1.0}, {1.0}), std::invalid_argument);
+}
+
+const MotionPlan& Scenario1Motion() {
+  static const MotionPlan motion = [] {
+    const Scenario s =
+        io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml");
+    return PlanMotion(TranscriptionPlanner(SolveWithIpopt), s, {});
+  }();
+  return motion;
+}
+
+TEST(RobotCommands, UnicycleIntegrationOfTheWheelSpeedsFollowsThePlannedPaths) {
+  const MotionPlan& m = Scenario1Motion();
+  ASSERT_EQ(m.plan.status, PlanStatus::kOptimal);
+  const Scenario& s = m.scenario;
+  for (int j = 0; j < s.robot.num_bases(); ++j) {
+    const BaseSpec& base = s.robot.bases[j];
+    // Back from wheel speeds to (v, omega), then the unicycle x' = v cos th, y' = v sin th,
+    // th' = omega, with the trapezoidal rule between samples, split in 10 sub-steps.
+    auto twist = [&](std::size_t k) {
+      const BaseCommand& c = m.commands[k].bases[j];
+      const double v = base.wheel_radius * (c.wheel_right + c.wheel_left) / 2;
+      const double w = base.wheel_radius * (c.wheel_right - c.wheel_left) / base.wheel_separation;
+      return std::pair<double, double>(v, w);
+    };
+    Eigen::Vector2d pos = m.samples[0].x.segment<2>(3 + 2 * j);
+    double th = m.commands[0].bases[j].heading;
+    double worst = 0;
+    for (std::size_t k = 0; k + 1 < m.samples.size(); ++k) {
+      const auto [v0, w0] = twist(k);
+      const auto [v1, w1] = twist(k + 1);
+      const double dt = m.samples[k + 1].t - m.samples[k].t;
+      constexpr int kSub = 10;
+      for (int i = 0; i < kSub; ++i) {
+        const double f0 = double(i) / kSub, f1 = double(i + 1) / kSub, h = dt / kSub;
+        const double va = v0 + (v1 - v0) * f0, vb = v0 + (v1 - v0) * f1;
+        const double wa = w0 + (w1 - w0) * f0, wb = w0 + (w1 - w0) * f1;
+        const double th_next = th + 0.5 * h * (wa + wb);
+        pos += 0.5 * h *
+               (va * Eigen::Vector2d(std::cos(th), std::sin(th)) +
+                vb * Eigen::Vector2d(std::cos(th_next), std::sin(th_next)));
+        th = th_next;
+      }
+      worst = std::max(worst, (pos - m.samples[k + 1].x.segment<2>(3 + 2 * j)).norm());
+    }
+    EXPECT_LT(worst, 0.01) << "base " << base.name;
+  }
+}
+
+std::vector<std::vector<double>> ParseCsv(const std::string& text,
+                                          std::vector<std::string>* header) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  std::stringstream hs(line);
+  for (std::string cell; std::getline(hs, cell, ',');) header->push_back(cell);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::vector<double> row;
+    for (std::string cell; std::getline(ss, cell, ',');)
+      row.push_back(cell.empty() ? NAN : std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(CommandFiles, CableLengthsAreTheDistancesOfTheSampledStates) {
+  const MotionPlan& m = Scenario1Motion();
+  std::vector<std::string> th, ch;
+  const auto traj = ParseCsv(io::TrajectoryCsv(m), &th);
+  const auto cables = ParseCsv(io::CablesCsv(m), &ch);
+  ASSERT_EQ(traj.size(), m.samples.size());
+  ASSERT_EQ(cables.size(), m.samples.size());
+  EXPECT_EQ(th[1], "px_m");
+  EXPECT_EQ(ch[1], "cable1_length_m");
+  const int p = m.scenario.robot.num_bases();
+  for (std::size_t k = 0; k < traj.size(); k += 7) {
+    for (int j = 0; j < p; ++j) {
+      const Eigen::Vector3d platform(traj[k][1], traj[k][2], traj[k][3]);
+      const Eigen::Vector3d exit(traj[k][7 + 5 * j], traj[k][8 + 5 * j],
+                                 m.scenario.robot.bases[j].exit_height);
+      EXPECT_NEAR(cables[k][1 + 5 * j], (exit - platform).norm(), 1e-8) << "row " << k;
+    }
+  }
+  // 100 Hz by default, the end included.
+  EXPECT_NEAR(traj[1][0] - traj[0][0], 0.01, 1e-12);
+  EXPECT_NEAR(traj.back()[0], (m.scenario.task.steps - 1) * m.scenario.task.dt, 1e-9);
+}
+
+TEST(MotionCheck, FindsACornerCutBetweenFeasibleNodes) {
+  // Base M1 of scenario 2 steps from one side of box_a (centre (2.6, 2.7), inflated radius
+  // 0.6 m) to the other in one long step: both nodes are clear, the motion between is not.
+  Scenario s = io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario2.yaml");
+  s.task.steps = 3;
+  s.task.dt = 5.0;
+  s.task.waypoints.clear();
+  const WrenchModel model(
+      s.robot, MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity, s.task.disturbance));
+  Eigen::VectorXd x0(11);
+  x0 << 1.1, 1.5, 1.0, 0.3, 0.7, 1.9, 0.7, 1.9, 2.3, 0.3, 2.3;
+  Eigen::VectorXd x1 = x0, x2 = x0;
+  x1.segment<2>(3) << 1.9, 2.0;  // M1 south-west of box_a
+  x2.segment<2>(3) << 3.3, 3.4;  // M1 north-east of box_a
+  for (const Eigen::VectorXd* x : {&x1, &x2}) {
+    for (const Violation& v : CheckPose(s, model, *x, "node", 0, -1)) {
+      EXPECT_NE(v.kind, "clearance") << v.message;
+    }
+  }
+  Plan plan;
+  plan.nodes = {x0, x1, x2};
+  plan.dt = s.task.dt;
+  plan.margins.assign(3, 0.0);
+  plan.tensions.assign(3, Eigen::VectorXd());
+  const MotionPlan m = ProfilePlan(s, plan, 50.0);
+  bool found = false;
+  for (const Violation& v : m.plan.motion_violations) {
+    if (v.kind == "clearance" && v.message.find("base M1") != std::string::npos &&
+        v.message.find("box_a") != std::string::npos) {
+      found = true;
+      EXPECT_GT(v.time, 5.0);
+      EXPECT_LT(v.time, 10.0);
+    }
+  }
+  EXPECT_TRUE(found);
+}
+
+}  // namespace
+}  // namespace mcdpr
