@@ -208,7 +208,7 @@ TEST(Tipping, WorstCaseHoldsForEveryHeading) {
 
 TEST(Tipping, BaseThatTipsWhateverTheTensionIsReported) {
   // Centre of gravity beyond the front edge: the base tips by itself, and a cable pulling it
-  // further forward cannot hold it. The interval is empty and mu is -infinity, never NaN.
+  // further forward cannot hold it. The interval is empty; mu is finite and negative.
   Robot robot = RingRobot(4);
   robot.bases[0].cog = {0.3, 0.0, 0.35};
   const WrenchModel model = ModelOf(robot);
@@ -216,11 +216,12 @@ TEST(Tipping, BaseThatTipsWhateverTheTensionIsReported) {
   const PoseEvaluation e = model.Evaluate(x);
   EXPECT_TRUE(e.interval_empty);
   EXPECT_TRUE(e.cables[0].interval.empty());
-  EXPECT_FALSE(std::isnan(e.margin.value));
-  EXPECT_EQ(e.margin.value, -std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isfinite(e.margin.value));
+  EXPECT_LE(e.margin.value, -(e.cables[0].interval.lo - e.cables[0].interval.hi));
   EXPECT_FALSE(e.wrench_feasible());
+  EXPECT_FALSE(e.tension.feasible);
   WrenchWorkspace ws = model.MakeWorkspace();
-  EXPECT_EQ(model.CapacityMarginValue(x, ws), -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(model.CapacityMarginValue(x, ws), e.margin.value);
 }
 
 TEST(TensionDistribution, ClosestToMidIntervalAndExact) {

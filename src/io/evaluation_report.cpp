@@ -7,7 +7,8 @@
 namespace mcdpr::io {
 namespace {
 
-// JSON has no infinities: an empty AWS (mu = -inf) is written as null.
+// JSON has no infinities: an interval with an infinite end (a base no tension can hold about
+// an edge) is written as null.
 nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 nlohmann::json Vec(const Eigen::VectorXd& v) {

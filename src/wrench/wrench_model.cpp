@@ -1,5 +1,6 @@
 #include "mcdpr/wrench/wrench_model.h"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -22,13 +23,14 @@ WrenchWorkspace WrenchModel::MakeWorkspace() const {
 }
 
 bool WrenchModel::ComputeIntervals(const Eigen::VectorXd& state, WrenchWorkspace& ws,
-                                   std::vector<CableReport>* reports) const {
+                                   std::vector<CableReport>* reports, double* gap) const {
   if (state.size() != state_size()) {
     throw std::invalid_argument("WrenchModel: state has " + std::to_string(state.size()) +
                                 " entries, expected 3 + 2 * " + std::to_string(num_cables()));
   }
   const ad::V3<double> p(state[0], state[1], state[2]);
   bool ok = true;
+  *gap = 0;
   for (int j = 0; j < num_cables(); ++j) {
     const CableGeometry<double> cable =
         MakeCable(p, state[3 + 2 * j], state[4 + 2 * j], exit_height(j));
@@ -38,7 +40,13 @@ bool WrenchModel::ComputeIntervals(const Eigen::VectorXd& state, WrenchWorkspace
     ws.u.col(j) = u;
     ws.lo[j] = interval.lo;
     ws.hi[j] = interval.hi;
-    ok = ok && !interval.empty();
+    if (interval.empty()) {
+      // No tension keeps this base down: its cable is held at the admissible tension nearest
+      // to its tipping limit, and the gap left is the margin's deficit.
+      ok = false;
+      ws.lo[j] = ws.hi[j] = std::clamp(interval.hi, tension_min_, tension_max_);
+      *gap = std::max(*gap, std::min(interval.lo - interval.hi, tension_max_ - tension_min_));
+    }
     if (reports) reports->push_back(CableReport{cable.length, u, interval, 0, -1});
   }
   return ok;
@@ -47,14 +55,14 @@ bool WrenchModel::ComputeIntervals(const Eigen::VectorXd& state, WrenchWorkspace
 PoseEvaluation WrenchModel::Evaluate(const Eigen::VectorXd& state) const {
   PoseEvaluation out;
   WrenchWorkspace ws = MakeWorkspace();
-  out.interval_empty = !ComputeIntervals(state, ws, &out.cables);
+  double gap = 0;
+  out.interval_empty = !ComputeIntervals(state, ws, &out.cables, &gap);
+  out.aws = ComputeAvailableWrenchSet(ws.u, ws.lo, ws.hi);
+  out.margin = ComputeCapacityMargin(out.aws, rws_);
   if (out.interval_empty) {
-    out.margin.value = -std::numeric_limits<double>::infinity();
-    out.margin.vertex = rws_.center;
-  } else {
-    out.aws = ComputeAvailableWrenchSet(ws.u, ws.lo, ws.hi);
-    out.margin = ComputeCapacityMargin(out.aws, rws_);
-    if (out.margin.value >= 0) out.tension = DistributeTensions(ws.u, rws_.center, ws.lo, ws.hi);
+    out.margin.value = std::min(out.margin.value, -gap);
+  } else if (out.margin.value >= 0) {
+    out.tension = DistributeTensions(ws.u, rws_.center, ws.lo, ws.hi);
   }
   for (int j = 0; j < num_cables(); ++j) {
     CableReport& c = out.cables[j];
@@ -65,14 +73,15 @@ PoseEvaluation WrenchModel::Evaluate(const Eigen::VectorXd& state) const {
 }
 
 double WrenchModel::CapacityMarginValue(const Eigen::VectorXd& state, WrenchWorkspace& ws) const {
-  if (!ComputeIntervals(state, ws, nullptr)) return -std::numeric_limits<double>::infinity();
+  double gap = 0;
+  const bool ok = ComputeIntervals(state, ws, nullptr, &gap);
   double mu = std::numeric_limits<double>::infinity();
   const Eigen::Vector3d& c = rws_.center;
   const Eigen::Vector3d& d = rws_.half_width;
   detail::ForEachFacet(ws.u, ws.lo, ws.hi, [&](const Eigen::Vector3d& n, double offset, int, int) {
     mu = std::min(mu, offset - n.dot(c) - n.cwiseAbs().dot(d));
   });
-  return mu;
+  return ok ? mu : std::min(mu, -gap);
 }
 
 }  // namespace mcdpr

@@ -19,7 +19,7 @@ RequiredWrenchSet MakeRequiredWrenchSet(double mass, double gravity,
                                         const Eigen::Vector3d& disturbance);
 
 struct CapacityMargin {
-  double value = 0;        // mu, N (-infinity when the AWS is empty)
+  double value = 0;        // mu, N (-infinity only for an empty facet list)
   int facet = -1;          // index into AvailableWrenchSet::facets of the limiting facet
   Eigen::Vector3d vertex;  // the limiting RWS vertex, N
 };

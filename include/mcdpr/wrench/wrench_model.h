@@ -25,8 +25,11 @@ struct CableReport {
 
 struct PoseEvaluation {
   std::vector<CableReport> cables;
-  AvailableWrenchSet aws;  // empty when some interval is empty
-  CapacityMargin margin;   // mu, N
+  AvailableWrenchSet aws;
+  // mu, N. When some base tips whatever its tension (interval_empty), that cable is held at the
+  // admissible tension nearest its tipping limit and mu is at most minus the tension gap left
+  // (lo - hi, capped at tension_max - tension_min): finite and negative.
+  CapacityMargin margin;
   TensionDistribution tension;
   bool interval_empty = false;  // some base tips whatever its cable tension
   // mu >= 0 and a tension vector exists: the pose is wrench feasible (Eq. 7-8).
@@ -57,13 +60,14 @@ class WrenchModel {
   // Everything about one configuration. Throws std::invalid_argument on a wrong state size.
   PoseEvaluation Evaluate(const Eigen::VectorXd& state) const;
 
-  // mu alone, N, without heap allocation (-infinity when a base tips whatever its tension).
+  // mu alone, N, without heap allocation (the same value as Evaluate's).
   double CapacityMarginValue(const Eigen::VectorXd& state, WrenchWorkspace& ws) const;
 
  private:
-  // Fills ws.u, ws.lo, ws.hi; returns false when some interval is empty.
+  // Fills ws.u, ws.lo, ws.hi; returns false when some interval is empty (then collapsed, and
+  // *gap is the largest tension gap).
   bool ComputeIntervals(const Eigen::VectorXd& state, WrenchWorkspace& ws,
-                        std::vector<CableReport>* reports) const;
+                        std::vector<CableReport>* reports, double* gap) const;
 
   std::vector<TippingModel> tipping_;
   RequiredWrenchSet rws_;
