@@ -16,20 +16,11 @@ struct EvaluateOptions {
   std::string format = "json";
 };
 
-Eigen::VectorXd StartState(const Scenario& s) {
-  Eigen::VectorXd x(3 + 2 * s.robot.num_bases());
-  x.head<3>() = s.task.start;
-  for (int j = 0; j < s.robot.num_bases(); ++j) x.segment<2>(3 + 2 * j) = s.robot.bases[j].start;
-  return x;
-}
-
 int RunEvaluate(const EvaluateOptions& o) {
   const Scenario scenario = io::LoadScenarioFile(o.scenario);
   std::vector<Eigen::VectorXd> states = {StartState(scenario)};
   if (!o.configs.empty()) states = io::ReadConfigurationsCsv(o.configs, scenario.robot.num_bases());
-  const WrenchModel model(
-      scenario.robot, MakeRequiredWrenchSet(scenario.robot.platform_mass, scenario.robot.gravity,
-                                            scenario.task.disturbance));
+  const WrenchModel model = WrenchModelOf(scenario);
   std::vector<io::EvaluatedConfiguration> items;
   for (const Eigen::VectorXd& x : states) items.push_back({x, model.Evaluate(x)});
   if (o.format == "csv") {

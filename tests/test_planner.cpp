@@ -17,10 +17,7 @@ Scenario Load(const std::string& file) {
   return io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/" + file);
 }
 
-WrenchModel ModelOf(const Scenario& s) {
-  return WrenchModel(
-      s.robot, MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity, s.task.disturbance));
-}
+WrenchModel ModelOf(const Scenario& s) { return WrenchModelOf(s); }
 
 // Plans are cached: several tests look at the same plan.
 const Plan& PlanOf(const std::string& file) {

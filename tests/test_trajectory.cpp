@@ -146,8 +146,7 @@ TEST(MotionCheck, FindsACornerCutBetweenFeasibleNodes) {
   s.task.steps = 3;
   s.task.dt = 5.0;
   s.task.waypoints.clear();
-  const WrenchModel model(
-      s.robot, MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity, s.task.disturbance));
+  const WrenchModel model = WrenchModelOf(s);
   Eigen::VectorXd x0(11);
   x0 << 1.1, 1.5, 1.0, 0.3, 0.7, 1.9, 0.7, 1.9, 2.3, 0.3, 2.3;
   Eigen::VectorXd x1 = x0, x2 = x0;

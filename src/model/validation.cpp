@@ -2,18 +2,14 @@
 
 #include <cmath>
 #include <set>
-#include <sstream>
 
+#include "../common/format.h"
 #include "mcdpr/model/geometry.h"
 
 namespace mcdpr {
 namespace {
 
-std::string Fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+std::string Fmt(double v) { return detail::FormatNumber(v); }
 
 class Checker {
  public:

@@ -14,8 +14,6 @@ namespace {
 // Grid resolution of the routing, m: fine enough for the gaps between inflated obstacles.
 constexpr double kRouteResolution = 0.05;
 
-Eigen::VectorXd StartState(const Scenario& s) { return TaskSpec(s).start; }
-
 // The key nodes: node 0 and every waypoint's node, with their platform positions.
 std::vector<std::pair<int, Eigen::Vector3d>> KeyPlatform(const Scenario& s) {
   std::vector<std::pair<int, Eigen::Vector3d>> keys = {{0, s.task.start}};

@@ -1,19 +1,15 @@
 #include "mcdpr/planning/plan_check.h"
 
 #include <cmath>
-#include <sstream>
 
+#include "../common/format.h"
 #include "mcdpr/model/geometry.h"
 
 namespace mcdpr {
 namespace {
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
+// Three significant digits: messages name the values, the plan file keeps them exactly.
+std::string Num(double v) { return detail::FormatNumber(v, 3); }
 
 // Collects violations at one location (a node or a sample).
 class Collector {

@@ -73,11 +73,7 @@ TranscriptionSpec TaskSpec(const Scenario& s) {
   TranscriptionSpec spec;
   spec.num_nodes = s.task.steps;
   spec.dt = s.task.dt;
-  spec.start.resize(3 + 2 * s.robot.num_bases());
-  spec.start.head<3>() = s.task.start;
-  for (int j = 0; j < s.robot.num_bases(); ++j) {
-    spec.start.segment<2>(3 + 2 * j) = s.robot.bases[j].start;
-  }
+  spec.start = StartState(s);
   for (const Waypoint& w : s.task.waypoints)
     spec.platform_fixed.emplace_back(w.step - 1, w.position);
   spec.max_speed_platform = s.planner.max_speed_platform;

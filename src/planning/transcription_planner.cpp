@@ -1,21 +1,16 @@
 #include "mcdpr/planning/transcription_planner.h"
 
-#include <sstream>
-
+#include "../common/format.h"
 #include "mcdpr/planning/initial_guess.h"
 #include "mcdpr/planning/transcription.h"
 
 namespace mcdpr {
 namespace {
 
-constexpr double kKeyPoseTolerance = 1e-4;
+// Three significant digits: messages name the values, the plan file keeps them exactly.
+std::string Num(double v) { return detail::FormatNumber(v, 3); }
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
+constexpr double kKeyPoseTolerance = 1e-4;
 
 PlanStatus StatusOf(SolverStatus solver, bool constraints_hold) {
   if (constraints_hold)
@@ -50,8 +45,7 @@ std::vector<Violation> UnreachableWaypoints(const Scenario& s) {
 }
 
 Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& options) const {
-  const WrenchModel model(
-      s.robot, MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity, s.task.disturbance));
+  const WrenchModel model = WrenchModelOf(s);
   TranscriptionLayout layout;
   const TranscriptionSpec spec = TaskSpec(s);
   const std::unique_ptr<nlp::Problem> problem = BuildTranscription(s, model, spec, &layout);

@@ -13,9 +13,7 @@ bool Planned(const Plan& plan) {  // the nodes meet every constraint
 
 MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate) {
   MotionPlan out{scenario, std::move(plan), {}, {}};
-  const WrenchModel model(
-      scenario.robot, MakeRequiredWrenchSet(scenario.robot.platform_mass, scenario.robot.gravity,
-                                            scenario.task.disturbance));
+  const WrenchModel model = WrenchModelOf(scenario);
   const MotionProfile profile(out.plan.nodes, scenario.task.dt);
   out.samples = profile.Sample(sample_rate);
   out.commands = MakeCommands(scenario, model, out.samples);

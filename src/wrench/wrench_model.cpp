@@ -84,4 +84,16 @@ double WrenchModel::CapacityMarginValue(const Eigen::VectorXd& state, WrenchWork
   return ok ? mu : std::min(mu, -gap);
 }
 
+WrenchModel WrenchModelOf(const Scenario& s) {
+  return WrenchModel(
+      s.robot, MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity, s.task.disturbance));
+}
+
+Eigen::VectorXd StartState(const Scenario& s) {
+  Eigen::VectorXd x(3 + 2 * s.robot.num_bases());
+  x.head<3>() = s.task.start;
+  for (int j = 0; j < s.robot.num_bases(); ++j) x.segment<2>(3 + 2 * j) = s.robot.bases[j].start;
+  return x;
+}
+
 }  // namespace mcdpr

@@ -74,4 +74,10 @@ class WrenchModel {
   double tension_min_, tension_max_;
 };
 
+// The wrench model of a scenario: its robot, and its platform weight +- disturbance as RWS.
+WrenchModel WrenchModelOf(const Scenario& scenario);
+
+// The scenario's start configuration: task.start and every base's start (layout above).
+Eigen::VectorXd StartState(const Scenario& scenario);
+
 }  // namespace mcdpr
