@@ -113,8 +113,7 @@ int RunPlan(const PlanOptions& o) {
     std::cerr << "between nodes: " << v.message << "\n";
   }
   for (const Violation& v : plan.warnings) std::cerr << "warning: " << v.message << "\n";
-  const bool planned = plan.status == PlanStatus::kOptimal || plan.status == PlanStatus::kFeasible;
-  return planned ? kExitOk : kExitNotPlanned;
+  return Planned(plan.status) ? kExitOk : kExitNotPlanned;
 }
 
 }  // namespace

@@ -23,6 +23,11 @@ void Problem::AddConstraint(std::unique_ptr<Component> constraint) {
 
 void Problem::AddCost(std::unique_ptr<Component> cost) {
   if (cost->rows() != 1) throw std::logic_error("cost term '" + cost->name() + "' must have 1 row");
+  const int nnz = cost->JacobianNonzeros();
+  std::vector<int> rows(nnz), cols(nnz);
+  cost->JacobianStructure(rows.data(), cols.data());
+  cost_cols_.push_back(std::move(cols));
+  cost_scratch_.resize(std::max<std::size_t>(cost_scratch_.size(), nnz));
   costs_.push_back(std::move(cost));
 }
 
@@ -44,13 +49,10 @@ double Problem::Objective(const double* x) const {
 
 void Problem::ObjectiveGradient(const double* x, double* gradient) const {
   std::fill(gradient, gradient + num_variables(), 0.0);
-  for (const auto& cost : costs_) {
-    const int nnz = cost->JacobianNonzeros();
-    std::vector<int> rows(nnz), cols(nnz);
-    std::vector<double> values(nnz);
-    cost->JacobianStructure(rows.data(), cols.data());
-    cost->JacobianValues(x, values.data());
-    for (int k = 0; k < nnz; ++k) gradient[cols[k]] += values[k];
+  for (std::size_t c = 0; c < costs_.size(); ++c) {
+    costs_[c]->JacobianValues(x, cost_scratch_.data());
+    const std::vector<int>& cols = cost_cols_[c];
+    for (std::size_t k = 0; k < cols.size(); ++k) gradient[cols[k]] += cost_scratch_[k];
   }
 }
 

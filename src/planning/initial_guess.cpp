@@ -66,8 +66,7 @@ Eigen::VectorXd KeyPose(const Scenario& s, const WrenchModel& model, const NlpSo
     const Eigen::VectorXd guess = CarriedFormation(previous, platform, degrees * M_PI / 180);
     FillInitialPoint(s, model, layout, {previous, guess}, spec.dt, problem->initial_point());
     const SolverResult r = solver(*problem, options);
-    const bool ok = r.status == SolverStatus::kSolved || r.status == SolverStatus::kAcceptable;
-    if (ok && r.objective < best_objective) {
+    if (Converged(r.status) && r.objective < best_objective) {
       best_objective = r.objective;
       best = NodesOf(layout, r.x.data())[1];
     }

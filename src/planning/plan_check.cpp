@@ -109,6 +109,21 @@ std::vector<Violation> CheckPose(const Scenario& s, const WrenchModel& model,
   return out;
 }
 
+std::vector<Violation> CheckSpeeds(const Scenario& s, const Eigen::VectorXd& v,
+                                   const std::string& where, int step, double time, double tol) {
+  std::vector<Violation> out;
+  Collector c(where, step, time, tol, out);
+  for (int k = 0; k < v.size(); ++k) {
+    const bool platform = k < 3;
+    const std::string what =
+        platform ? std::string("platform speed along ") + kAxes[k]
+                 : "base " + s.robot.bases[(k - 3) / 2].name + " speed along " + kAxes[(k - 3) % 2];
+    c.Upper("speed", what, std::abs(v[k]), "max_speed",
+            platform ? s.planner.max_speed_platform : s.planner.max_speed_base, " m/s");
+  }
+  return out;
+}
+
 std::vector<Violation> CheckNodes(const Scenario& s, const WrenchModel& model,
                                   const std::vector<Eigen::VectorXd>& nodes, double tol) {
   std::vector<Violation> out;
@@ -141,15 +156,9 @@ std::vector<Violation> CheckNodes(const Scenario& s, const WrenchModel& model,
       // The start is given: only its floor and height are the plan's business.
       continue;
     }
-    const Eigen::VectorXd v = (x - nodes[i - 1]) / s.task.dt;
-    for (int k = 0; k < v.size(); ++k) {
-      const bool platform = k < 3;
-      const std::string what = platform ? std::string("platform speed along ") + kAxes[k]
-                                        : "base " + s.robot.bases[(k - 3) / 2].name +
-                                              " speed along " + kAxes[(k - 3) % 2];
-      c.Upper("speed", what, std::abs(v[k]), "max_speed",
-              platform ? s.planner.max_speed_platform : s.planner.max_speed_base, " m/s");
-    }
+    const std::vector<Violation> speed =
+        CheckSpeeds(s, (x - nodes[i - 1]) / s.task.dt, NodeName(s, i), i + 1, -1, tol);
+    out.insert(out.end(), speed.begin(), speed.end());
     const std::vector<Violation> pose = CheckPose(s, model, x, NodeName(s, i), i + 1, -1, tol);
     out.insert(out.end(), pose.begin(), pose.end());
   }

@@ -46,9 +46,6 @@ std::vector<Violation> UnreachableWaypoints(const Scenario& s) {
 
 Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& options) const {
   const WrenchModel model = WrenchModelOf(s);
-  TranscriptionLayout layout;
-  const TranscriptionSpec spec = TaskSpec(s);
-  const std::unique_ptr<nlp::Problem> problem = BuildTranscription(s, model, spec, &layout);
 
   // A waypoint out of the cables' reach is infeasible whatever the bases do: no solve needed.
   const std::vector<Violation> unreachable = UnreachableWaypoints(s);
@@ -61,6 +58,9 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
     return plan;
   }
 
+  TranscriptionLayout layout;
+  const TranscriptionSpec spec = TaskSpec(s);
+  const std::unique_ptr<nlp::Problem> problem = BuildTranscription(s, model, spec, &layout);
   InitialGuess guess;
   if (options.warm_start) {
     guess = {*options.warm_start, "warm start"};

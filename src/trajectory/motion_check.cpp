@@ -86,17 +86,8 @@ MotionCheck CheckMotion(const Scenario& s, const WrenchModel& model,
                    const std::string& text) {
       to.push_back(Violation{step, kind, amount, where + ": " + text, m.t});
     };
-    for (int c = 0; c < m.v.size(); ++c) {
-      const bool platform = c < 3;
-      const double limit = platform ? s.planner.max_speed_platform : s.planner.max_speed_base;
-      if (std::abs(m.v[c]) > limit + kCheckTolerance) {
-        char text[128];
-        std::snprintf(text, sizeof text, "%s speed along %c %.3g m/s > max_speed %.3g m/s",
-                      platform ? "platform" : ("base " + s.robot.bases[(c - 3) / 2].name).c_str(),
-                      "xyz"[platform ? c : (c - 3) % 2], std::abs(m.v[c]), limit);
-        add(all, "speed", std::abs(m.v[c]) - limit, text);
-      }
-    }
+    const std::vector<Violation> speed = CheckSpeeds(s, m.v, where, step, m.t);
+    all.insert(all.end(), speed.begin(), speed.end());
     for (int j = 0; j < p; ++j) {
       const BaseSpec& base = s.robot.bases[j];
       const BaseCommand& cmd = commands[k].bases[j];

@@ -3,13 +3,6 @@
 #include "mcdpr/model/resample.h"
 
 namespace mcdpr {
-namespace {
-
-bool Planned(const Plan& plan) {  // the nodes meet every constraint
-  return plan.status == PlanStatus::kOptimal || plan.status == PlanStatus::kFeasible;
-}
-
-}  // namespace
 
 MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate) {
   MotionPlan out{scenario, std::move(plan), {}, {}};
@@ -31,7 +24,7 @@ MotionPlan PlanMotion(const Planner& planner, const Scenario& scenario,
   for (int refinement = 0;; ++refinement) {
     Plan plan = planner.Solve(task, opts);
     plan.refinements = refinement;
-    const bool nodes_ok = Planned(plan);
+    const bool nodes_ok = Planned(plan.status);
     MotionPlan out = ProfilePlan(task, std::move(plan), sample_rate);
     if (!nodes_ok || out.plan.motion_violations.empty() || refinement == max_refinements) {
       return out;

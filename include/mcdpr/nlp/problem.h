@@ -68,6 +68,10 @@ class Problem {
   mutable std::vector<int> hessian_rows_, hessian_cols_;
   mutable std::vector<double> hessian_scratch_;
 
+  // Columns of every cost term's gradient entries (fixed pattern), and scratch for their values.
+  std::vector<std::vector<int>> cost_cols_;
+  mutable std::vector<double> cost_scratch_;
+
   std::vector<int> row_offset_;
   int num_rows_ = 0;
 };

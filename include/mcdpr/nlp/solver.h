@@ -47,6 +47,11 @@ enum class SolverStatus {
 
 std::string ToString(SolverStatus status);
 
+// The solver converged (to its tolerance or to its acceptable level).
+inline bool Converged(SolverStatus status) {
+  return status == SolverStatus::kSolved || status == SolverStatus::kAcceptable;
+}
+
 struct SolverResult {
   std::string solver;  // which solver answered
   SolverStatus status = SolverStatus::kFailed;

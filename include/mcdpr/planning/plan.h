@@ -19,6 +19,11 @@ enum class PlanStatus {
 
 std::string ToString(PlanStatus status);
 
+// Every constraint holds at the nodes (optimal or feasible).
+inline bool Planned(PlanStatus status) {
+  return status == PlanStatus::kOptimal || status == PlanStatus::kFeasible;
+}
+
 // One broken constraint, with a message such as
 // "waypoint P2 (step 32): cable 3 length 2.71 m > length_max 2.5 m".
 struct Violation {

@@ -23,4 +23,9 @@ std::vector<Violation> CheckPose(const Scenario& scenario, const WrenchModel& mo
                                  const Eigen::VectorXd& x, const std::string& where, int step,
                                  double time, double tolerance = kCheckTolerance);
 
+// The per-axis speed bounds (Eq. 19) on a velocity v in the configuration layout (m/s).
+std::vector<Violation> CheckSpeeds(const Scenario& scenario, const Eigen::VectorXd& v,
+                                   const std::string& where, int step, double time,
+                                   double tolerance = kCheckTolerance);
+
 }  // namespace mcdpr
