@@ -35,6 +35,7 @@ struct PlanOptions {
   bool quiet = false;
   double rate = kDefaultSampleRate;
   int refinements = kDefaultRefinements;
+  int repairs = kDefaultRepairs;
   std::string hessian = "exact";
   std::vector<std::string> ipopt_options;
   bool verbose = false;
@@ -88,7 +89,8 @@ int RunPlan(const PlanOptions& o) {
     return !g_stop.load();
   };
   const TranscriptionPlanner planner(SolveWithIpopt);
-  const MotionPlan motion = PlanMotion(planner, scenario, options, o.rate, o.refinements);
+  const MotionPlan motion =
+      PlanMotion(planner, scenario, options, o.rate, o.refinements, o.repairs);
   const Plan& plan = motion.plan;
   if (g_stop) {
     std::cerr << "interrupted: no plan written\n";
@@ -104,10 +106,11 @@ int RunPlan(const PlanOptions& o) {
                           io::PlanToJson(motion.scenario, plan).dump(1) + "\n");
   double min_mu = std::numeric_limits<double>::infinity();
   for (std::size_t i = 1; i < plan.margins.size(); ++i) min_mu = std::min(min_mu, plan.margins[i]);
-  std::printf("%s: %s, objective %.6f, min mu %.4f N, %d iterations, %.3f s solve, N = %d%s\n",
-              scenario.name.c_str(), ToString(plan.status).c_str(), plan.objective, min_mu,
-              plan.solver.iterations, plan.solver.wall_time_s, motion.scenario.task.steps,
-              plan.refinements ? " (refined)" : "");
+  std::printf(
+      "%s: %s, objective %.6f, min mu %.4f N, %d iterations, %.3f s solve, N = %d, %d repairs%s\n",
+      scenario.name.c_str(), ToString(plan.status).c_str(), plan.objective, min_mu,
+      plan.solver.iterations, plan.solver.wall_time_s, motion.scenario.task.steps, plan.repairs,
+      plan.refinements ? " (refined)" : "");
   for (const Violation& v : plan.violations) std::cerr << "violated: " << v.message << "\n";
   for (const Violation& v : plan.motion_violations) {
     std::cerr << "between nodes: " << v.message << "\n";
@@ -145,6 +148,10 @@ void AddPlanCommand(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--refinements", o->refinements,
                   "Times N may be doubled to make the motion feasible between the nodes")
       ->check(CLI::Range(0, 4));
+  cmd->add_option("--repairs", o->repairs,
+                  "Times the nodes may be planned again with bounds tightened where the motion "
+                  "breaks them between the nodes")
+      ->check(CLI::Range(0, 50));
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr");
   cmd->add_flag("-v,--verbose", o->verbose, "IPOPT's own iteration output");
   cmd->callback([o, &run] { run = [o] { return RunPlan(*o); }; });

@@ -32,7 +32,7 @@ std::string TrajectoryCsv(const MotionPlan& m) {
         s << ",px_m,py_m,pz_m,vx_m_s,vy_m_s,vz_m_s";
         for (const BaseSpec& b : m.scenario.robot.bases) {
           s << "," << b.name << "_x_m," << b.name << "_y_m," << b.name << "_heading_rad," << b.name
-            << "_speed_m_s," << b.name << "_yaw_rate_rad_s";
+            << "_speed_m_s," << b.name << "_yaw_rate_rad_s," << b.name << "_tracking_error_m";
         }
       },
       [&](std::ostream& s, std::size_t k) {
@@ -41,8 +41,9 @@ std::string TrajectoryCsv(const MotionPlan& m) {
         for (int c = 0; c < 3; ++c) s << "," << x.v[c];
         for (int j = 0; j < p; ++j) {
           const BaseCommand& b = m.commands[k].bases[j];
-          s << "," << x.x[3 + 2 * j] << "," << x.x[4 + 2 * j] << "," << b.heading << "," << b.speed
-            << "," << b.yaw_rate;
+          const Eigen::Vector2d planned = x.x.segment<2>(3 + 2 * j);
+          s << "," << planned.x() << "," << planned.y() << "," << b.heading << "," << b.speed << ","
+            << b.yaw_rate << "," << (b.position - planned).norm();
         }
       });
 }
@@ -53,7 +54,7 @@ std::string WheelsCsv(const MotionPlan& m) {
       [&](std::ostream& s) {
         for (const BaseSpec& b : m.scenario.robot.bases) {
           s << "," << b.name << "_left_rad_s," << b.name << "_right_rad_s," << b.name
-            << "_over_limit";
+            << "_saturated";
         }
       },
       [&](std::ostream& s, std::size_t k) {

@@ -56,7 +56,8 @@ nlohmann::json PlanToJson(const Scenario& s, const Plan& plan) {
     j["motion"] = {{"feasible", plan.motion_violations.empty()},
                    {"violations", list(plan.motion_violations)},
                    {"warnings", list(plan.warnings)},
-                   {"refinements", plan.refinements}};
+                   {"refinements", plan.refinements},
+                   {"repairs", plan.repairs}};
   }
   return j;
 }

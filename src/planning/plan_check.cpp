@@ -19,21 +19,23 @@ class Collector {
 
   // Adds a violation when value > bound + tol (Upper) or value < bound - tol (Lower).
   void Upper(const std::string& kind, const std::string& what, double value,
-             const std::string& bound_name, double bound, const std::string& unit) {
+             const std::string& bound_name, double bound, const std::string& unit,
+             int component = -1) {
     if (value > bound + tol_) {
       Add(kind, value - bound,
-          what + " " + Num(value) + unit + " > " + bound_name + " " + Num(bound) + unit);
+          what + " " + Num(value) + unit + " > " + bound_name + " " + Num(bound) + unit, component);
     }
   }
   void Lower(const std::string& kind, const std::string& what, double value,
-             const std::string& bound_name, double bound, const std::string& unit) {
+             const std::string& bound_name, double bound, const std::string& unit,
+             int component = -1) {
     if (value < bound - tol_) {
       Add(kind, bound - value,
-          what + " " + Num(value) + unit + " < " + bound_name + " " + Num(bound) + unit);
+          what + " " + Num(value) + unit + " < " + bound_name + " " + Num(bound) + unit, component);
     }
   }
-  void Add(const std::string& kind, double amount, const std::string& text) {
-    out_.push_back(Violation{step_, kind, amount, where_ + ": " + text, time_});
+  void Add(const std::string& kind, double amount, const std::string& text, int component = -1) {
+    out_.push_back(Violation{step_, kind, amount, where_ + ": " + text, time_, component});
   }
 
  private:
@@ -67,16 +69,17 @@ std::vector<Violation> CheckPose(const Scenario& s, const WrenchModel& model,
   const Eigen::Vector3d pos = x.head<3>();
   for (int a = 0; a < 2; ++a) {
     const std::string ax(1, kAxes[a]);
-    c.Lower("floor", "platform " + ax, pos[a], "floor min", env.floor_min[a], " m");
-    c.Upper("floor", "platform " + ax, pos[a], "floor max", env.floor_max[a], " m");
+    c.Lower("floor", "platform " + ax, pos[a], "floor min", env.floor_min[a], " m", a);
+    c.Upper("floor", "platform " + ax, pos[a], "floor max", env.floor_max[a], " m", a);
     for (int j = 0; j < p; ++j) {
       const std::string what = "base " + s.robot.bases[j].name + " " + ax;
-      c.Lower("floor", what, x[3 + 2 * j + a], "floor min", env.floor_min[a], " m");
-      c.Upper("floor", what, x[3 + 2 * j + a], "floor max", env.floor_max[a], " m");
+      const int k = 3 + 2 * j + a;
+      c.Lower("floor", what, x[k], "floor min", env.floor_min[a], " m", k);
+      c.Upper("floor", what, x[k], "floor max", env.floor_max[a], " m", k);
     }
   }
-  c.Lower("platform_z", "platform z", pos.z(), "platform_z min", s.planner.platform_z_min, " m");
-  c.Upper("platform_z", "platform z", pos.z(), "platform_z max", s.planner.platform_z_max, " m");
+  c.Lower("platform_z", "platform z", pos.z(), "platform_z min", s.planner.platform_z_min, " m", 2);
+  c.Upper("platform_z", "platform z", pos.z(), "platform_z max", s.planner.platform_z_max, " m", 2);
   const PoseEvaluation e = model.Evaluate(x);
   for (int j = 0; j < p; ++j) {
     const std::string& name = s.robot.bases[j].name;
@@ -95,7 +98,7 @@ std::vector<Violation> CheckPose(const Scenario& s, const WrenchModel& model,
     const double clearance = InflatedClearance(b, Inflation(s.robot.bases[j], env), env, &nearest);
     c.Lower("clearance",
             "base " + name + " clearance to the inflated " + ObstacleName(env, nearest), clearance,
-            "zero", 0.0, " m");
+            "zero", 0.0, " m", 3 + 2 * j);
     if (e.cables[j].interval.empty()) {
       c.Add("tipping", 1.0, "base " + name + " tips whatever its cable tension");
     }
@@ -119,7 +122,7 @@ std::vector<Violation> CheckSpeeds(const Scenario& s, const Eigen::VectorXd& v,
         platform ? std::string("platform speed along ") + kAxes[k]
                  : "base " + s.robot.bases[(k - 3) / 2].name + " speed along " + kAxes[(k - 3) % 2];
     c.Upper("speed", what, std::abs(v[k]), "max_speed",
-            platform ? s.planner.max_speed_platform : s.planner.max_speed_base, " m/s");
+            platform ? s.planner.max_speed_platform : s.planner.max_speed_base, " m/s", k);
   }
   return out;
 }

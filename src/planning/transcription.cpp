@@ -92,6 +92,11 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
     throw std::invalid_argument("the planner supports 3 to " + std::to_string(kMaxPlannerBases) +
                                 " bases (the scenario has " + std::to_string(p) + ")");
   }
+  const Tightening& t = spec.tightening;
+  for (const auto* per_node : {&t.speed_scale, &t.bound_margin, &t.clearance_margin}) {
+    if (!per_node->empty() && static_cast<int>(per_node->size()) != n)
+      throw std::invalid_argument("tightening: one entry per node expected");
+  }
   auto problem = std::make_unique<nlp::Problem>();
   TranscriptionLayout layout;
   layout.num_nodes = n;
@@ -103,6 +108,7 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
   layout.capacities = problem->AddVariables("capacities", (n - 1) * p);
 
   // Bounds (Eq. 14, 19): the start is fixed, then floor, platform height, speeds, waypoints.
+  const Tightening& tight = spec.tightening;
   auto& lo = problem->variable_lower();
   auto& hi = problem->variable_upper();
   const Environment& env = s.environment;
@@ -121,10 +127,16 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
         lo[v] = s.planner.platform_z_min;
         hi[v] = s.planner.platform_z_max;
       }
+      if (!tight.bound_margin.empty()) {
+        const double margin = std::min(tight.bound_margin[i][c], 0.5 * (hi[v] - lo[v]));
+        lo[v] += margin;
+        hi[v] -= margin;
+      }
     }
     if (i == 0) continue;
     for (int c = 0; c < size; ++c) {
-      const double vmax = c < 3 ? spec.max_speed_platform : spec.max_speed_base;
+      double vmax = c < 3 ? spec.max_speed_platform : spec.max_speed_base;
+      if (!tight.speed_scale.empty()) vmax *= tight.speed_scale[i][c];
       lo[layout.Velocity(i, c)] = -vmax;
       hi[layout.Velocity(i, c)] = vmax;
     }
@@ -154,14 +166,24 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
   }
   problem->AddConstraint(Block("base_distance", std::move(distance)));
 
-  ClearanceElement clearance{layout, {}};
+  ClearanceElement clearance{layout, {}, {}};
+  bool any_region = false;
   for (int j = 0; j < p; ++j) {
-    for (const KeepOutRegion& r : MakeKeepOutRegions(env, Inflation(s.robot.bases[j], env))) {
-      clearance.base_region.emplace_back(j, r);
+    clearance.regions.push_back(MakeKeepOutRegions(env, Inflation(s.robot.bases[j], env)));
+    any_region = any_region || !clearance.regions.back().empty();
+  }
+  clearance.lower.assign(clearance.num_elements(), 1.0);
+  if (!tight.clearance_margin.empty()) {
+    for (int e = 0; e < clearance.num_elements(); ++e) {
+      // rho grows by distance / semi-axis away from a region, so a margin over the smallest
+      // semi-axis is at least that margin in distance from every region.
+      double smallest = nlp::kInfinity;
+      for (const KeepOutRegion& r : clearance.regions[clearance.Base(e)])
+        smallest = std::min(smallest, r.semi_axes.minCoeff());
+      clearance.lower[e] += tight.clearance_margin[clearance.Node(e)][clearance.Base(e)] / smallest;
     }
   }
-  if (!clearance.base_region.empty())
-    problem->AddConstraint(Block("clearance", std::move(clearance)));
+  if (any_region) problem->AddConstraint(Block("clearance", std::move(clearance)));
 
   TippingElement tipping{layout, {}, {}};
   for (int j = 0; j < p; ++j) {

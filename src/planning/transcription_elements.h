@@ -130,28 +130,35 @@ struct BaseDistanceElement {
   }
 };
 
-// A base outside a keep-out region (Eq. 18).
+// A base outside every keep-out region (Eq. 18), one row per base and node: the soft minimum
+// (sum_k rho_k^-Q)^(-1/Q) >= 1 of the regions' radii. It lies below min_k rho_k, so it is
+// conservative, and equals it near a single region; one row instead of one per region keeps the
+// KKT system small (IPOPT's cost per iteration grows with its rows).
 struct ClearanceElement {
   static constexpr int kVars = 2;
+  static constexpr double kSoftMinExponent = 16;  // Q
   TranscriptionLayout layout;
-  std::vector<std::pair<int, KeepOutRegion>> base_region;  // per node: (base, region)
-  int num_elements() const { return (layout.num_nodes - 1) * static_cast<int>(base_region.size()); }
+  std::vector<std::vector<KeepOutRegion>> regions;  // per base
+  std::vector<double> lower;                        // per element: 1, or more for a margin
+  int num_elements() const { return (layout.num_nodes - 1) * layout.num_bases; }
   int rows_per_element() const { return 1; }
-  int Node(int e) const { return 1 + e / static_cast<int>(base_region.size()); }
-  const std::pair<int, KeepOutRegion>& Which(int e) const {
-    return base_region[e % base_region.size()];
-  }
+  int Node(int e) const { return 1 + e / layout.num_bases; }
+  int Base(int e) const { return e % layout.num_bases; }
   void Variables(int e, int* index) const {
-    for (int a = 0; a < 2; ++a) index[a] = layout.Base(Node(e), Which(e).first, a);
+    for (int a = 0; a < 2; ++a) index[a] = layout.Base(Node(e), Base(e), a);
   }
-  void RowBounds(int, int, double* lo, double* hi) const { *lo = 1.0, *hi = nlp::kInfinity; }
+  void RowBounds(int e, int, double* lo, double* hi) const { *lo = lower[e], *hi = nlp::kInfinity; }
   template <class T>
   void Evaluate(int e, const T* v, T* out) const {
-    out[0] = Which(e).second.Radius(v[0], v[1]);
+    using std::pow;
+    T sum = T(0.0);
+    for (const KeepOutRegion& r : regions[Base(e)])
+      sum = sum + pow(r.Radius(v[0], v[1]), -kSoftMinExponent);
+    out[0] = pow(sum, -1.0 / kSoftMinExponent);
   }
   std::string Label(int e, int) const {
-    return Step(Node(e)) + ": base " + std::to_string(Which(e).first + 1) + " clear of " +
-           Which(e).second.name;
+    return Step(Node(e)) + ": base " + std::to_string(Base(e) + 1) +
+           " clear of every table and obstacle";
   }
 };
 

@@ -59,7 +59,8 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
   }
 
   TranscriptionLayout layout;
-  const TranscriptionSpec spec = TaskSpec(s);
+  TranscriptionSpec spec = TaskSpec(s);
+  spec.tightening = options.tightening;
   const std::unique_ptr<nlp::Problem> problem = BuildTranscription(s, model, spec, &layout);
   InitialGuess guess;
   if (options.warm_start) {

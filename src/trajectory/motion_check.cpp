@@ -83,21 +83,22 @@ MotionCheck CheckMotion(const Scenario& s, const WrenchModel& model,
       all.insert(all.end(), pose.begin(), pose.end());
     }
     auto add = [&](std::vector<Violation>& to, const std::string& kind, double amount,
-                   const std::string& text) {
-      to.push_back(Violation{step, kind, amount, where + ": " + text, m.t});
+                   const std::string& text, int component = -1) {
+      to.push_back(Violation{step, kind, amount, where + ": " + text, m.t, component});
     };
     const std::vector<Violation> speed = CheckSpeeds(s, m.v, where, step, m.t);
     all.insert(all.end(), speed.begin(), speed.end());
     for (int j = 0; j < p; ++j) {
       const BaseSpec& base = s.robot.bases[j];
       const BaseCommand& cmd = commands[k].bases[j];
-      if (cmd.wheel_limit_exceeded) {
-        const double w = std::max(std::abs(cmd.wheel_left), std::abs(cmd.wheel_right));
+      // The wheel commands stay within max_wheel_speed; what the limits and the unicycle's
+      // constraints cost shows as the distance between the driven and the planned position.
+      const double error = (cmd.position - m.x.segment<2>(3 + 2 * j)).norm();
+      if (error > kTrackingTolerance) {
         char text[128];
-        std::snprintf(text, sizeof text,
-                      "base %s wheel speed %.3g rad/s > max_wheel_speed %.3g rad/s",
-                      base.name.c_str(), w, base.max_wheel_speed);
-        add(all, "wheel_speed", w - base.max_wheel_speed, text);
+        std::snprintf(text, sizeof text, "base %s tracking error %.3g m > %.3g m",
+                      base.name.c_str(), error, kTrackingTolerance);
+        add(all, "tracking", error - kTrackingTolerance, text, 3 + 2 * j);
       }
       const Eigen::Vector3d a(m.x[3 + 2 * j], m.x[4 + 2 * j], base.exit_height);
       const Eigen::Vector3d pos = m.x.head<3>();
@@ -114,6 +115,7 @@ MotionCheck CheckMotion(const Scenario& s, const WrenchModel& model,
     }
   }
   result.violations = Grouped(all);
+  result.per_sample = std::move(all);
   result.warnings = Grouped(crossings);
   return result;
 }

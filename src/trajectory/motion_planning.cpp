@@ -1,40 +1,111 @@
 #include "mcdpr/trajectory/motion_planning.h"
 
+#include <algorithm>
+#include <optional>
+
 #include "mcdpr/model/resample.h"
 
 namespace mcdpr {
 
+namespace {
+
+// Slack added to every tightening, so that the next plan clears the bound rather than touches it.
+constexpr double kSpeedSlack = 0.97;       // factor
+constexpr double kBoundSlack = 1e-3;       // m
+constexpr double kClearanceSlack = 2e-3;   // m
+constexpr double kTrackingSlowdown = 0.8;  // factor on a base's max_speed where it lags
+constexpr int kReach = 2;                  // nodes tightened on each side of a violating interval
+
+}  // namespace
+
+bool TightenAround(const Scenario& task, const std::vector<Violation>& sample_violations,
+                   Tightening& t) {
+  const int n = task.task.steps, p = task.robot.num_bases(), size = 3 + 2 * p;
+  if (t.speed_scale.empty()) t.speed_scale.assign(n, Eigen::VectorXd::Ones(size));
+  if (t.bound_margin.empty()) t.bound_margin.assign(n, Eigen::VectorXd::Zero(size));
+  if (t.clearance_margin.empty()) t.clearance_margin.assign(n, Eigen::VectorXd::Zero(p));
+  // The worst demand of this round per node and component, applied once.
+  std::vector<Eigen::VectorXd> scale(n, Eigen::VectorXd::Ones(size));
+  std::vector<Eigen::VectorXd> margin(n, Eigen::VectorXd::Zero(size));
+  std::vector<Eigen::VectorXd> clearance(n, Eigen::VectorXd::Zero(p));
+  bool any = false;
+  for (const Violation& v : sample_violations) {
+    if (v.time < 0 || v.component < 0 || v.component >= size) continue;
+    const int k = v.component, j = (k - 3) / 2;
+    // The spline between nodes i and i + 1 depends mostly on the nodes nearest to them.
+    const int i = std::clamp(static_cast<int>(v.time / task.task.dt), 0, n - 2);
+    for (int node = std::max(1, i - kReach + 1); node <= std::min(n - 1, i + kReach); ++node) {
+      if (v.kind == "speed") {
+        const double bound = k < 3 ? task.planner.max_speed_platform : task.planner.max_speed_base;
+        scale[node][k] = std::min(scale[node][k], kSpeedSlack * bound / (bound + v.amount));
+      } else if (v.kind == "floor" || v.kind == "platform_z") {
+        margin[node][k] = std::max(margin[node][k], v.amount + kBoundSlack);
+      } else if (v.kind == "clearance") {
+        clearance[node][j] = std::max(clearance[node][j], v.amount + kClearanceSlack);
+      } else if (v.kind == "tracking") {
+        scale[node].segment<2>(3 + 2 * j).setConstant(kTrackingSlowdown);
+      } else {
+        continue;
+      }
+      any = true;
+    }
+  }
+  for (int node = 0; node < n; ++node) {
+    t.speed_scale[node] = t.speed_scale[node].cwiseProduct(scale[node]);
+    t.bound_margin[node] += margin[node];
+    t.clearance_margin[node] += clearance[node];
+  }
+  return any;
+}
+
 MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate) {
-  MotionPlan out{scenario, std::move(plan), {}, {}};
+  MotionPlan out{scenario, std::move(plan), {}, {}, {}};
   const WrenchModel model = WrenchModelOf(scenario);
   const MotionProfile profile(out.plan.nodes, scenario.task.dt);
   out.samples = profile.Sample(sample_rate);
   out.commands = MakeCommands(scenario, model, out.samples);
-  const MotionCheck check = CheckMotion(scenario, model, out.samples, out.commands);
+  MotionCheck check = CheckMotion(scenario, model, out.samples, out.commands);
   out.plan.motion_checked = true;
   out.plan.motion_violations = check.violations;
   out.plan.warnings = check.warnings;
+  out.sample_violations = std::move(check.per_sample);
   return out;
 }
 
 MotionPlan PlanMotion(const Planner& planner, const Scenario& scenario,
-                      const PlannerOptions& options, double sample_rate, int max_refinements) {
+                      const PlannerOptions& options, double sample_rate, int max_refinements,
+                      int max_repairs) {
   Scenario task = scenario;
   PlannerOptions opts = options;
   for (int refinement = 0;; ++refinement) {
-    Plan plan = planner.Solve(task, opts);
-    plan.refinements = refinement;
-    const bool nodes_ok = Planned(plan.status);
-    MotionPlan out = ProfilePlan(task, std::move(plan), sample_rate);
-    if (!nodes_ok || out.plan.motion_violations.empty() || refinement == max_refinements) {
-      return out;
+    std::optional<MotionPlan> best;  // the last motion whose nodes were planned
+    for (int repair = 0;; ++repair) {
+      Plan plan = planner.Solve(task, opts);
+      plan.refinements = refinement;
+      plan.repairs = repair;
+      // A repair must converge with its tightened bounds; else the motion before it is the answer.
+      const bool accepted =
+          repair == 0 ? Planned(plan.status) : plan.status == PlanStatus::kOptimal;
+      MotionPlan out = ProfilePlan(task, std::move(plan), sample_rate);
+      if (!accepted) {
+        if (best) break;
+        return out;
+      }
+      const bool done = out.plan.motion_violations.empty();
+      best = std::move(out);
+      if (done || repair == max_repairs ||
+          !TightenAround(task, best->sample_violations, opts.tightening))
+        break;
+      opts.warm_start = best->plan.nodes;
     }
+    if (best->plan.motion_violations.empty() || refinement == max_refinements) return *best;
     // Twice as fine, warm-started from the motion at the new node times.
-    const MotionProfile profile(out.plan.nodes, task.task.dt);
+    const MotionProfile profile(best->plan.nodes, task.task.dt);
     task = Resampled(task, 2 * (task.task.steps - 1) + 1, task.task.dt / 2);
     std::vector<Eigen::VectorXd> start;
     for (int i = 0; i < task.task.steps; ++i) start.push_back(profile.At(i * task.task.dt).x);
     opts.warm_start = start;
+    opts.tightening = {};
   }
 }
 

@@ -1,15 +1,65 @@
 #include "mcdpr/trajectory/robot_commands.h"
 
 #include <cmath>
+#include <optional>
 
 namespace mcdpr {
 namespace {
 
 constexpr double kStopped = 1e-4;  // m/s: below this a base holds its heading
+// Position feedback of the tracking controller, 1/s: an error is halved in about 0.14 s, slow
+// enough not to chatter at 100 Hz, fast enough to stay within millimetres of the reference.
+constexpr double kPositionGain = 5.0;
+// Below kSlow (m/s of aimed speed) a base turns toward the first reference point at least
+// kLookAheadDistance (m) away within kLookAheadHorizon (s): a stopped or creeping base turns
+// toward its next motion before that motion starts, so it does not have to turn while the
+// reference runs away from it. Above kSlow it turns toward the aimed velocity.
+constexpr double kSlow = 0.05;
+constexpr double kLookAheadDistance = 0.03;
+constexpr double kLookAheadHorizon = 1.5;
+// A base keeps driving forwards (or backwards) until the other way saves this much turning, rad.
+constexpr double kReverseHysteresis = 0.3;
 
 double WrapToPi(double a) { return std::remainder(a, 2 * M_PI); }
 
+// The heading before the first motion: toward the first reference point kLookAheadDistance away
+// from the start (its direction over those first centimetres, not over the first instant).
+double InitialHeading(const std::vector<MotionSample>& samples, int j) {
+  const Eigen::Vector2d start = samples.front().x.segment<2>(3 + 2 * j);
+  for (const MotionSample& m : samples) {
+    const Eigen::Vector2d d = m.x.segment<2>(3 + 2 * j) - start;
+    if (d.norm() >= kLookAheadDistance) return std::atan2(d.y(), d.x());
+  }
+  return 0;
+}
+
+// Wheel speeds of (v, w), scaled down together when one exceeds the limit.
+void SetWheels(const BaseSpec& base, BaseCommand& c) {
+  const double half = 0.5 * base.wheel_separation;
+  c.wheel_left = (c.speed - c.yaw_rate * half) / base.wheel_radius;
+  c.wheel_right = (c.speed + c.yaw_rate * half) / base.wheel_radius;
+  const double fastest = std::max(std::abs(c.wheel_left), std::abs(c.wheel_right));
+  c.wheel_limit_exceeded = fastest > base.max_wheel_speed;
+  if (c.wheel_limit_exceeded) {
+    const double scale = base.max_wheel_speed / fastest;
+    c.speed *= scale;
+    c.yaw_rate *= scale;
+    c.wheel_left *= scale;
+    c.wheel_right *= scale;
+  }
+}
+
 }  // namespace
+
+void IntegrateUnicycle(Eigen::Vector2d& position, double& heading, double v, double w, double dt) {
+  const double turn = w * dt;
+  // sin(x)/x and (1 - cos x)/x, by their series near 0 where the quotients lose precision.
+  const double along = std::abs(turn) < 1e-6 ? 1 - turn * turn / 6 : std::sin(turn) / turn;
+  const double across = std::abs(turn) < 1e-6 ? turn / 2 : (1 - std::cos(turn)) / turn;
+  const double c = std::cos(heading), s = std::sin(heading);
+  position += v * dt * Eigen::Vector2d(along * c - across * s, along * s + across * c);
+  heading += turn;
+}
 
 std::vector<CommandSample> MakeCommands(const Scenario& s, const WrenchModel& model,
                                         const std::vector<MotionSample>& samples) {
@@ -17,36 +67,44 @@ std::vector<CommandSample> MakeCommands(const Scenario& s, const WrenchModel& mo
   std::vector<CommandSample> out(samples.size());
   for (int j = 0; j < p; ++j) {
     const BaseSpec& base = s.robot.bases[j];
-    // Heading before the first motion: that motion's direction.
-    double heading = 0;
-    for (const MotionSample& m : samples) {
-      const Eigen::Vector2d v = m.v.segment<2>(3 + 2 * j);
-      if (v.norm() > kStopped) {
-        heading = std::atan2(v.y(), v.x());
-        break;
-      }
-    }
+    auto reference = [&](std::size_t k) { return samples[k].x.segment<2>(3 + 2 * j); };
+    Eigen::Vector2d position = reference(0);
+    double heading = InitialHeading(samples, j);
+    bool backward = false;
     for (std::size_t k = 0; k < samples.size(); ++k) {
-      const Eigen::Vector2d v = samples[k].v.segment<2>(3 + 2 * j);
-      const Eigen::Vector2d a = samples[k].a.segment<2>(3 + 2 * j);
       BaseCommand c;
-      const double speed = v.norm();
-      if (speed > kStopped) {
-        const double forward = std::atan2(v.y(), v.x());
-        const double turn_forward = WrapToPi(forward - heading);
-        const double turn_backward = WrapToPi(forward + M_PI - heading);
-        const bool backward = std::abs(turn_backward) < std::abs(turn_forward);
-        heading += backward ? turn_backward : turn_forward;
-        c.speed = backward ? -speed : speed;
-        // Rate of the tangent's direction, the same whichever way the base drives.
-        c.yaw_rate = (v.x() * a.y() - v.y() * a.x()) / (speed * speed);
-      }
+      c.position = position;
       c.heading = heading;
-      const double half = 0.5 * base.wheel_separation;
-      c.wheel_left = (c.speed - c.yaw_rate * half) / base.wheel_radius;
-      c.wheel_right = (c.speed + c.yaw_rate * half) / base.wheel_radius;
-      c.wheel_limit_exceeded =
-          std::max(std::abs(c.wheel_left), std::abs(c.wheel_right)) > base.max_wheel_speed;
+      if (k + 1 < samples.size()) {
+        const double dt = samples[k + 1].t - samples[k].t;
+        // Where the reference goes during this sample period, plus the error correction.
+        const Eigen::Vector2d aim =
+            (reference(k + 1) - reference(k)) / dt + kPositionGain * (reference(k) - position);
+        std::optional<Eigen::Vector2d> toward;
+        if (aim.norm() >= kSlow) toward = aim;
+        for (std::size_t m = k + 1;
+             !toward && m < samples.size() && samples[m].t - samples[k].t <= kLookAheadHorizon;
+             ++m) {
+          if ((reference(m) - position).norm() >= kLookAheadDistance)
+            toward = reference(m) - position;
+        }
+        double turn = 0;  // none: it holds its heading
+        if (toward) {
+          const double forward = std::atan2(toward->y(), toward->x());
+          const double turn_forward = WrapToPi(forward - heading);
+          const double turn_backward = WrapToPi(forward + M_PI - heading);
+          const double keep = backward ? turn_backward : turn_forward;
+          const double flip = backward ? turn_forward : turn_backward;
+          if (std::abs(flip) + kReverseHysteresis < std::abs(keep)) backward = !backward;
+          turn = backward ? turn_backward : turn_forward;
+        }
+        // Aligned by the next sample; it drives with the part of the aim along its mean heading.
+        c.yaw_rate = turn / dt;
+        const double mid = heading + 0.5 * turn;
+        if (aim.norm() > kStopped) c.speed = aim.dot(Eigen::Vector2d(std::cos(mid), std::sin(mid)));
+        SetWheels(base, c);
+        IntegrateUnicycle(position, heading, c.speed, c.yaw_rate, dt);
+      }
       out[k].bases.push_back(c);
     }
   }

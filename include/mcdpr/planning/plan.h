@@ -32,6 +32,9 @@ struct Violation {
   double amount = 0;  // how far past the bound, in the constraint's unit
   std::string message;
   double time = -1;  // s, for a sample of the continuous motion; -1 at a node
+  // The configuration component it bounds (0-2 platform x y z, 3 + 2j + a base j's axis a; a
+  // constraint on a whole base names its x component), -1 when it is about none in particular.
+  int component = -1;
 };
 
 struct SolverSummary {
@@ -58,6 +61,7 @@ struct Plan {
   std::vector<Violation> motion_violations;  // constraints broken between the nodes (with time)
   std::vector<Violation> warnings;  // reported, not constraints (cables crossing furniture)
   int refinements = 0;              // times N was doubled to repair the motion
+  int repairs = 0;                  // times the nodes were planned again with tightened bounds
 };
 
 // Eq. (13) at the nodes: -k1 sum_{i>=2} mu_i + k2 sum_{i>=2} sum_j |b_j,i - b_j,i-1|^2.

@@ -12,8 +12,21 @@
 
 namespace mcdpr {
 
+// Per-node tightening of the task's bounds, so that the continuous motion through the nodes keeps
+// them too (see PlanMotion). Empty vectors leave the bounds as they are; otherwise each holds one
+// entry per node (N of them) of the configuration's size (speed, bound) or of p (clearance).
+struct Tightening {
+  std::vector<Eigen::VectorXd> speed_scale;       // factor in (0, 1] on max_speed per component
+  std::vector<Eigen::VectorXd> bound_margin;      // m inside the floor and platform_z bounds
+  std::vector<Eigen::VectorXd> clearance_margin;  // m of extra clearance per base
+  bool empty() const {
+    return speed_scale.empty() && bound_margin.empty() && clearance_margin.empty();
+  }
+};
+
 struct PlannerOptions {
   SolverOptions solver;
+  Tightening tightening;
   // Start from these node states (N of them, e.g. an earlier plan) instead of the built-in guess.
   std::optional<std::vector<Eigen::VectorXd>> warm_start;
   // Progress of the main solve (iteration, objective, violation); return false to stop.

@@ -17,6 +17,7 @@
 
 #include "mcdpr/model/scenario.h"
 #include "mcdpr/nlp/problem.h"
+#include "mcdpr/planning/planner.h"
 #include "mcdpr/planning/transcription_layout.h"
 #include "mcdpr/wrench/wrench_model.h"
 
@@ -38,6 +39,7 @@ struct TranscriptionSpec {
   double max_speed_base = 0;
   double weight_margin = 0;       // k1
   double weight_base_motion = 0;  // k2
+  Tightening tightening;          // per-node bounds tighter than the task's
 };
 
 // The spec of the scenario's own task.

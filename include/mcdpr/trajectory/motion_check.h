@@ -15,11 +15,15 @@ struct MotionCheck {
   // Cable segments A_j-P that pass through a table or obstacle volume: not a constraint of the
   // paper's problem, reported for the user to judge.
   std::vector<Violation> warnings;
+  std::vector<Violation> per_sample;  // every violating sample, ungrouped
   int samples = 0;
 };
 
+// How far a base driven by its wheel commands may be from its planned position, m.
+inline constexpr double kTrackingTolerance = 0.01;
+
 // Per-pose constraints (plan_check.h) at every sample, the speed bounds on the spline's
-// velocities, the wheel-speed limits, and the cable/furniture crossings.
+// velocities, the tracking error of the wheel commands, and the cable/furniture crossings.
 MotionCheck CheckMotion(const Scenario& scenario, const WrenchModel& model,
                         const std::vector<MotionSample>& samples,
                         const std::vector<CommandSample>& commands);

@@ -1,8 +1,13 @@
 // Plans a task and makes its continuous motion feasible: plan the nodes, build the motion profile,
-// check it at the sampling rate, and when it breaks a constraint between the nodes, plan again on
-// a grid twice as fine (N - 1 doubled, dt halved, waypoints at the same times), warm-started from
-// the motion, up to `max_refinements` times. What stays violated between the nodes is in the
-// plan's motion_violations (with its time); the plan's status speaks of the nodes.
+// check it at the sampling rate, and while it breaks a constraint between the nodes:
+//   1. repair: plan again, warm-started from the nodes, with the bounds tightened at the nodes
+//      around each violating sample (max_speed scaled down by the overshoot, a margin inside the
+//      floor and platform_z bounds and around the tables and obstacles as deep as the bulge, the
+//      base slowed where it cannot track its path), up to `max_repairs` times;
+//   2. refine: plan again on a grid twice as fine (N - 1 doubled, dt halved, waypoints at the
+//      same times), warm-started from the motion, up to `max_refinements` times, and repair again.
+// What stays violated between the nodes is in the plan's motion_violations (with its time); the
+// plan's status speaks of the nodes.
 #pragma once
 
 #include "mcdpr/planning/planner.h"
@@ -15,16 +20,21 @@ struct MotionPlan {
   Plan plan;
   std::vector<MotionSample> samples;
   std::vector<CommandSample> commands;
+  std::vector<Violation> sample_violations;  // every violating sample of the motion, ungrouped
 };
 
 inline constexpr double kDefaultSampleRate = 100.0;  // Hz
-// Refinement does not repair the speed overshoot of the zero-velocity spline ends (see
-// docs/motion.md), so by default the motion is checked and reported, not refined.
+inline constexpr int kDefaultRepairs = 8;
 inline constexpr int kDefaultRefinements = 0;
 
 MotionPlan PlanMotion(const Planner& planner, const Scenario& scenario,
                       const PlannerOptions& options, double sample_rate = kDefaultSampleRate,
-                      int max_refinements = kDefaultRefinements);
+                      int max_refinements = kDefaultRefinements, int max_repairs = kDefaultRepairs);
+
+// Tightens `tightening` (sized for the task's N nodes if empty) at the nodes around the motion's
+// violating samples; false when no violation is of a kind it can repair.
+bool TightenAround(const Scenario& task, const std::vector<Violation>& sample_violations,
+                   Tightening& tightening);
 
 // Motion, commands and checks of an existing plan (no planning): fills samples and commands and
 // the plan's motion_violations and warnings.

@@ -1,10 +1,20 @@
 // What the real robot is sent (Section IV): wheel speeds of each differential-drive base and
 // lengths/speeds of each winch, from the sampled motion profile.
 //
-// Heading: a base's heading follows its path tangent; it drives backwards rather than turning on
-// the spot when the tangent reverses (of the two headings along the tangent, the one closer to
-// the current heading is taken); it holds its heading while stopped (speed below 1e-4 m/s); before
-// its first motion it already has the heading of that motion.
+// A differential drive cannot follow every planar path at every speed (it cannot move sideways,
+// and where a base creeps while its path turns, following the tangent would take an unbounded
+// yaw rate). So the wheel commands come from a tracking controller run on the unicycle model of
+// each base, one command per sample, held until the next (zero-order hold, as a motor controller
+// applies them):
+//   - the base aims at the reference velocity plus a correction of its position error;
+//   - its heading turns toward that direction, or toward its opposite when that is the smaller
+//     turn (it drives backwards rather than turning on the spot when the path reverses);
+//   - it drives along its heading with the part of that velocity the heading allows;
+//   - it holds its heading while the aimed speed is below 1e-4 m/s; before its first motion it
+//     already has the heading of that motion;
+//   - wheel speeds are scaled down together to max_wheel_speed when they would exceed it.
+// The simulated pose is part of the command; its distance to the planned position is the
+// tracking error that the motion check bounds.
 #pragma once
 
 #include <vector>
@@ -16,12 +26,13 @@
 namespace mcdpr {
 
 struct BaseCommand {
-  double heading = 0;                 // rad, unwrapped, about F0's z
-  double speed = 0;                   // m/s along the heading (negative: backwards)
-  double yaw_rate = 0;                // rad/s
-  double wheel_left = 0;              // rad/s
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // simulated reference point, F0, m
+  double heading = 0;                                  // rad, unwrapped, about F0's z
+  double speed = 0;       // m/s along the heading (negative: backwards), held until the next sample
+  double yaw_rate = 0;    // rad/s, held until the next sample
+  double wheel_left = 0;  // rad/s
   double wheel_right = 0;             // rad/s
-  bool wheel_limit_exceeded = false;  // some wheel above max_wheel_speed
+  bool wheel_limit_exceeded = false;  // wheel speeds had to be scaled down to max_wheel_speed
 };
 
 struct CableCommand {
@@ -38,6 +49,9 @@ struct CommandSample {
   double capacity_margin = 0;  // exact mu at the sample, N
   Eigen::VectorXd tensions;    // a feasible tension vector, empty where none exists
 };
+
+// Pose of a unicycle after `dt` seconds at constant speed v (m/s) and yaw rate w (rad/s).
+void IntegrateUnicycle(Eigen::Vector2d& position, double& heading, double v, double w, double dt);
 
 std::vector<CommandSample> MakeCommands(const Scenario& scenario, const WrenchModel& model,
                                         const std::vector<MotionSample>& samples);
