@@ -6,7 +6,7 @@
 namespace mcdpr {
 namespace {
 
-constexpr double kStopped = 1e-4;  // m/s: below this a base holds its heading
+constexpr double kStopped = 1e-4;  // m/s of aimed speed: below this a base does not drive
 // Position feedback of the tracking controller, 1/s: an error is halved in about 0.14 s, slow
 // enough not to chatter at 100 Hz, fast enough to stay within millimetres of the reference.
 constexpr double kPositionGain = 5.0;

@@ -10,8 +10,9 @@
 //   - its heading turns toward that direction, or toward its opposite when that is the smaller
 //     turn (it drives backwards rather than turning on the spot when the path reverses);
 //   - it drives along its heading with the part of that velocity the heading allows;
-//   - it holds its heading while the aimed speed is below 1e-4 m/s; before its first motion it
-//     already has the heading of that motion;
+//   - below 5 cm/s of aimed speed it turns toward the first reference point 3 cm away within the
+//     next 1.5 s (a stopped base turns toward its next motion before it starts), and holds its
+//     heading when there is none; before its first motion it faces its first 3 cm;
 //   - wheel speeds are scaled down together to max_wheel_speed when they would exceed it.
 // The simulated pose is part of the command; its distance to the planned position is the
 // tracking error that the motion check bounds.
