@@ -150,7 +150,7 @@ void AddPlanCommand(CLI::App& app, std::function<int()>& run) {
       ->check(CLI::Range(0, 4));
   cmd->add_option("--repairs", o->repairs,
                   "Times the nodes may be planned again with bounds tightened where the motion "
-                  "breaks them between the nodes")
+                  "breaks them between the nodes (0: plan the nodes once, no end ramp)")
       ->check(CLI::Range(0, 50));
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr");
   cmd->add_flag("-v,--verbose", o->verbose, "IPOPT's own iteration output");

@@ -103,10 +103,8 @@ TEST(RobotCommands, WheelSpeedsStayWithinTheirLimitAndDriveTheReportedPoses) {
   }
 }
 
-// Issue 4 asks that the wheel speeds reproduce the planned paths within 1 cm. Where the plan turns
-// a base faster than its wheels allow this does not hold yet (docs/motion.md, "Known gap"); what
-// is asserted is that the motion check reports exactly where it does not: a base without a
-// tracking violation is within 1 cm, and a reported tracking error is the driven one.
+// The motion check reports the tracking error that the wheel speeds really produce: a base without
+// a tracking violation is within 1 cm of its plan, and a reported error is the driven one.
 TEST(RobotCommands, DrivenPathsAreWithinOneCentimetreWhereNoTrackingErrorIsReported) {
   const MotionPlan& m = Scenario1Motion();
   for (int j = 0; j < m.scenario.robot.num_bases(); ++j) {
@@ -127,6 +125,21 @@ TEST(RobotCommands, DrivenPathsAreWithinOneCentimetreWhereNoTrackingErrorIsRepor
     } else {
       EXPECT_NEAR(worst, reported, 1e-3) << "base " << base.name;
     }
+  }
+}
+
+// Issue 4: on both bundled scenarios the sampled motion passes every check, the wheel speeds
+// reproducing every base's path within 1 cm among them.
+TEST(MotionPlanning, BundledScenariosMoveFeasiblyBetweenTheNodes) {
+  const Scenario s2 =
+      io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario2.yaml");
+  const MotionPlan m2 = PlanMotion(TranscriptionPlanner(SolveWithIpopt), s2, {});
+  for (const MotionPlan* m : {&Scenario1Motion(), &m2}) {
+    EXPECT_EQ(m->plan.status, PlanStatus::kOptimal) << m->scenario.name;
+    EXPECT_TRUE(m->plan.motion_checked);
+    for (const Violation& v : m->plan.motion_violations)
+      ADD_FAILURE() << m->scenario.name << ": " << v.message;
+    std::printf("%s: %d repairs\n", m->scenario.name.c_str(), m->plan.repairs);
   }
 }
 

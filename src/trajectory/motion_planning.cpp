@@ -16,6 +16,22 @@ constexpr double kClearanceSlack = 2e-3;   // m
 constexpr double kTrackingSlowdown = 0.8;  // factor on a base's max_speed where it lags
 constexpr int kReach = 2;                  // nodes tightened on each side of a violating interval
 
+// The spline starts and ends with zero velocity and acceleration, so it overshoots a first or
+// last Euler step that is already at max_speed: those steps get a ramp from the start (max_speed
+// times kEndRamp on the first and last two steps).
+constexpr double kEndRamp[] = {0.5, 0.8};
+
+Tightening EndRamp(const Scenario& task) {
+  const int n = task.task.steps, size = 3 + 2 * task.robot.num_bases();
+  Tightening t;
+  t.speed_scale.assign(n, Eigen::VectorXd::Ones(size));
+  for (int k = 0; k < 2; ++k) {
+    if (1 + k < n) t.speed_scale[1 + k].setConstant(kEndRamp[k]);
+    if (n - 1 - k > 1 + k) t.speed_scale[n - 1 - k].setConstant(kEndRamp[k]);
+  }
+  return t;
+}
+
 }  // namespace
 
 bool TightenAround(const Scenario& task, const std::vector<Violation>& sample_violations,
@@ -77,6 +93,7 @@ MotionPlan PlanMotion(const Planner& planner, const Scenario& scenario,
                       int max_repairs) {
   Scenario task = scenario;
   PlannerOptions opts = options;
+  if (max_repairs > 0 && opts.tightening.empty()) opts.tightening = EndRamp(task);
   for (int refinement = 0;; ++refinement) {
     std::optional<MotionPlan> best;  // the last motion whose nodes were planned
     for (int repair = 0;; ++repair) {

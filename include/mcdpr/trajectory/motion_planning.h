@@ -1,5 +1,7 @@
 // Plans a task and makes its continuous motion feasible: plan the nodes, build the motion profile,
-// check it at the sampling rate, and while it breaks a constraint between the nodes:
+// check it at the sampling rate, and while it breaks a constraint between the nodes (when repairs
+// are allowed, the first and last two Euler steps start with max_speed scaled by 0.5 and 0.8: the
+// spline's zero-velocity ends would overshoot a full-speed step):
 //   1. repair: plan again, warm-started from the nodes, with the bounds tightened at the nodes
 //      around each violating sample (max_speed scaled down by the overshoot, a margin inside the
 //      floor and platform_z bounds and around the tables and obstacles as deep as the bulge, the
@@ -24,7 +26,7 @@ struct MotionPlan {
 };
 
 inline constexpr double kDefaultSampleRate = 100.0;  // Hz
-inline constexpr int kDefaultRepairs = 8;
+inline constexpr int kDefaultRepairs = 12;
 inline constexpr int kDefaultRefinements = 0;
 
 MotionPlan PlanMotion(const Planner& planner, const Scenario& scenario,
