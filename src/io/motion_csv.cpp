@@ -59,8 +59,7 @@ std::string WheelsCsv(const MotionPlan& m) {
       },
       [&](std::ostream& s, std::size_t k) {
         for (const BaseCommand& b : m.commands[k].bases) {
-          s << "," << b.wheel_left << "," << b.wheel_right << ","
-            << (b.wheel_limit_exceeded ? 1 : 0);
+          s << "," << b.wheel_left << "," << b.wheel_right << "," << (b.saturated ? 1 : 0);
         }
       });
 }

@@ -92,8 +92,8 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
     throw std::invalid_argument("the planner supports 3 to " + std::to_string(kMaxPlannerBases) +
                                 " bases (the scenario has " + std::to_string(p) + ")");
   }
-  const Tightening& t = spec.tightening;
-  for (const auto* per_node : {&t.speed_scale, &t.bound_margin, &t.clearance_margin}) {
+  const Tightening& tight = spec.tightening;
+  for (const auto* per_node : {&tight.speed_scale, &tight.bound_margin, &tight.clearance_margin}) {
     if (!per_node->empty() && static_cast<int>(per_node->size()) != n)
       throw std::invalid_argument("tightening: one entry per node expected");
   }
@@ -108,7 +108,6 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
   layout.capacities = problem->AddVariables("capacities", (n - 1) * p);
 
   // Bounds (Eq. 14, 19): the start is fixed, then floor, platform height, speeds, waypoints.
-  const Tightening& tight = spec.tightening;
   auto& lo = problem->variable_lower();
   auto& hi = problem->variable_upper();
   const Environment& env = s.environment;
@@ -174,13 +173,16 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
   }
   clearance.lower.assign(clearance.num_elements(), 1.0);
   if (!tight.clearance_margin.empty()) {
+    // rho grows by distance / semi-axis away from a region, so a margin over the smallest
+    // semi-axis is at least that margin in distance from every region.
+    std::vector<double> smallest(p, nlp::kInfinity);
+    for (int j = 0; j < p; ++j) {
+      for (const KeepOutRegion& r : clearance.regions[j])
+        smallest[j] = std::min(smallest[j], r.semi_axes.minCoeff());
+    }
     for (int e = 0; e < clearance.num_elements(); ++e) {
-      // rho grows by distance / semi-axis away from a region, so a margin over the smallest
-      // semi-axis is at least that margin in distance from every region.
-      double smallest = nlp::kInfinity;
-      for (const KeepOutRegion& r : clearance.regions[clearance.Base(e)])
-        smallest = std::min(smallest, r.semi_axes.minCoeff());
-      clearance.lower[e] += tight.clearance_margin[clearance.Node(e)][clearance.Base(e)] / smallest;
+      const int j = clearance.Base(e);
+      clearance.lower[e] += tight.clearance_margin[clearance.Node(e)][j] / smallest[j];
     }
   }
   if (any_region) problem->AddConstraint(Block("clearance", std::move(clearance)));

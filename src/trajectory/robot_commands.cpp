@@ -1,6 +1,7 @@
 #include "mcdpr/trajectory/robot_commands.h"
 
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace mcdpr {
@@ -22,15 +23,25 @@ constexpr double kReverseHysteresis = 0.3;
 
 double WrapToPi(double a) { return std::remainder(a, 2 * M_PI); }
 
-// The heading before the first motion: toward the first reference point kLookAheadDistance away
-// from the start (its direction over those first centimetres, not over the first instant).
-double InitialHeading(const std::vector<MotionSample>& samples, int j) {
-  const Eigen::Vector2d start = samples.front().x.segment<2>(3 + 2 * j);
-  for (const MotionSample& m : samples) {
-    const Eigen::Vector2d d = m.x.segment<2>(3 + 2 * j) - start;
-    if (d.norm() >= kLookAheadDistance) return std::atan2(d.y(), d.x());
+// From `from` to base j's first reference point at least kLookAheadDistance away, among the
+// samples after `k` up to `horizon` seconds later; none when every one is closer.
+std::optional<Eigen::Vector2d> PointAway(const std::vector<MotionSample>& samples, int j,
+                                         const Eigen::Vector2d& from, std::size_t k,
+                                         double horizon) {
+  for (std::size_t m = k + 1; m < samples.size() && samples[m].t - samples[k].t <= horizon; ++m) {
+    const Eigen::Vector2d d = samples[m].x.segment<2>(3 + 2 * j) - from;
+    if (d.norm() >= kLookAheadDistance) return d;
   }
-  return 0;
+  return std::nullopt;
+}
+
+// The heading before the first motion: its direction over the first centimetres, not over the
+// first instant.
+double InitialHeading(const std::vector<MotionSample>& samples, int j) {
+  const std::optional<Eigen::Vector2d> d =
+      PointAway(samples, j, samples.front().x.segment<2>(3 + 2 * j), 0,
+                std::numeric_limits<double>::infinity());
+  return d ? std::atan2(d->y(), d->x()) : 0;
 }
 
 // Wheel speeds of (v, w), scaled down together when one exceeds the limit.
@@ -39,8 +50,8 @@ void SetWheels(const BaseSpec& base, BaseCommand& c) {
   c.wheel_left = (c.speed - c.yaw_rate * half) / base.wheel_radius;
   c.wheel_right = (c.speed + c.yaw_rate * half) / base.wheel_radius;
   const double fastest = std::max(std::abs(c.wheel_left), std::abs(c.wheel_right));
-  c.wheel_limit_exceeded = fastest > base.max_wheel_speed;
-  if (c.wheel_limit_exceeded) {
+  c.saturated = fastest > base.max_wheel_speed;
+  if (c.saturated) {
     const double scale = base.max_wheel_speed / fastest;
     c.speed *= scale;
     c.yaw_rate *= scale;
@@ -80,14 +91,8 @@ std::vector<CommandSample> MakeCommands(const Scenario& s, const WrenchModel& mo
         // Where the reference goes during this sample period, plus the error correction.
         const Eigen::Vector2d aim =
             (reference(k + 1) - reference(k)) / dt + kPositionGain * (reference(k) - position);
-        std::optional<Eigen::Vector2d> toward;
-        if (aim.norm() >= kSlow) toward = aim;
-        for (std::size_t m = k + 1;
-             !toward && m < samples.size() && samples[m].t - samples[k].t <= kLookAheadHorizon;
-             ++m) {
-          if ((reference(m) - position).norm() >= kLookAheadDistance)
-            toward = reference(m) - position;
-        }
+        const std::optional<Eigen::Vector2d> toward =
+            aim.norm() >= kSlow ? aim : PointAway(samples, j, position, k, kLookAheadHorizon);
         double turn = 0;  // none: it holds its heading
         if (toward) {
           const double forward = std::atan2(toward->y(), toward->x());

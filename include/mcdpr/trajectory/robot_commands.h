@@ -32,8 +32,8 @@ struct BaseCommand {
   double speed = 0;       // m/s along the heading (negative: backwards), held until the next sample
   double yaw_rate = 0;    // rad/s, held until the next sample
   double wheel_left = 0;  // rad/s
-  double wheel_right = 0;             // rad/s
-  bool wheel_limit_exceeded = false;  // wheel speeds had to be scaled down to max_wheel_speed
+  double wheel_right = 0;  // rad/s
+  bool saturated = false;  // wheel speeds had to be scaled down to max_wheel_speed
 };
 
 struct CableCommand {
