@@ -12,6 +12,7 @@ endif()
 option(MCDPR_BUILD_TESTS "Build the unit tests" ON)
 option(MCDPR_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(MCDPR_BUILD_SIMULATION "Build the MuJoCo simulation (mcdpr::sim, mcdpr simulate)" ON)
+option(MCDPR_BUILD_PLOTS "Build the figures (mcdpr::plot with PLplot; --no-plots otherwise)" ON)
 option(MCDPR_BUILD_FUZZERS "Build the libFuzzer targets (clang only, fuzz/)" OFF)
 option(MCDPR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
@@ -44,6 +45,7 @@ add_library(mcdpr_core
   src/wrench/capacity_margin.cpp
   src/wrench/tension_distribution.cpp
   src/wrench/wrench_model.cpp
+  src/wrench/workspace_map.cpp
   src/model/resample.cpp
   src/nlp/problem.cpp
   src/nlp/solver.cpp
@@ -86,6 +88,7 @@ add_library(mcdpr_io
   src/io/plan_file.cpp
   src/io/motion_csv.cpp
   src/io/compare_csv.cpp
+  src/io/report_html.cpp
 )
 set_target_properties(mcdpr_io PROPERTIES EXPORT_NAME io)
 add_library(mcdpr::io ALIAS mcdpr_io)
@@ -104,6 +107,16 @@ if(MCDPR_BUILD_SIMULATION)
   target_compile_options(mcdpr_sim PRIVATE ${MCDPR_WARNINGS})
 endif()
 
+# Figures: PLplot's cairo devices draw PNG and SVG headless. Optional, like the simulation.
+if(MCDPR_BUILD_PLOTS)
+  pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+  add_library(mcdpr_plot src/plotting/canvas.cpp src/plotting/figures.cpp)
+  add_library(mcdpr::plot ALIAS mcdpr_plot)
+  set_target_properties(mcdpr_plot PROPERTIES EXPORT_NAME plot)
+  target_link_libraries(mcdpr_plot PUBLIC mcdpr::core PRIVATE PkgConfig::PLPLOT)
+  target_compile_options(mcdpr_plot PRIVATE ${MCDPR_WARNINGS})
+endif()
+
 # The command-line program: a thin layer over the libraries.
 add_executable(mcdpr
   apps/main.cpp
@@ -112,6 +125,8 @@ add_executable(mcdpr
   apps/planning_run.cpp
   apps/interrupt.cpp
   apps/compare_command.cpp
+  apps/workspace_command.cpp
+  apps/report_run.cpp
 )
 target_link_libraries(mcdpr PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt CLI11::CLI11)
 target_compile_options(mcdpr PRIVATE ${MCDPR_WARNINGS})
@@ -119,6 +134,10 @@ if(MCDPR_BUILD_SIMULATION)
   target_sources(mcdpr PRIVATE apps/simulate_command.cpp)
   target_link_libraries(mcdpr PRIVATE mcdpr::sim)
   target_compile_definitions(mcdpr PRIVATE MCDPR_WITH_SIMULATION=1)
+endif()
+if(MCDPR_BUILD_PLOTS)
+  target_link_libraries(mcdpr PRIVATE mcdpr::plot)
+  target_compile_definitions(mcdpr PRIVATE MCDPR_WITH_PLOTS=1)
 endif()
 
 if(MCDPR_BUILD_TESTS)
@@ -136,6 +155,9 @@ include(GNUInstallDirs)
 install(TARGETS mcdpr_core mcdpr_io mcdpr_ipopt EXPORT mcdprTargets)
 if(MCDPR_BUILD_SIMULATION)
   install(TARGETS mcdpr_sim EXPORT mcdprTargets)
+endif()
+if(MCDPR_BUILD_PLOTS)
+  install(TARGETS mcdpr_plot EXPORT mcdprTargets)
 endif()
 install(TARGETS mcdpr)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -16,6 +16,7 @@ inline constexpr int kExitInterrupted = 130;
 void AddEvaluateCommand(CLI::App& app, std::function<int()>& run);
 void AddPlanCommand(CLI::App& app, std::function<int()>& run);
 void AddCompareCommand(CLI::App& app, std::function<int()>& run);
+void AddWorkspaceCommand(CLI::App& app, std::function<int()>& run);
 #ifdef MCDPR_WITH_SIMULATION
 void AddSimulateCommand(CLI::App& app, std::function<int()>& run);
 #endif

@@ -10,6 +10,10 @@
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/planning/transcription.h"
 #include "planning_run.h"
+#include "report_run.h"
+#ifdef MCDPR_WITH_PLOTS
+#include "mcdpr/plotting/figures.h"
+#endif
 
 namespace mcdpr::cli {
 namespace {
@@ -20,34 +24,68 @@ struct CompareOptions {
   PlanningOptions planning;
 };
 
-// The comparison as a table on stdout, one column per planner.
-void PrintComparison(const Robot& robot, const std::vector<io::ComparedPlan>& plans) {
+// The comparison as a table, one column per planner (the first row: the planners' names).
+std::vector<std::vector<std::string>> ComparisonTable(const Robot& robot,
+                                                      const std::vector<io::ComparedPlan>& plans) {
+  std::vector<std::vector<std::string>> table;
   const auto row = [&](const std::string& label, auto&& value) {
-    std::printf("%-24s", label.c_str());
-    for (const io::ComparedPlan& c : plans) std::printf(" %16s", value(c).c_str());
-    std::printf("\n");
-  };
-  const auto num = [](double v, int decimals) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-    return std::string(buffer);
+    table.push_back({label});
+    for (const io::ComparedPlan& c : plans) table.back().push_back(value(c));
   };
   row("", [](const io::ComparedPlan& c) { return c.planner; });
   row("status", [](const io::ComparedPlan& c) { return ToString(c.plan->status); });
-  row("objective (Eq. 13)", [&](const io::ComparedPlan& c) { return num(c.plan->objective, 4); });
-  row("sum mu (N)", [&](const io::ComparedPlan& c) { return num(c.metrics.sum_margin, 3); });
-  row("min mu (N)", [&](const io::ComparedPlan& c) { return num(c.metrics.min_margin, 4); });
-  row("mean mu (N)", [&](const io::ComparedPlan& c) { return num(c.metrics.mean_margin, 4); });
+  row("objective (Eq. 13)", [](const io::ComparedPlan& c) { return Number(c.plan->objective, 4); });
+  row("sum mu (N)", [](const io::ComparedPlan& c) { return Number(c.metrics.sum_margin, 3); });
+  row("min mu (N)", [](const io::ComparedPlan& c) { return Number(c.metrics.min_margin, 4); });
+  row("mean mu (N)", [](const io::ComparedPlan& c) { return Number(c.metrics.mean_margin, 4); });
   row("platform path (m)",
-      [&](const io::ComparedPlan& c) { return num(c.metrics.platform_length, 3); });
+      [](const io::ComparedPlan& c) { return Number(c.metrics.platform_length, 3); });
   for (std::size_t j = 0; j < robot.bases.size(); ++j) {
     row("base " + robot.bases[j].name + " path (m)",
-        [&](const io::ComparedPlan& c) { return num(c.metrics.base_length[j], 3); });
+        [&](const io::ComparedPlan& c) { return Number(c.metrics.base_length[j], 3); });
   }
   row("bases' path, total (m)",
-      [&](const io::ComparedPlan& c) { return num(c.metrics.base_total, 3); });
+      [](const io::ComparedPlan& c) { return Number(c.metrics.base_total, 3); });
   row("repairs", [](const io::ComparedPlan& c) { return std::to_string(c.plan->repairs); });
-  row("wall time (s)", [&](const io::ComparedPlan& c) { return num(c.wall_time_s, 3); });
+  row("wall time (s)", [](const io::ComparedPlan& c) { return Number(c.wall_time_s, 3); });
+  return table;
+}
+
+void PrintTable(const std::vector<std::vector<std::string>>& table) {
+  for (const std::vector<std::string>& row : table) {
+    std::printf("%-24s", row[0].c_str());
+    for (std::size_t k = 1; k < row.size(); ++k) std::printf(" %16s", row[k].c_str());
+    std::printf("\n");
+  }
+}
+
+// The page of the comparison: the table, Fig. 5, links to each plan's page and the CSV files.
+io::Report CompareReport(const std::string& dir, const Scenario& scenario,
+                         const std::vector<io::ComparedPlan>& plans, bool plots) {
+  io::Report r;
+  r.title = scenario.name + ": planners compared";
+  bool all = true;
+  for (const io::ComparedPlan& c : plans) {
+    all = all && Planned(c.plan->status);
+    r.links.push_back({c.planner + " plan", c.planner + "/" + kReportFile});
+  }
+  r.status = all ? "every planner planned" : "a planner did not plan";
+  r.good = all;
+  r.table = ComparisonTable(scenario.robot, plans);
+  r.links.push_back({"compare.csv", "compare.csv"});
+  r.links.push_back({"path_length.csv", "path_length.csv"});
+#ifdef MCDPR_WITH_PLOTS
+  if (plots) {
+    std::vector<plot::ComparedMetrics> series;
+    for (const io::ComparedPlan& c : plans) series.push_back({c.planner, c.metrics});
+    plot::PlotComparison(scenario, series, (std::filesystem::path(dir) / "comparison").string());
+    r.figures.push_back(
+        FigureOf(dir, "comparison", "Cumulative path length of the bases (Fig. 5)"));
+  }
+#else
+  (void)plots;
+#endif
+  return r;
 }
 
 int RunCompare(const CompareOptions& o) {
@@ -75,16 +113,19 @@ int RunCompare(const CompareOptions& o) {
   }
   const std::filesystem::path dir(o.outdir);
   std::filesystem::create_directories(dir);
-  io::RemoveEarlierRun(o.outdir, {"compare.csv"});
+  std::vector<std::string> earlier = FigureFiles(kCompareFigures);
+  earlier.insert(earlier.begin(), {"compare.csv", kReportFile});
+  io::RemoveEarlierRun(o.outdir, earlier);
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    WritePlanFolder((dir / kPlannerNames[k]).string(), runs[k].motion, o.scenario);
+    WritePlanFolder((dir / kPlannerNames[k]).string(), runs[k], o.scenario, !o.planning.no_plots);
   }
   io::WriteFileAtomically((dir / "path_length.csv").string(),
                           io::PathLengthCsv(scenario.robot, scenario.task.dt, compared));
+  WriteReport(o.outdir, CompareReport(o.outdir, scenario, compared, !o.planning.no_plots));
   // compare.csv last: a folder with a compare.csv holds the whole comparison.
   io::WriteFileAtomically((dir / "compare.csv").string(), io::CompareCsv(scenario.robot, compared));
   for (const PlanningRun& run : runs) PrintPlanSummary(run.motion, run.motion.plan.planner);
-  PrintComparison(scenario.robot, compared);
+  PrintTable(ComparisonTable(scenario.robot, compared));
   return all_planned ? kExitOk : kExitNotPlanned;
 }
 

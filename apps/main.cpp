@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   mcdpr::cli::AddEvaluateCommand(app, run);
   mcdpr::cli::AddPlanCommand(app, run);
   mcdpr::cli::AddCompareCommand(app, run);
+  mcdpr::cli::AddWorkspaceCommand(app, run);
 #ifdef MCDPR_WITH_SIMULATION
   mcdpr::cli::AddSimulateCommand(app, run);
 #endif

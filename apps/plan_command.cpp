@@ -41,7 +41,7 @@ int RunPlan(const PlanOptions& o) {
     std::cerr << "interrupted: no plan written\n";
     return kExitInterrupted;
   }
-  WritePlanFolder(o.outdir, run.motion, o.scenario);
+  WritePlanFolder(o.outdir, run, o.scenario, !o.planning.no_plots);
   PrintPlanSummary(run.motion);
   return Planned(run.motion.plan.status) ? kExitOk : kExitNotPlanned;
 }

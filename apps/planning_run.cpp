@@ -16,11 +16,12 @@
 #include "mcdpr/model/resample.h"
 #include "mcdpr/model/validation.h"
 #include "mcdpr/planning/greedy_planner.h"
+#include "mcdpr/planning/plan_metrics.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/solvers/ipopt_solver.h"
+#include "report_run.h"
 
 namespace mcdpr::cli {
-namespace {}  // namespace
 
 void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
   cmd.add_option("--steps", o.steps, "Number of nodes N (waypoints kept at their times)")
@@ -48,6 +49,7 @@ void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
       ->check(CLI::Range(0, 50));
   cmd.add_flag("-q,--quiet", o.quiet, "No progress lines on stderr");
   cmd.add_flag("-v,--verbose", o.verbose, "IPOPT's own iteration output");
+  AddNoPlotsFlag(cmd, o.no_plots);
 }
 
 Scenario LoadTask(const std::string& path, const PlanningOptions& o) {
@@ -108,8 +110,9 @@ PlanningRun RunPlanning(const Planner& planner, const Scenario& task, PlannerOpt
   return run;
 }
 
-void WritePlanFolder(const std::string& outdir, const MotionPlan& motion,
-                     const std::string& scenario_file) {
+void WritePlanFolder(const std::string& outdir, const PlanningRun& run,
+                     const std::string& scenario_file, bool plots) {
+  const MotionPlan& motion = run.motion;
   std::ifstream in(scenario_file, std::ios::binary);
   if (!in) throw std::runtime_error(scenario_file + ": cannot read the scenario file again");
   const std::string scenario((std::istreambuf_iterator<char>(in)),
@@ -118,20 +121,38 @@ void WritePlanFolder(const std::string& outdir, const MotionPlan& motion,
   const std::filesystem::path dir(outdir);
   // The plan file first (a folder without one is incomplete), and the simulation of the plan
   // it held, which no longer matches.
-  io::RemoveEarlierRun(outdir, {"plan.json", "sim.json", "sim.csv", "model.xml"});
+  std::vector<std::string> earlier = {"plan.json", "sim.json", "sim.csv", "model.xml", kReportFile};
+  for (const auto* stems : {&kPlanFigures, &kSimulationFigures}) {
+    for (const std::string& f : FigureFiles(*stems)) earlier.push_back(f);
+  }
+  io::RemoveEarlierRun(outdir, earlier);
   io::WriteFileAtomically((dir / "scenario.yaml").string(), scenario);
   // plan.json last: a folder with a plan.json holds the whole run.
   io::WriteFileAtomically((dir / "trajectory.csv").string(), io::TrajectoryCsv(motion));
   io::WriteFileAtomically((dir / "wheels.csv").string(), io::WheelsCsv(motion));
   io::WriteFileAtomically((dir / "cables.csv").string(), io::CablesCsv(motion));
+  io::Report report;
+  report.title = motion.scenario.name + ": plan (" + motion.plan.planner + ")";
+  report.status = ToString(motion.plan.status);
+  report.good = Planned(motion.plan.status);
+  report.summary = PlanSummaryRows(motion, run.wall_time_s);
+  report.notes = PlanNotes(motion);
+  report.links = {{"plan.json", "plan.json"},
+                  {"trajectory.csv", "trajectory.csv"},
+                  {"wheels.csv", "wheels.csv"},
+                  {"cables.csv", "cables.csv"},
+                  {"scenario.yaml", "scenario.yaml"}};
+  report.figures = DrawPlanFigures(outdir, motion, plots);
+  WriteReport(outdir, report);
   io::WriteFileAtomically((dir / "plan.json").string(),
                           io::PlanToJson(motion.scenario, motion.plan).dump(1) + "\n");
 }
 
 void PrintPlanSummary(const MotionPlan& motion, const std::string& label) {
   const Plan& plan = motion.plan;
-  double min_mu = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 1; i < plan.margins.size(); ++i) min_mu = std::min(min_mu, plan.margins[i]);
+  const double min_mu = plan.nodes.size() >= 2 && plan.margins.size() == plan.nodes.size()
+                            ? MeasurePlan(plan, motion.scenario.robot.num_bases()).min_margin
+                            : std::numeric_limits<double>::quiet_NaN();
   const std::string name =
       label.empty() ? motion.scenario.name : motion.scenario.name + " " + label;
   std::printf(

@@ -28,6 +28,7 @@ struct PlanningOptions {
   std::string hessian = "exact";
   std::vector<std::string> ipopt_options;
   bool verbose = false;
+  bool no_plots = false;
 };
 
 // Registers the options above on a subcommand.
@@ -54,9 +55,10 @@ PlanningRun RunPlanning(const Planner& planner, const Scenario& task, PlannerOpt
                         const PlanningOptions& o, const std::string& label = "");
 
 // Writes trajectory.csv, wheels.csv, cables.csv, scenario.yaml (a copy of the scenario file, so
-// that the folder is all `mcdpr simulate` needs) and, last, plan.json into dir (created).
-void WritePlanFolder(const std::string& dir, const MotionPlan& motion,
-                     const std::string& scenario_file);
+// that the folder is all `mcdpr simulate` needs), the figures (when `plots`), report.html and,
+// last, plan.json into dir (created).
+void WritePlanFolder(const std::string& dir, const PlanningRun& run,
+                     const std::string& scenario_file, bool plots);
 
 // One summary line on stdout, the violations and warnings on stderr.
 void PrintPlanSummary(const MotionPlan& motion, const std::string& label = "");

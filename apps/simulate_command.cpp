@@ -11,6 +11,10 @@
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/simulation/report.h"
 #include "mcdpr/trajectory/motion_planning.h"
+#include "report_run.h"
+#ifdef MCDPR_WITH_PLOTS
+#include "mcdpr/plotting/figures.h"
+#endif
 
 namespace mcdpr::cli {
 namespace {
@@ -22,7 +26,66 @@ struct SimulateOptions {
   double rate = kDefaultSampleRate;
   sim::SimulationOptions sim;
   bool quiet = false;
+  bool no_plots = false;
 };
+
+// The page of a simulated plan: the plan as read, the simulation's figures of merit and failed
+// checks, the plan's figures and the tracking figure (Fig. 6).
+io::Report SimulationReport(const std::string& dir, const Scenario& task, const io::PlanFile& file,
+                            const MotionPlan& motion, const sim::SimulationResult& r,
+                            const std::vector<std::string>& failures,
+                            const sim::SimulationOptions& options, bool plots) {
+  const sim::SimulationSummary& s = r.summary;
+  io::Report report;
+  report.title = task.name + ": simulated in MuJoCo";
+  report.status = failures.empty() ? "the simulation validates the plan" : "failed checks";
+  report.good = failures.empty();
+  report.summary = {{"planner", file.planner},
+                    {"plan status", file.status},
+                    {"objective (Eq. 13)", Number(file.objective, 4)},
+                    {"solver iterations", std::to_string(file.iterations)},
+                    {"solve time (s)", Number(file.solve_time_s, 3)},
+                    {"platform error, max (m)", Number(s.max_error, 4)},
+                    {"platform error, max at (s)", Number(s.max_error_time, 2)},
+                    {"platform error, RMS (m)", Number(s.rms_error, 4)},
+                    {"max tension (N)", Number(s.max_tension, 3)},
+                    {"max base tilt (rad)", Number(s.max_tilt, 4)},
+                    {"contacts", std::to_string(s.contacts.size())},
+                    {"bases tipped", std::to_string(s.tipped.size())},
+                    {"simulated time (s)", Number(s.duration, 2)},
+                    {"real-time factor", Number(s.real_time_factor, 1)}};
+  report.notes = failures;
+  report.links = {{"sim.json", "sim.json"}, {"sim.csv", "sim.csv"}, {"model.xml", "model.xml"}};
+  report.figures = DrawPlanFigures(dir, motion, plots);
+#ifdef MCDPR_WITH_PLOTS
+  if (plots) {
+    plot::TrackingSeries series;
+    series.max_error = sim::kMaxPlatformError;
+    series.tension_slack = sim::kTensionSlack;
+    series.tilt_threshold = options.tilt_threshold;
+    series.lift_threshold = options.lift_threshold;
+    const int p = task.robot.num_bases();
+    series.tension.resize(p);
+    series.tilt.resize(p);
+    series.lift.resize(p);
+    for (const sim::SimulationSample& x : r.samples) {
+      series.t.push_back(x.t);
+      series.error.push_back(x.error);
+      for (int j = 0; j < p; ++j) {
+        series.tension[j].push_back(x.tensions[j]);
+        series.tilt[j].push_back(x.bases[j].tilt);
+        series.lift[j].push_back(x.bases[j].lift);
+      }
+    }
+    plot::PlotTracking(task, series, (std::filesystem::path(dir) / "tracking").string());
+    report.figures.push_back(FigureOf(
+        dir, "tracking", "Simulated platform error, cable tensions and base tilt (Fig. 6)"));
+  }
+#else
+  (void)plots;
+#endif
+  return report;
+}
 
 int RunSimulate(const SimulateOptions& o) {
   const std::filesystem::path plandir(o.plandir);
@@ -49,9 +112,14 @@ int RunSimulate(const SimulateOptions& o) {
   }
   const std::filesystem::path dir(o.outdir.empty() ? o.plandir : o.outdir);
   std::filesystem::create_directories(dir);
-  io::RemoveEarlierRun(dir.string(), {"sim.json"});
+  std::vector<std::string> earlier = FigureFiles(kSimulationFigures);
+  earlier.insert(earlier.begin(), "sim.json");
+  io::RemoveEarlierRun(dir.string(), earlier);
   io::WriteFileAtomically((dir / "model.xml").string(), r.mjcf);
   io::WriteFileAtomically((dir / "sim.csv").string(), sim::SimulationCsv(task, r));
+  const std::vector<std::string> failures = sim::Failures(task, r.summary);
+  WriteReport(dir.string(), SimulationReport(dir.string(), task, file, motion, r, failures, options,
+                                             !o.no_plots));
   // sim.json last: a folder with a sim.json holds the whole run.
   io::WriteFileAtomically((dir / "sim.json").string(), sim::SummaryJson(task, r.summary, options));
   const sim::SimulationSummary& s = r.summary;
@@ -60,7 +128,6 @@ int RunSimulate(const SimulateOptions& o) {
       "%.4f rad; %zu contacts; %zu bases tipped; %.1f s simulated, %.1fx real time\n",
       task.name.c_str(), s.max_error, s.max_error_time, s.rms_error, s.max_tension, s.max_tilt,
       s.contacts.size(), s.tipped.size(), s.duration, s.real_time_factor);
-  const std::vector<std::string> failures = sim::Failures(task, s);
   for (const std::string& f : failures) std::cerr << "failed: " << f << "\n";
   if (!o.quiet && failures.empty()) std::cerr << "the simulation validates the plan\n";
   return failures.empty() ? kExitOk : kExitNotPlanned;
@@ -83,6 +150,7 @@ void AddSimulateCommand(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--settle", o->sim.settle_time, "Time held at the start before t = 0, s")
       ->check(CLI::Range(0.0, 10.0));
   cmd->add_flag("-q,--quiet", o->quiet, "No verdict line on stderr when the run passes");
+  AddNoPlotsFlag(*cmd, o->no_plots);
   cmd->callback([o, &run] { run = [o] { return RunSimulate(*o); }; });
 }
 

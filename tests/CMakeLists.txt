@@ -56,3 +56,11 @@ endif()
 
 mcdpr_test(test_reliability test_reliability.cpp)
 target_link_libraries(test_reliability PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt)
+
+if(MCDPR_BUILD_PLOTS)
+  mcdpr_test(test_plotting test_plotting.cpp)
+  # canvas.h is internal to mcdpr::plot: the test draws an empty frame with it.
+  target_include_directories(test_plotting PRIVATE ${PROJECT_SOURCE_DIR}/src/plotting)
+  target_link_libraries(test_plotting PRIVATE mcdpr::core mcdpr::io mcdpr::plot PkgConfig::PLPLOT)
+  target_compile_definitions(test_cli PRIVATE MCDPR_WITH_PLOTS=1)
+endif()

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,9 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
+
+#include "image_check.h"
 
 namespace {
 
@@ -300,5 +304,186 @@ TEST(CliSimulate, AMissingPlanFolderExitsTwoAndWritesNothing) {
   EXPECT_EQ(Slurp(out + "/sim.json"), "");
 }
 #endif  // MCDPR_WITH_SIMULATION
+
+#ifdef MCDPR_WITH_PLOTS
+// Both files of each figure exist and are valid images of a figure's size.
+void ExpectFigures(const std::string& dir, const std::vector<std::string>& stems) {
+  for (const std::string& stem : stems) {
+    const std::string png = Slurp(dir + "/" + stem + ".png");
+    EXPECT_TRUE(mcdpr::test::ReadPngInfo(png).valid) << dir << "/" << stem << ".png";
+    EXPECT_GT(png.size(), mcdpr::test::kMinFigurePngBytes) << stem;
+    const std::string svg = Slurp(dir + "/" + stem + ".svg");
+    EXPECT_TRUE(mcdpr::test::LooksLikeSvg(svg)) << dir << "/" << stem << ".svg";
+    EXPECT_GT(svg.size(), mcdpr::test::kMinFigureSvgBytes) << stem;
+  }
+}
+
+std::size_t Count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(CliFigures, PlanDrawsItsFiguresAndAReportWithThemInside) {
+  const std::string out = ::testing::TempDir() + "/figures_plan";
+  const Result r = RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + out +
+                          " --planner greedy --repairs 0 -q");
+  EXPECT_EQ(r.code, 0) << r.out;
+  ExpectFigures(out, {"paths", "velocities", "margin"});
+  const std::string page = Slurp(out + "/report.html");
+  EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(page.find("mopick_scenario2: plan (greedy)"), std::string::npos);
+  EXPECT_NE(page.find("<th>min mu (N)</th>"), std::string::npos);
+  EXPECT_EQ(Count(page, "src=\"data:image/png;base64,"), 3u);
+  // Self-contained: nothing fetched from the network.
+  EXPECT_EQ(page.find("http://"), std::string::npos);
+  EXPECT_EQ(page.find("https://"), std::string::npos);
+}
+
+TEST(CliFigures, NoPlotsWritesTheReportWithoutFiguresAndRemovesEarlierOnes) {
+  const std::string out = ::testing::TempDir() + "/figures_none";
+  std::filesystem::create_directories(out);
+  WriteText(out + "/paths.png", "from an earlier run");
+  WriteText(out + "/tracking.svg", "from an earlier run");
+  const Result r = RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + out +
+                          " --planner greedy --repairs 0 -q --no-plots");
+  EXPECT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"paths.png", "paths.svg", "velocities.png", "margin.svg", "tracking.svg"}) {
+    EXPECT_FALSE(std::filesystem::exists(out + "/" + f)) << f;
+  }
+  const std::string page = Slurp(out + "/report.html");
+  EXPECT_NE(page.find("<th>status</th>"), std::string::npos);
+  EXPECT_EQ(page.find("<img"), std::string::npos);
+}
+
+TEST(CliFigures, CompareDrawsTheComparisonAndLinksEachPlansPage) {
+  const std::string out = ::testing::TempDir() + "/figures_compare";
+  const Result r = RunCli("compare " + kExamples + "/mopick_scenario2.yaml -o " + out + " -q");
+  EXPECT_EQ(r.code, 0) << r.out;
+  ExpectFigures(out, {"comparison"});
+  ExpectFigures(out + "/greedy", {"paths", "velocities", "margin"});
+  ExpectFigures(out + "/transcription", {"paths", "velocities", "margin"});
+  const std::string page = Slurp(out + "/report.html");
+  EXPECT_NE(page.find("href=\"transcription/report.html\""), std::string::npos);
+  EXPECT_NE(page.find("href=\"greedy/report.html\""), std::string::npos);
+  EXPECT_NE(page.find("<th>bases' path, total (m)</th>"), std::string::npos);
+  EXPECT_EQ(Count(page, "src=\"data:image/png;base64,"), 1u);
+}
+
+#ifdef MCDPR_WITH_SIMULATION
+TEST(CliFigures, SimulateDrawsTheTrackingFigure) {
+  const std::string plan = ::testing::TempDir() + "/figures_sim_plan";
+  ASSERT_EQ(RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + plan +
+                   " --planner greedy --repairs 0 -q --no-plots")
+                .code,
+            0);
+  const std::string out = ::testing::TempDir() + "/figures_sim";
+  const Result r = RunCli("simulate " + plan + " -o " + out + " -q");
+  EXPECT_TRUE(r.code == 0 || r.code == 3) << r.out;
+  ExpectFigures(out, {"tracking", "paths", "velocities", "margin"});
+  const std::string page = Slurp(out + "/report.html");
+  EXPECT_NE(page.find("simulated in MuJoCo"), std::string::npos);
+  EXPECT_NE(page.find("<th>platform error, max (m)</th>"), std::string::npos);
+  EXPECT_EQ(Count(page, "src=\"data:image/png;base64,"), 4u);
+}
+#endif  // MCDPR_WITH_SIMULATION
+#endif  // MCDPR_WITH_PLOTS
+
+std::vector<std::vector<double>> ReadCsvNumbers(const std::string& text) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) {
+      row.push_back(cell.empty() ? std::nan("") : std::stod(cell));  // evaluate leaves some empty
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// Every 37th point of the map, evaluated by `mcdpr evaluate` with the start's bases: same mu.
+TEST(CliWorkspace, TheGridAgreesWithEvaluateAtSampledPoints) {
+  const std::string scenario = kExamples + "/mopick_scenario1.yaml";
+  const std::string out = ::testing::TempDir() + "/workspace_s1";
+  const Result r = RunCli("workspace " + scenario + " -o " + out + " --z 0.9 --resolution 0.05");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("workspace at z = 0.900 m, 141 x 101 points"), std::string::npos) << r.out;
+  const std::vector<std::vector<double>> grid = ReadCsvNumbers(Slurp(out + "/workspace.csv"));
+  ASSERT_EQ(grid.size(), 141u * 101u);
+  // The start's bases (examples/mopick_scenario1.yaml), the layout of `evaluate --configs`.
+  const std::string bases = ",0.4,1.2,2.0,1.2,2.0,2.8,0.4,2.8";
+  std::string configs = "px,py,pz,b1x,b1y,b2x,b2y,b3x,b3y,b4x,b4y\n";
+  std::vector<double> expected;
+  for (std::size_t k = 0; k < grid.size(); k += 37) {
+    char row[128];
+    std::snprintf(row, sizeof row, "%.10g,%.10g,%.10g", grid[k][0], grid[k][1], grid[k][2]);
+    configs += row + bases + "\n";
+    expected.push_back(grid[k][3]);
+  }
+  const std::string csv = ::testing::TempDir() + "/workspace_configs.csv";
+  WriteText(csv, configs);
+  const Result e = RunCli("evaluate " + scenario + " --configs " + csv + " --format csv");
+  ASSERT_EQ(e.code, 0) << e.out;
+  const std::vector<std::vector<double>> evaluated = ReadCsvNumbers(e.out);
+  ASSERT_EQ(evaluated.size(), expected.size());
+  int feasible = 0;
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    const double mu = evaluated[k][11];  // after px..pz and 4 bases
+    EXPECT_NEAR(mu, expected[k], 1e-8 * std::max(1.0, std::abs(mu))) << "sample " << k;
+    feasible += mu >= 0;
+  }
+  EXPECT_GT(feasible, 0);  // the samples meet the feasible region too
+#ifdef MCDPR_WITH_PLOTS
+  ExpectFigures(out, {"workspace"});
+  EXPECT_EQ(Count(Slurp(out + "/report.html"), "src=\"data:image/png;base64,"), 1u);
+#endif
+}
+
+TEST(CliWorkspace, BasesFromAPlanStep) {
+  const std::string plan = ::testing::TempDir() + "/workspace_plan";
+  ASSERT_EQ(RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + plan +
+                   " --planner greedy --repairs 0 -q --no-plots")
+                .code,
+            0);
+  const std::string scenario = kExamples + "/mopick_scenario2.yaml";
+  const auto map = [&](const std::string& bases, const std::string& name) {
+    const std::string out = ::testing::TempDir() + "/" + name;
+    const Result r =
+        RunCli("workspace " + scenario + " -o " + out + " --no-plots --resolution 0.1 " + bases);
+    EXPECT_EQ(r.code, 0) << r.out;
+    return Slurp(out + "/workspace.csv");
+  };
+  const std::string start = map("", "workspace_start");
+  ASSERT_FALSE(start.empty());
+  // Node 1 of a plan is the start; a later node has moved the bases.
+  EXPECT_EQ(map("--bases " + plan + ":1", "workspace_node1"), start);
+  EXPECT_EQ(map("--bases " + plan + "/plan.json:1", "workspace_file1"), start);
+  const std::string later = map("--bases " + plan + ":60", "workspace_node60");
+  EXPECT_FALSE(later.empty());
+  EXPECT_NE(later, start);
+}
+
+TEST(CliWorkspace, BadOptionsExitTwoAndWriteNothing) {
+  const std::string scenario = kExamples + "/mopick_scenario2.yaml";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--bases middle", "--bases: expected 'start' or PLAN:STEP, got 'middle'"},
+      {"--bases /nonexistent/plan.json:3", "/nonexistent/plan.json"},
+      {"--bases " + kExamples + ":x3", "--bases: 'x3' is not a step number"},
+      {"--resolution 0.00001", "--resolution"},
+      {"--resolution -1", "--resolution"},
+  };
+  for (const auto& [options, message] : cases) {
+    const std::string out = ::testing::TempDir() + "/workspace_bad";
+    std::filesystem::remove_all(out);
+    const Result r = RunCli("workspace " + scenario + " -o " + out + " " + options);
+    EXPECT_EQ(r.code, 2) << options << ": " << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << options << ": " << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out)) << options;
+  }
+}
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "finite_difference.h"
 #include "mcdpr/wrench/differentiable.h"
+#include "mcdpr/wrench/workspace_map.h"
 #include "mcdpr/wrench/wrench_model.h"
 #include "test_robots.h"
 
@@ -122,6 +123,53 @@ TEST(CapacityMargin, PlatformOutsideTheBasesHullIsInfeasibleAndFinite) {
   EXPECT_FALSE(e.tension.feasible);
   EXPECT_FALSE(e.wrench_feasible());
   EXPECT_NEAR(e.margin.value, QhullCapacityMargin(e, model.rws()), 1e-9);
+}
+
+// The workspace map is mu of the full evaluation at every grid point, with the bases fixed.
+TEST(WorkspaceMap, EveryPointIsTheMarginOfThatConfiguration) {
+  const WrenchModel model = ModelOf(RingRobot(5));
+  Eigen::VectorXd bases(10);
+  for (int j = 0; j < 5; ++j) {
+    bases.segment<2>(2 * j) =
+        1.3 * Eigen::Vector2d(std::cos(2 * M_PI * j / 5 + 0.3), std::sin(2 * M_PI * j / 5 + 0.3));
+  }
+  const WorkspaceGrid g = MapWorkspace(model, bases, 0.7, {-2, -1.5}, {2, 1.5}, 0.1);
+  ASSERT_EQ(g.xs.size(), 41);
+  ASSERT_EQ(g.ys.size(), 31);
+  EXPECT_DOUBLE_EQ(g.xs[40], 2.0);
+  EXPECT_DOUBLE_EQ(g.ys[30], 1.5);
+  int feasible = 0, infeasible = 0;
+  for (int i = 0; i < g.xs.size(); ++i) {
+    for (int k = 0; k < g.ys.size(); ++k) {
+      Eigen::VectorXd x(13);
+      x << g.xs[i], g.ys[k], 0.7, bases;
+      const double mu = model.Evaluate(x).margin.value;
+      ASSERT_NEAR(g.margin(i, k), mu, 1e-12) << g.xs[i] << ", " << g.ys[k];
+      (mu >= 0 ? feasible : infeasible) += 1;
+    }
+  }
+  // The map has both sides of the boundary: inside the bases' hull and far outside.
+  EXPECT_GT(feasible, 20);
+  EXPECT_GT(infeasible, 20);
+}
+
+TEST(WorkspaceMap, GridKeepsItsEndsAndRefusesBadSpacing) {
+  EXPECT_EQ(GridCoordinates(0, 1, 0.25).size(), 5);
+  EXPECT_DOUBLE_EQ(GridCoordinates(0, 1, 0.25)[4], 1.0);
+  const Eigen::VectorXd v = GridCoordinates(0, 1, 0.3);
+  ASSERT_EQ(v.size(), 4);
+  EXPECT_NEAR(v[3], 0.9, 1e-15);
+  EXPECT_EQ(GridCoordinates(2, 2, 0.1).size(), 1);
+  EXPECT_THROW(GridCoordinates(0, 1, 0), std::invalid_argument);
+  EXPECT_THROW(GridCoordinates(0, 1, -0.1), std::invalid_argument);
+  EXPECT_THROW(GridCoordinates(1, 0, 0.1), std::invalid_argument);
+  EXPECT_THROW(GridCoordinates(0, 1, 1e-9), std::invalid_argument);
+  const WrenchModel model = ModelOf(RingRobot(4));
+  EXPECT_THROW(MapWorkspace(model, Eigen::VectorXd::Zero(6), 0.7, {-1, -1}, {1, 1}, 0.1),
+               std::invalid_argument);
+  // 20 000 x 20 000 points per axis are allowed one by one, not together.
+  EXPECT_THROW(MapWorkspace(model, Eigen::VectorXd::Zero(8), 0.7, {0, 0}, {20, 20}, 0.001),
+               std::invalid_argument);
 }
 
 TEST(CapacityMargin, LimitingFacetAndVertexAreReported) {

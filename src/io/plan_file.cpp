@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 
 #include "mcdpr/io/scenario_loader.h"
 
@@ -97,11 +98,25 @@ PlanFile ReadPlanFile(const std::string& path, int num_bases) {
     if (!x.allFinite()) fail(key, "non-finite coordinate");
     nodes.push_back(x);
   }
-  PlanFile out{std::move(nodes), 0, j.value("status", ""), j.value("scenario", "")};
+  PlanFile out;
+  out.nodes = std::move(nodes);
+  out.status = j.value("status", "");
+  out.scenario = j.value("scenario", "");
   if (!j.contains("dt") || !j["dt"].is_number() || !(j["dt"].get<double>() > 0)) {
     fail("dt", "missing or not a positive number");
   }
   out.dt = j["dt"].get<double>();
+  const auto number = [](const nlohmann::json& o, const char* key) {
+    return o.is_object() && o.contains(key) && o[key].is_number()
+               ? o[key].get<double>()
+               : std::numeric_limits<double>::quiet_NaN();
+  };
+  if (j.contains("planner") && j["planner"].is_string()) out.planner = j["planner"];
+  out.objective = number(j, "objective");
+  const nlohmann::json solver = j.contains("solver") ? j["solver"] : nlohmann::json();
+  const double iterations = number(solver, "iterations");
+  out.iterations = std::isfinite(iterations) ? static_cast<int>(iterations) : -1;
+  out.solve_time_s = number(solver, "wall_time_s");
   return out;
 }
 

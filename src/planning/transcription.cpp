@@ -245,8 +245,8 @@ TranscriptionSize MeasureTranscription(const Scenario& s, const WrenchModel& mod
     spec.platform_fixed.clear();
     TranscriptionLayout layout;
     const std::unique_ptr<nlp::Problem> nlp = BuildTranscription(s, model, spec, &layout);
-    return TranscriptionSize{nlp->num_variables(), nlp->num_constraints(),
-                             nlp->JacobianNonzeros(), nlp->HessianNonzeros()};
+    return TranscriptionSize{nlp->num_variables(), nlp->num_constraints(), nlp->JacobianNonzeros(),
+                             nlp->HessianNonzeros()};
   };
   const TranscriptionSize two = size(2), three = size(3);
   const long long extra = s.task.steps - 2;

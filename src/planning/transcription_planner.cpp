@@ -96,7 +96,8 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
       fallback.planner = name();
       fallback.initial_guess = guess.method;
       fallback.solver = plan.solver;
-      fallback.solver.message += "; its last iterate broke a constraint: the feasible initial guess";
+      fallback.solver.message +=
+          "; its last iterate broke a constraint: the feasible initial guess";
       fallback.status = PlanStatus::kFeasible;
       return fallback;
     }

@@ -18,6 +18,11 @@ struct PlanFile {
   double dt = 0;                       // s between nodes
   std::string status;
   std::string scenario;  // its name
+  // Reported as read (for summaries), not checked: NaN / -1 / empty when absent or not numbers.
+  std::string planner;
+  double objective = 0;
+  int iterations = -1;
+  double solve_time_s = 0;
 };
 
 // A plan file's nodes and dt. Throws ScenarioError naming the file and key.

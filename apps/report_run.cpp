@@ -1,0 +1,114 @@
+#include "report_run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "mcdpr/io/atomic_file.h"
+#include "mcdpr/planning/plan_metrics.h"
+#ifdef MCDPR_WITH_PLOTS
+#include "mcdpr/plotting/figures.h"
+#endif
+
+namespace mcdpr::cli {
+
+std::vector<std::string> FigureFiles(const std::vector<std::string>& stems) {
+  std::vector<std::string> files;
+  for (const std::string& s : stems) {
+    files.push_back(s + ".png");
+    files.push_back(s + ".svg");
+  }
+  return files;
+}
+
+void AddNoPlotsFlag(CLI::App& cmd, bool& no_plots) {
+  cmd.add_flag("--no-plots", no_plots, "Write no figures (report.html then has the summary only)");
+}
+
+bool PlotsAvailable() {
+#ifdef MCDPR_WITH_PLOTS
+  return true;
+#else
+  return false;
+#endif
+}
+
+io::ReportFigure FigureOf(const std::string& dir, const std::string& stem,
+                          const std::string& caption) {
+  return {caption, (std::filesystem::path(dir) / (stem + ".png")).string(), stem + ".svg"};
+}
+
+std::vector<io::ReportFigure> DrawPlanFigures(const std::string& dir, const MotionPlan& motion,
+                                              bool plots) {
+  if (!plots || !PlotsAvailable() || motion.plan.nodes.size() < 2) return {};
+  std::vector<io::ReportFigure> figures;
+#ifdef MCDPR_WITH_PLOTS
+  const std::filesystem::path d(dir);
+  const Scenario& s = motion.scenario;
+  plot::PlotPaths(s, motion.plan, motion.samples, (d / "paths").string());
+  figures.push_back(FigureOf(dir, "paths", "Paths of the bases and the platform, top view"));
+  if (!motion.samples.empty()) {
+    plot::PlotVelocities(s, motion.samples, (d / "velocities").string());
+    figures.push_back(FigureOf(dir, "velocities", "Velocity profiles of the cubic splines"));
+  }
+  plot::PlotMargin(s, motion.plan, motion.samples, (d / "margin").string());
+  figures.push_back(
+      FigureOf(dir, "margin", "Capacity margin and cable tensions along the trajectory"));
+#endif
+  return figures;
+}
+
+std::string Number(double v, int decimals) {
+  if (!std::isfinite(v)) return v > 0 ? "inf" : (v < 0 ? "-inf" : "n/a");
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
+  return buffer;
+}
+
+SummaryRows PlanSummaryRows(const MotionPlan& motion, double run_wall_time_s) {
+  const Plan& plan = motion.plan;
+  const Scenario& s = motion.scenario;
+  SummaryRows rows = {{"planner", plan.planner}, {"status", ToString(plan.status)}};
+  rows.push_back({"objective (Eq. 13)", Number(plan.objective, 4)});
+  if (plan.nodes.size() >= 2 && plan.margins.size() == plan.nodes.size()) {
+    const PlanMetrics m = MeasurePlan(plan, s.robot.num_bases());
+    rows.push_back({"sum of mu over nodes 2..N (N)", Number(m.sum_margin, 3)});
+    rows.push_back({"min mu (N)", Number(m.min_margin, 4)});
+    rows.push_back({"platform path (m)", Number(m.platform_length, 3)});
+    rows.push_back({"bases' path, total (m)", Number(m.base_total, 3)});
+  }
+  double max_tension = 0;
+  for (const Eigen::VectorXd& t : plan.tensions) {
+    if (t.size() > 0) max_tension = std::max(max_tension, t.maxCoeff());
+  }
+  rows.push_back({"max cable tension at the nodes (N)", Number(max_tension, 3)});
+  rows.push_back({"solver iterations", std::to_string(plan.solver.iterations)});
+  rows.push_back({"solve time (s)", Number(plan.solver.wall_time_s, 3)});
+  rows.push_back({"whole run (s)", Number(run_wall_time_s, 3)});
+  rows.push_back({"nodes N, dt (s)", std::to_string(s.task.steps) + ", " + Number(s.task.dt, 4)});
+  rows.push_back({"repairs, refinements",
+                  std::to_string(plan.repairs) + ", " + std::to_string(plan.refinements)});
+  if (plan.motion_checked) {
+    rows.push_back({"motion between the nodes",
+                    plan.motion_violations.empty() ? "feasible" : "violates constraints"});
+  }
+  return rows;
+}
+
+std::vector<std::string> PlanNotes(const MotionPlan& motion) {
+  std::vector<std::string> notes;
+  for (const Violation& v : motion.plan.violations) notes.push_back("violated: " + v.message);
+  for (const Violation& v : motion.plan.motion_violations) {
+    notes.push_back("between nodes: " + v.message);
+  }
+  for (const Violation& v : motion.plan.warnings) notes.push_back("warning: " + v.message);
+  return notes;
+}
+
+void WriteReport(const std::string& dir, const io::Report& report) {
+  io::WriteFileAtomically((std::filesystem::path(dir) / kReportFile).string(),
+                          io::ReportHtml(report));
+}
+
+}  // namespace mcdpr::cli

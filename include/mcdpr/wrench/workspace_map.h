@@ -1,0 +1,28 @@
+// The wrench-feasible workspace of the platform for fixed base positions: the capacity margin mu
+// on a grid over the floor at one platform height (a designer's map of where the platform can go).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "mcdpr/wrench/wrench_model.h"
+
+namespace mcdpr {
+
+struct WorkspaceGrid {
+  double z = 0;             // platform height of every grid point, F0, m
+  Eigen::VectorXd xs, ys;   // grid coordinates, F0, m (increasing)
+  Eigen::MatrixXd margin;   // mu(xs[i], ys[k]) at (i, k), N; -inf where the AWS is empty
+  Eigen::VectorXd base_xy;  // the fixed bases [b1x b1y ... bpx bpy], F0, m
+};
+
+// Grid points from lo to hi in steps of `resolution` (the last one at most hi), m.
+// Throws std::invalid_argument for resolution <= 0, hi < lo, or more than kMaxWorkspacePoints.
+inline constexpr long kMaxWorkspacePoints = 25'000'000;
+Eigen::VectorXd GridCoordinates(double lo, double hi, double resolution);
+
+// mu at every grid point of the rectangle [lo, hi] at height z with the bases at base_xy
+// (2 p values). Allocation-free per point (WrenchModel::CapacityMarginValue).
+WorkspaceGrid MapWorkspace(const WrenchModel& model, const Eigen::VectorXd& base_xy, double z,
+                           const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double resolution);
+
+}  // namespace mcdpr

@@ -1,0 +1,56 @@
+#include "mcdpr/wrench/workspace_map.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace mcdpr {
+
+Eigen::VectorXd GridCoordinates(double lo, double hi, double resolution) {
+  if (!(resolution > 0)) throw std::invalid_argument("workspace grid: resolution must be > 0");
+  if (!(hi >= lo)) throw std::invalid_argument("workspace grid: upper bound below lower bound");
+  // The small allowance keeps hi itself when (hi - lo) is a multiple of resolution.
+  const double steps = std::floor((hi - lo) / resolution + 1e-9);
+  if (steps + 1 > static_cast<double>(kMaxWorkspacePoints)) {
+    throw std::invalid_argument("workspace grid: more than " + std::to_string(kMaxWorkspacePoints) +
+                                " points per axis");
+  }
+  const int n = static_cast<int>(steps) + 1;
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v[i] = lo + i * resolution;
+  return v;
+}
+
+WorkspaceGrid MapWorkspace(const WrenchModel& model, const Eigen::VectorXd& base_xy, double z,
+                           const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                           double resolution) {
+  if (base_xy.size() != 2 * model.num_cables()) {
+    throw std::invalid_argument("MapWorkspace: " + std::to_string(base_xy.size()) +
+                                " base coordinates for " + std::to_string(model.num_cables()) +
+                                " bases");
+  }
+  WorkspaceGrid g;
+  g.z = z;
+  g.base_xy = base_xy;
+  g.xs = GridCoordinates(lo.x(), hi.x(), resolution);
+  g.ys = GridCoordinates(lo.y(), hi.y(), resolution);
+  if (static_cast<double>(g.xs.size()) * g.ys.size() > kMaxWorkspacePoints) {
+    throw std::invalid_argument("workspace grid: more than " + std::to_string(kMaxWorkspacePoints) +
+                                " points");
+  }
+  g.margin.resize(g.xs.size(), g.ys.size());
+  WrenchWorkspace ws = model.MakeWorkspace();
+  Eigen::VectorXd x(model.state_size());
+  x.tail(base_xy.size()) = base_xy;
+  x[2] = z;
+  for (int i = 0; i < g.xs.size(); ++i) {
+    x[0] = g.xs[i];
+    for (int k = 0; k < g.ys.size(); ++k) {
+      x[1] = g.ys[k];
+      g.margin(i, k) = model.CapacityMarginValue(x, ws);
+    }
+  }
+  return g;
+}
+
+}  // namespace mcdpr
