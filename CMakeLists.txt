@@ -89,6 +89,7 @@ add_library(mcdpr_io
   src/io/motion_csv.cpp
   src/io/compare_csv.cpp
   src/io/report_html.cpp
+  src/io/workspace_csv.cpp
 )
 set_target_properties(mcdpr_io PROPERTIES EXPORT_NAME io)
 add_library(mcdpr::io ALIAS mcdpr_io)

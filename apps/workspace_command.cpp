@@ -4,14 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iomanip>
 #include <memory>
-#include <sstream>
 
 #include "commands.h"
 #include "mcdpr/io/atomic_file.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/io/workspace_csv.h"
 #include "mcdpr/wrench/workspace_map.h"
 #include "report_run.h"
 #ifdef MCDPR_WITH_PLOTS
@@ -55,17 +54,6 @@ Eigen::VectorXd BasePositions(const Scenario& s, const std::string& spec) {
                             std::to_string(file.nodes.size()) + ", not " + std::to_string(step));
   }
   return file.nodes[step - 1].tail(2 * p);
-}
-
-std::string WorkspaceCsv(const WorkspaceGrid& g) {
-  std::ostringstream s;
-  s << std::setprecision(10) << "x_m,y_m,z_m,mu_N\n";
-  for (int i = 0; i < g.xs.size(); ++i) {
-    for (int k = 0; k < g.ys.size(); ++k) {
-      s << g.xs[i] << "," << g.ys[k] << "," << g.z << "," << g.margin(i, k) << "\n";
-    }
-  }
-  return s.str();
 }
 
 int RunWorkspace(const WorkspaceOptions& o) {
@@ -117,7 +105,7 @@ int RunWorkspace(const WorkspaceOptions& o) {
 #endif
   WriteReport(o.outdir, report);
   // workspace.csv last: a folder with a workspace.csv holds the whole run.
-  io::WriteFileAtomically((dir / "workspace.csv").string(), WorkspaceCsv(grid));
+  io::WriteFileAtomically((dir / "workspace.csv").string(), io::WorkspaceCsv(grid));
   std::printf(
       "%s: workspace at z = %.3f m, %ld x %ld points, %.1f %% wrench feasible, max mu %.4f N at "
       "(%.3f, %.3f) m; %.3f s\n",

@@ -237,13 +237,14 @@ std::vector<std::string> PlotPaths(const Scenario& s, const Plan& plan,
     DrawFloor(c, s.environment);
     DrawFurniture(c, s.environment, Inflation(s), true);
     // The formation at the start and at every waypoint's node.
-    std::vector<int> formation_nodes = {0};
+    std::vector<int> formation_nodes;
+    if (!plan.nodes.empty()) formation_nodes.push_back(0);
     for (const Waypoint& w : s.task.waypoints) {
       if (w.step >= 1 && w.step <= static_cast<int>(plan.nodes.size())) {
         formation_nodes.push_back(w.step - 1);
       }
     }
-    for (int i : plan.nodes.empty() ? std::vector<int>{} : formation_nodes) {
+    for (int i : formation_nodes) {
       const Eigen::VectorXd& x = plan.nodes[i];
       std::vector<double> fx, fy;
       for (int j = 0; j <= p; ++j) {
@@ -298,7 +299,6 @@ std::vector<std::string> PlotVelocities(const Scenario& s, const std::vector<Mot
   const std::vector<double> t = Times(samples);
   Range tr;
   tr.Add(t);
-  tr = {tr.lo, tr.hi};
   if (!(tr.hi > tr.lo)) tr = {0, 1};
   const double vp = s.planner.max_speed_platform, vb = s.planner.max_speed_base;
   Range top, bottom;

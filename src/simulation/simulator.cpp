@@ -336,9 +336,7 @@ SimulationResult SimulateStatic(const Scenario& s, const Eigen::VectorXd& x,
     commands[k].t = t;
     commands[k].tensions = tensions;
     for (int j = 0; j < p; ++j) {
-      const Eigen::Vector3d d(x[3 + 2 * j] - x[0], x[4 + 2 * j] - x[1],
-                              s.robot.bases[j].exit_height - x[2]);
-      commands[k].cables.push_back({d.norm(), 0, 0, 0});
+      commands[k].cables.push_back({(ExitPoint(s.robot, x, j) - x.head<3>()).norm(), 0, 0, 0});
     }
   }
   return Run(s, samples, commands, options, headings).Execute();

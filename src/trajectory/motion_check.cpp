@@ -100,7 +100,7 @@ MotionCheck CheckMotion(const Scenario& s, const WrenchModel& model,
                       base.name.c_str(), error, kTrackingTolerance);
         add(all, "tracking", error - kTrackingTolerance, text, 3 + 2 * j);
       }
-      const Eigen::Vector3d a(m.x[3 + 2 * j], m.x[4 + 2 * j], base.exit_height);
+      const Eigen::Vector3d a = ExitPoint(s.robot, m.x, j);
       const Eigen::Vector3d pos = m.x.head<3>();
       for (const Table& t : s.environment.tables) {
         if (SegmentHitsTable(pos, a, t))

@@ -128,8 +128,7 @@ std::vector<CommandSample> MakeCommands(const Scenario& s, const WrenchModel& mo
     c.capacity_margin = e.margin.value;
     if (e.tension.feasible) c.tensions = e.tension.tensions;
     for (int j = 0; j < p; ++j) {
-      const Eigen::Vector3d d(m.x[3 + 2 * j] - m.x[0], m.x[4 + 2 * j] - m.x[1],
-                              s.robot.bases[j].exit_height - m.x[2]);
+      const Eigen::Vector3d d = ExitPoint(s.robot, m.x, j) - m.x.head<3>();
       const Eigen::Vector3d dv(m.v[3 + 2 * j] - m.v[0], m.v[4 + 2 * j] - m.v[1], -m.v[2]);
       CableCommand cable;
       cable.length = d.norm();

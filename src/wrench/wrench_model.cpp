@@ -96,4 +96,8 @@ Eigen::VectorXd StartState(const Scenario& s) {
   return x;
 }
 
+Eigen::Vector3d ExitPoint(const Robot& robot, const Eigen::VectorXd& x, int j) {
+  return {x[3 + 2 * j], x[4 + 2 * j], robot.bases[j].exit_height};
+}
+
 }  // namespace mcdpr

@@ -80,4 +80,7 @@ WrenchModel WrenchModelOf(const Scenario& scenario);
 // The scenario's start configuration: task.start and every base's start (layout above).
 Eigen::VectorXd StartState(const Scenario& scenario);
 
+// Cable j's exit point A_j in configuration x (layout above): above O_bj at its exit height, F0, m.
+Eigen::Vector3d ExitPoint(const Robot& robot, const Eigen::VectorXd& x, int j);
+
 }  // namespace mcdpr
