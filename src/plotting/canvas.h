@@ -28,7 +28,7 @@ inline constexpr int kSolid = 1, kDotted = 2, kDashed = 3;
 
 // The plotting area of every figure ends at kPlotRight (normalized page x); the legends and the
 // colour bar sit to its right.
-inline constexpr double kPlotLeft = 0.11, kPlotRight = 0.74;
+inline constexpr double kPlotLeft = 0.11, kPlotRight = 0.72;
 
 // Page size of every figure, pixels (PNG) and the same extent in the SVG.
 struct PageSize {
