@@ -103,6 +103,33 @@ TEST(RobotCommands, WheelSpeedsStayWithinTheirLimitAndDriveTheReportedPoses) {
   }
 }
 
+// Where a pose's tipping conditions fail (the bundled start held at the worst heading), no feasible
+// tension vector exists, but the winches still get one that holds the platform within their limits.
+TEST(RobotCommands, TheWinchesHoldThePlatformWhereNoFeasibleTensionExists) {
+  Scenario s = io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml");
+  s.robot.tipping_heading = TippingHeading::kWorstCase;
+  const WrenchModel model = WrenchModelOf(s);
+  MotionSample start{0, StartState(s), Eigen::VectorXd::Zero(11), Eigen::VectorXd::Zero(11)};
+  MotionSample inside = start;
+  inside.t = 0.01;
+  inside.x.head<2>() = Eigen::Vector2d(1.2, 2.0);
+  inside.x[2] = 0.7;  // lower: steeper cables, feasible for every heading
+  const std::vector<CommandSample> c = MakeCommands(s, model, {start, inside});
+  ASSERT_LT(model.Evaluate(start.x).margin.value, 0);
+  EXPECT_EQ(c[0].tensions.size(), 0);
+  ASSERT_EQ(c[0].holding.size(), 4);
+  Eigen::Matrix3Xd w(3, 4);
+  const PoseEvaluation e = model.Evaluate(start.x);
+  for (int j = 0; j < 4; ++j) w.col(j) = e.cables[j].direction;
+  EXPECT_LT((w * c[0].holding - model.rws().center).norm(), 1e-8);
+  EXPECT_GE(c[0].holding.minCoeff(), s.robot.cables.tension_min - 1e-9);
+  EXPECT_LE(c[0].holding.maxCoeff(), s.robot.cables.tension_max + 1e-9);
+  // A feasible pose's feedforward is its feasible tension vector.
+  ASSERT_GT(model.Evaluate(inside.x).margin.value, 0);
+  ASSERT_EQ(c[1].tensions.size(), 4);
+  EXPECT_EQ(c[1].holding, c[1].tensions);
+}
+
 // The motion check reports the tracking error that the wheel speeds really produce: a base without
 // a tracking violation is within 1 cm of its plan, and a reported error is the driven one.
 TEST(RobotCommands, DrivenPathsAreWithinOneCentimetreWhereNoTrackingErrorIsReported) {

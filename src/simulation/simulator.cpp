@@ -197,7 +197,7 @@ class Run {
         length = (1 - f) * a.cables[j].length + f * commands_[k1].cables[j].length;
         rate = (1 - f) * a.cables[j].rate + f * commands_[k1].cables[j].rate;
       }
-      const double feedforward = a.tensions.size() ? a.tensions[j] : 0.0;
+      const double feedforward = a.holding.size() ? a.holding[j] : 0.0;
       const double tension = feedforward +
                              o_.winch_stiffness * (data_->ten_length[tendon_[j]] - length) +
                              o_.winch_damping * (data_->ten_velocity[tendon_[j]] - rate);
@@ -335,6 +335,7 @@ SimulationResult SimulateStatic(const Scenario& s, const Eigen::VectorXd& x,
     samples[k] = {t, x, Eigen::VectorXd::Zero(x.size()), Eigen::VectorXd::Zero(x.size())};
     commands[k].t = t;
     commands[k].tensions = tensions;
+    commands[k].holding = tensions;
     for (int j = 0; j < p; ++j) {
       commands[k].cables.push_back({(ExitPoint(s.robot, x, j) - x.head<3>()).norm(), 0, 0, 0});
     }

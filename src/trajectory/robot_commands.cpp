@@ -126,7 +126,17 @@ std::vector<CommandSample> MakeCommands(const Scenario& s, const WrenchModel& mo
     c.t = m.t;
     const PoseEvaluation e = model.Evaluate(m.x);
     c.capacity_margin = e.margin.value;
-    if (e.tension.feasible) c.tensions = e.tension.tensions;
+    if (e.tension.feasible) {
+      c.tensions = e.tension.tensions;
+      c.holding = c.tensions;
+    } else {
+      Eigen::Matrix3Xd w(3, p);
+      for (int j = 0; j < p; ++j) w.col(j) = e.cables[j].direction;
+      const TensionDistribution held = DistributeTensions(
+          w, model.rws().center, Eigen::VectorXd::Constant(p, model.tension_min()),
+          Eigen::VectorXd::Constant(p, model.tension_max()));
+      if (held.feasible) c.holding = held.tensions;
+    }
     for (int j = 0; j < p; ++j) {
       const Eigen::Vector3d d = ExitPoint(s.robot, m.x, j) - m.x.head<3>();
       const Eigen::Vector3d dv(m.v[3 + 2 * j] - m.v[0], m.v[4 + 2 * j] - m.v[1], -m.v[2]);

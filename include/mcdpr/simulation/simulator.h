@@ -6,7 +6,8 @@
 //    robot_commands.h (BaseTracker) is stepped from the *simulated* pose of the base (as with
 //    localisation) and its wheel speeds are held until the next sample by the wheels' velocity
 //    actuators;
-//  - winches: tension feedforward (the plan's tension vector at the sample) plus a PD on the
+//  - winches: tension feedforward (CommandSample::holding: the plan's tension vector at the
+//    sample, or where none is feasible one that holds the platform) plus a PD on the
 //    cable length toward the planned length and rate (interpolated at every physics step),
 //    clamped to [0, tension_max]: a cable never pushes.
 // The run starts from the static equilibrium of the start configuration: the robot is built

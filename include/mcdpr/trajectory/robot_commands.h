@@ -49,6 +49,11 @@ struct CommandSample {
   std::vector<CableCommand> cables;
   double capacity_margin = 0;  // exact mu at the sample, N
   Eigen::VectorXd tensions;    // a feasible tension vector, empty where none exists
+  // The winches' feedforward: `tensions` where it exists, else a tension vector that holds the
+  // platform (W t = f) within [tension_min, tension_max] with the tipping limits ignored (a pose
+  // whose tipping conditions fail still needs its platform held; the motion check reports the
+  // failure); empty where not even that exists. N.
+  Eigen::VectorXd holding;
 };
 
 // The tracking controller of one base (above), stepped one sample period at a time from the pose
