@@ -28,6 +28,10 @@ void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
       ->check(CLI::Range(2, kMaxSteps));
   cmd.add_option("--dt", o.dt, "Euler step, s (default: keep the task's duration)")
       ->check(CLI::PositiveNumber);
+  cmd.add_option("--tipping-heading", o.tipping_heading,
+                 "Tipping conditions for the bases parallel to F0 (fixed) or for every heading "
+                 "(worst_case, what a differential drive needs); default: the scenario's")
+      ->check(CLI::IsMember({"fixed", "worst_case"}));
   cmd.add_option("--k1", o.k1, "Weight of the capacity margin term")->check(CLI::NonNegativeNumber);
   cmd.add_option("--k2", o.k2, "Weight of the base motion term")->check(CLI::NonNegativeNumber);
   cmd.add_option("--tol", o.tolerance, "IPOPT tolerance")->check(CLI::PositiveNumber);
@@ -57,6 +61,10 @@ Scenario LoadTask(const std::string& path, const PlanningOptions& o) {
   if (o.steps > 0 || o.dt > 0) s = Resampled(s, o.steps > 0 ? o.steps : s.task.steps, o.dt);
   if (o.k1 >= 0) s.planner.weight_capacity_margin = o.k1;
   if (o.k2 >= 0) s.planner.weight_base_motion = o.k2;
+  if (!o.tipping_heading.empty()) {
+    s.robot.tipping_heading =
+        o.tipping_heading == "worst_case" ? TippingHeading::kWorstCase : TippingHeading::kFixed;
+  }
   const std::vector<ValidationIssue> issues = ValidateScenario(s);
   if (!issues.empty()) {
     throw io::ScenarioError(path + ": with the command-line overrides: " + issues[0].path + ": " +

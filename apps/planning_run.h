@@ -29,6 +29,7 @@ struct PlanningOptions {
   std::vector<std::string> ipopt_options;
   bool verbose = false;
   bool no_plots = false;
+  std::string tipping_heading;  // empty: the scenario's
 };
 
 // Registers the options above on a subcommand.

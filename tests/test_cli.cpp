@@ -167,6 +167,25 @@ TEST(CliPlan, GreedyPlannerWritesTheSamePlanFiles) {
   EXPECT_EQ(Slurp(out + "/wheels.csv").rfind("t_s,M1_left_rad_s,M1_right_rad_s", 0), 0u);
 }
 
+// --tipping-heading worst_case plans for every heading of the bases: the bundled start, feasible
+// only near the F0-parallel heading, is then reported as a violation between the first nodes.
+TEST(CliPlan, TippingHeadingOverrideChecksEveryHeading) {
+  const std::string scenario = kExamples + "/mopick_scenario2.yaml";
+  const std::string common = " --planner greedy --repairs 0 -q --no-plots";
+  const Result fixed =
+      RunCli("plan " + scenario + " -o " + ::testing::TempDir() + "/heading_fixed" + common);
+  const Result any = RunCli("plan " + scenario + " -o " + ::testing::TempDir() + "/heading_any" +
+                            common + " --tipping-heading worst_case");
+  EXPECT_EQ(fixed.code, 0) << fixed.out;
+  EXPECT_EQ(any.code, 0) << any.out;
+  const std::string start = "worst at t = 0.01 s: capacity margin -1.78 N < zero";
+  EXPECT_EQ(fixed.out.find(start), std::string::npos) << fixed.out;
+  EXPECT_NE(any.out.find(start), std::string::npos) << any.out;
+  const Result bad = RunCli("plan " + scenario + " -o " + ::testing::TempDir() +
+                            "/heading_bad --tipping-heading sideways");
+  EXPECT_EQ(bad.code, 2) << bad.out;
+}
+
 TEST(CliPlan, UnknownPlannerExitsTwo) {
   const std::string out = ::testing::TempDir() + "/plan_unknown";
   const Result r =
