@@ -167,7 +167,7 @@ TEST(WorkspaceMap, GridKeepsItsEndsAndRefusesBadSpacing) {
   const WrenchModel model = ModelOf(RingRobot(4));
   EXPECT_THROW(MapWorkspace(model, Eigen::VectorXd::Zero(6), 0.7, {-1, -1}, {1, 1}, 0.1),
                std::invalid_argument);
-  // 20 000 x 20 000 points per axis are allowed one by one, not together.
+  // 20 001 points per axis are allowed one axis at a time, not 20 001 x 20 001 together.
   EXPECT_THROW(MapWorkspace(model, Eigen::VectorXd::Zero(8), 0.7, {0, 0}, {20, 20}, 0.001),
                std::invalid_argument);
 }

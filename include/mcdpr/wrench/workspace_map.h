@@ -17,7 +17,7 @@ struct WorkspaceGrid {
 
 // Grid points from lo to hi in steps of `resolution` (the last one at most hi), m.
 // Throws std::invalid_argument for resolution <= 0, hi < lo, or more than kMaxWorkspacePoints.
-inline constexpr long kMaxWorkspacePoints = 25'000'000;
+inline constexpr long kMaxWorkspacePoints = 4'000'000;  // 2000 x 2000: a 150 MB CSV
 Eigen::VectorXd GridCoordinates(double lo, double hi, double resolution);
 
 // mu at every grid point of the rectangle [lo, hi] at height z with the bases at base_xy
