@@ -548,11 +548,13 @@ std::vector<std::string> PlotWorkspace(const Scenario& s, const WorkspaceGrid& g
   }
   if (!(mr.hi >= mr.lo)) mr = {-1, 1};
   if (mr.hi - mr.lo < 1e-9) mr = {mr.lo - 0.5, mr.hi + 0.5};
-  // -inf (an empty AWS) is drawn at the bottom of the scale.
+  // -inf (an empty AWS), or anything not finite, is drawn at the bottom of the scale.
   std::vector<std::vector<double>> rows(nx, std::vector<double>(ny));
   std::vector<const double*> row_pointers(nx);
   for (int i = 0; i < nx; ++i) {
-    for (int k = 0; k < ny; ++k) rows[i][k] = std::max(g.margin(i, k), mr.lo);
+    for (int k = 0; k < ny; ++k) {
+      rows[i][k] = std::isfinite(g.margin(i, k)) ? g.margin(i, k) : mr.lo;
+    }
     row_pointers[i] = rows[i].data();
   }
   const double hx = nx > 1 ? (g.xs[1] - g.xs[0]) / 2 : 0.01;

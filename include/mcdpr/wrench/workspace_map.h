@@ -9,9 +9,10 @@
 namespace mcdpr {
 
 struct WorkspaceGrid {
-  double z = 0;             // platform height of every grid point, F0, m
-  Eigen::VectorXd xs, ys;   // grid coordinates, F0, m (increasing)
-  Eigen::MatrixXd margin;   // mu(xs[i], ys[k]) at (i, k), N; -inf where the AWS is empty
+  double z = 0;            // platform height of every grid point, F0, m
+  Eigen::VectorXd xs, ys;  // grid coordinates, F0, m (increasing)
+  // mu(xs[i], ys[k]) at (i, k), N; -inf where the AWS is empty
+  Eigen::MatrixXd margin;
   Eigen::VectorXd base_xy;  // the fixed bases [b1x b1y ... bpx bpy], F0, m
 };
 
