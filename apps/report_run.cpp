@@ -52,7 +52,7 @@ std::vector<io::ReportFigure> DrawPlanFigures(const std::string& dir, const Moti
     plot::PlotVelocities(s, motion.samples, (d / "velocities").string());
     figures.push_back(FigureOf(dir, "velocities", "Velocity profiles of the cubic splines"));
   }
-  plot::PlotMargin(s, motion.plan, motion.samples, (d / "margin").string());
+  plot::PlotMargin(s, motion.plan, motion.commands, (d / "margin").string());
   figures.push_back(
       FigureOf(dir, "margin", "Capacity margin and cable tensions along the trajectory"));
 #endif

@@ -78,8 +78,9 @@ io::Report SimulationReport(const std::string& dir, const Scenario& task, const 
       }
     }
     plot::PlotTracking(task, series, (std::filesystem::path(dir) / "tracking").string());
-    report.figures.push_back(FigureOf(
-        dir, "tracking", "Simulated platform error, cable tensions and base tilt (Fig. 6)"));
+    report.figures.push_back(
+        FigureOf(dir, "tracking",
+                 "Simulated platform error, cable tensions, base tilt and caster lift (Fig. 6)"));
   }
 #else
   (void)plots;

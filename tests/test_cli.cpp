@@ -39,6 +39,12 @@ Result RunCli(const std::string& args) {
 
 const std::string kExamples = MCDPR_EXAMPLES_DIR;
 
+// A quick plan of scenario 2 into `out`: the greedy planner's nodes, no repairs, plus `extra`.
+Result PlanGreedyScenarioTwo(const std::string& out, const std::string& extra = "") {
+  return RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + out +
+                " --planner greedy --repairs 0 -q" + extra);
+}
+
 TEST(CliEvaluate, StartOfScenarioOneIsFeasible) {
   const Result r = RunCli("evaluate " + kExamples + "/mopick_scenario1.yaml");
   EXPECT_EQ(r.code, 0) << r.out;
@@ -156,8 +162,7 @@ TEST(CliPlan, RejectsAnUnknownIpoptOption) {
 
 TEST(CliPlan, GreedyPlannerWritesTheSamePlanFiles) {
   const std::string out = ::testing::TempDir() + "/plan_greedy";
-  const Result r = RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + out +
-                          " --planner greedy --repairs 0 -q");
+  const Result r = PlanGreedyScenarioTwo(out);
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("mopick_scenario2: feasible"), std::string::npos) << r.out;
   const std::string plan = Slurp(out + "/plan.json");
@@ -171,11 +176,10 @@ TEST(CliPlan, GreedyPlannerWritesTheSamePlanFiles) {
 // only near the F0-parallel heading, is then reported as a violation between the first nodes.
 TEST(CliPlan, TippingHeadingOverrideChecksEveryHeading) {
   const std::string scenario = kExamples + "/mopick_scenario2.yaml";
-  const std::string common = " --planner greedy --repairs 0 -q --no-plots";
   const Result fixed =
-      RunCli("plan " + scenario + " -o " + ::testing::TempDir() + "/heading_fixed" + common);
-  const Result any = RunCli("plan " + scenario + " -o " + ::testing::TempDir() + "/heading_any" +
-                            common + " --tipping-heading worst_case");
+      PlanGreedyScenarioTwo(::testing::TempDir() + "/heading_fixed", " --no-plots");
+  const Result any = PlanGreedyScenarioTwo(::testing::TempDir() + "/heading_any",
+                                           " --no-plots --tipping-heading worst_case");
   EXPECT_EQ(fixed.code, 0) << fixed.out;
   EXPECT_EQ(any.code, 0) << any.out;
   const std::string start = "worst at t = 0.01 s: capacity margin -1.78 N < zero";
@@ -285,8 +289,7 @@ TEST(CliPlan, ReplacesAnEarlierRunsFilesInItsFolder) {
     WriteText(out + "/" + name, "from an earlier run");
   }
   WriteText(out + "/notes.txt", "the user's");
-  const Result r = RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + out +
-                          " --planner greedy --repairs 0 -q");
+  const Result r = PlanGreedyScenarioTwo(out);
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(Slurp(out + "/plan.json").find("mcdpr-plan/1"), std::string::npos);
   for (const char* name : {"sim.json", "sim.csv", "model.xml"}) {
@@ -345,8 +348,7 @@ std::size_t Count(const std::string& text, const std::string& what) {
 
 TEST(CliFigures, PlanDrawsItsFiguresAndAReportWithThemInside) {
   const std::string out = ::testing::TempDir() + "/figures_plan";
-  const Result r = RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + out +
-                          " --planner greedy --repairs 0 -q");
+  const Result r = PlanGreedyScenarioTwo(out);
   EXPECT_EQ(r.code, 0) << r.out;
   ExpectFigures(out, {"paths", "velocities", "margin"});
   const std::string page = Slurp(out + "/report.html");
@@ -364,8 +366,7 @@ TEST(CliFigures, NoPlotsWritesTheReportWithoutFiguresAndRemovesEarlierOnes) {
   std::filesystem::create_directories(out);
   WriteText(out + "/paths.png", "from an earlier run");
   WriteText(out + "/tracking.svg", "from an earlier run");
-  const Result r = RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + out +
-                          " --planner greedy --repairs 0 -q --no-plots");
+  const Result r = PlanGreedyScenarioTwo(out, " --no-plots");
   EXPECT_EQ(r.code, 0) << r.out;
   for (const char* f : {"paths.png", "paths.svg", "velocities.png", "margin.svg", "tracking.svg"}) {
     EXPECT_FALSE(std::filesystem::exists(out + "/" + f)) << f;
@@ -392,10 +393,7 @@ TEST(CliFigures, CompareDrawsTheComparisonAndLinksEachPlansPage) {
 #ifdef MCDPR_WITH_SIMULATION
 TEST(CliFigures, SimulateDrawsTheTrackingFigure) {
   const std::string plan = ::testing::TempDir() + "/figures_sim_plan";
-  ASSERT_EQ(RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + plan +
-                   " --planner greedy --repairs 0 -q --no-plots")
-                .code,
-            0);
+  ASSERT_EQ(PlanGreedyScenarioTwo(plan, " --no-plots").code, 0);
   const std::string out = ::testing::TempDir() + "/figures_sim";
   const Result r = RunCli("simulate " + plan + " -o " + out + " -q");
   EXPECT_TRUE(r.code == 0 || r.code == 3) << r.out;
@@ -464,10 +462,7 @@ TEST(CliWorkspace, TheGridAgreesWithEvaluateAtSampledPoints) {
 
 TEST(CliWorkspace, BasesFromAPlanStep) {
   const std::string plan = ::testing::TempDir() + "/workspace_plan";
-  ASSERT_EQ(RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + plan +
-                   " --planner greedy --repairs 0 -q --no-plots")
-                .code,
-            0);
+  ASSERT_EQ(PlanGreedyScenarioTwo(plan, " --no-plots").code, 0);
   const std::string scenario = kExamples + "/mopick_scenario2.yaml";
   const auto map = [&](const std::string& bases, const std::string& name) {
     const std::string out = ::testing::TempDir() + "/" + name;

@@ -87,7 +87,7 @@ TEST_F(Figures, PathsVelocitiesAndMarginOfAPlan) {
                Stem("paths"));
   ExpectFigure(plot::PlotVelocities(*scenario_, motion_->samples, Stem("velocities")),
                Stem("velocities"));
-  ExpectFigure(plot::PlotMargin(*scenario_, motion_->plan, motion_->samples, Stem("margin")),
+  ExpectFigure(plot::PlotMargin(*scenario_, motion_->plan, motion_->commands, Stem("margin")),
                Stem("margin"));
 }
 

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "canvas.h"
-#include "mcdpr/wrench/wrench_model.h"
+#include "mcdpr/model/geometry.h"
 
 namespace mcdpr::plot {
 namespace {
@@ -38,6 +38,24 @@ struct Range {
   }
 };
 
+// The frame with ticks and numbers (no x numbers for a panel above another) over the window.
+void Frame(plstream& pl, bool x_numbers = true) {
+  pl.col0(kBlack);
+  pl.schr(0, 0.85);
+  pl.syax(6, 0);  // plain numbers on the y axis, no "x10^-2" above it
+  pl.box(x_numbers ? "bcnst" : "bcst", 0, 0, "bcnstv", 0, 0);
+  pl.schr(0, 1.0);
+}
+
+// Light grid lines under the frame.
+void GridAndFrame(plstream& pl, bool x_numbers) {
+  pl.col0(kLightGrey);
+  pl.width(0.5);
+  pl.box("g", 0, 0, "g", 0, 0);
+  pl.width(1.0);
+  Frame(pl, x_numbers);
+}
+
 // One panel of a figure: the viewport rows y0..y1 (normalized page coordinates), a grid, the
 // frame with ticks, and the labels (no x tick labels when xlabel is empty: a panel above another).
 void Panel(Canvas& c, double y0, double y1, Range x, Range y, const std::string& xlabel,
@@ -45,15 +63,7 @@ void Panel(Canvas& c, double y0, double y1, Range x, Range y, const std::string&
   plstream& pl = c.pl();
   pl.vpor(kLeft, kRight, y0, y1);
   pl.wind(x.lo, x.hi, y.lo, y.hi);
-  pl.col0(kLightGrey);
-  pl.width(0.5);
-  pl.box("g", 0, 0, "g", 0, 0);
-  pl.width(1.0);
-  pl.col0(kBlack);
-  pl.schr(0, 0.85);
-  pl.syax(6, 0);  // plain numbers on the y axis, no "x10^-2" above it
-  pl.box(xlabel.empty() ? "bcst" : "bcnst", 0, 0, "bcnstv", 0, 0);
-  pl.schr(0, 1.0);
+  GridAndFrame(pl, !xlabel.empty());
   if (!xlabel.empty()) pl.mtex("b", 2.6, 0.5, 0.5, xlabel.c_str());
   pl.mtex("l", 4.6, 0.5, 0.5, ylabel.c_str());
   if (!title.empty()) {
@@ -121,10 +131,11 @@ void Circle(const Eigen::Vector2d& c, double r, std::vector<double>& x, std::vec
   }
 }
 
-double Inflation(const Scenario& s) {
+// The keep-out outlines drawn: those of the largest base.
+double LargestInflation(const Scenario& s) {
   double r = 0;
-  for (const BaseSpec& b : s.robot.bases) r = std::max(r, b.radius);
-  return r + s.environment.safety_margin;
+  for (const BaseSpec& b : s.robot.bases) r = std::max(r, Inflation(b, s.environment));
+  return r;
 }
 
 // Tables and obstacles: filled (or outlined only, over a heat map), with their names, and their
@@ -171,23 +182,12 @@ void DrawFloor(Canvas& c, const Environment& env) {
   c.Line(x, y, kGrey, kSolid, 2.0);
 }
 
-void Frame(plstream& pl) {
-  pl.col0(kBlack);
-  pl.schr(0, 0.85);
-  pl.box("bcnst", 0, 0, "bcnstv", 0, 0);
-  pl.schr(0, 1.0);
-}
-
 // The frame of a top view with equal scales on both axes, fitted into the plotting area.
 void TopView(Canvas& c, Range x, Range y, const std::string& title) {
   plstream& pl = c.pl();
   pl.vpas(kLeft - 0.02, kRight, 0.1, 0.9, (y.hi - y.lo) / (x.hi - x.lo));
   pl.wind(x.lo, x.hi, y.lo, y.hi);
-  pl.col0(kLightGrey);
-  pl.width(0.5);
-  pl.box("g", 0, 0, "g", 0, 0);
-  pl.width(1.0);
-  Frame(pl);
+  GridAndFrame(pl, true);
   pl.mtex("b", 2.6, 0.5, 0.5, "x (m)");
   pl.mtex("l", 4.0, 0.5, 0.5, "y (m)");
   pl.schr(0, 1.1);
@@ -235,7 +235,7 @@ std::vector<std::string> PlotPaths(const Scenario& s, const Plan& plan,
     plstream& pl = c.pl();
     TopView(c, xr, yr, s.name + ": paths, top view");
     DrawFloor(c, s.environment);
-    DrawFurniture(c, s.environment, Inflation(s), true);
+    DrawFurniture(c, s.environment, LargestInflation(s), true);
     // The formation at the start and at every waypoint's node.
     std::vector<int> formation_nodes;
     if (!plan.nodes.empty()) formation_nodes.push_back(0);
@@ -340,20 +340,18 @@ std::vector<std::string> PlotVelocities(const Scenario& s, const std::vector<Mot
 }
 
 std::vector<std::string> PlotMargin(const Scenario& s, const Plan& plan,
-                                    const std::vector<MotionSample>& samples,
+                                    const std::vector<CommandSample>& commands,
                                     const std::string& stem) {
-  const WrenchModel model = WrenchModelOf(s);
   const int p = s.robot.num_bases();
   // Along the motion: mu and the tension vector nearest the middle of the intervals.
   std::vector<double> t, mu;
   std::vector<std::vector<double>> tension(p);
-  for (const MotionSample& m : samples) {
-    const PoseEvaluation e = model.Evaluate(m.x);
-    t.push_back(m.t);
-    mu.push_back(e.margin.value);
+  for (const CommandSample& c : commands) {
+    t.push_back(c.t);
+    mu.push_back(c.capacity_margin);
     for (int j = 0; j < p; ++j) {
-      tension[j].push_back(e.tension.feasible ? e.tension.tensions[j]
-                                              : std::numeric_limits<double>::quiet_NaN());
+      tension[j].push_back(c.tensions.size() == p ? c.tensions[j]
+                                                  : std::numeric_limits<double>::quiet_NaN());
     }
   }
   std::vector<double> node_t, node_mu;
@@ -608,7 +606,7 @@ std::vector<std::string> PlotWorkspace(const Scenario& s, const WorkspaceGrid& g
       pl.cont(row_pointers.data(), nx, ny, 1, nx, 1, ny, &level, 1, plcallback::tr1, &grid);
       pl.width(1.0);
     }
-    DrawFurniture(c, s.environment, Inflation(s), false);
+    DrawFurniture(c, s.environment, LargestInflation(s), false);
     for (int j = 0; j < s.robot.num_bases(); ++j) {
       const double bx = g.base_xy[2 * j], by = g.base_xy[2 * j + 1];
       c.Markers({bx}, {by}, kWhite, kDisc, 1.1);

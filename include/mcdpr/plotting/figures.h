@@ -12,6 +12,7 @@
 #include "mcdpr/planning/plan.h"
 #include "mcdpr/planning/plan_metrics.h"
 #include "mcdpr/trajectory/motion_profile.h"
+#include "mcdpr/trajectory/robot_commands.h"
 #include "mcdpr/wrench/workspace_map.h"
 
 namespace mcdpr::plot {
@@ -30,11 +31,11 @@ std::vector<std::string> PlotVelocities(const Scenario& scenario,
                                         const std::vector<MotionSample>& samples,
                                         const std::string& stem);
 
-// Capacity margin mu and the cable tensions against time: recomputed by the wrench model along
-// the motion's samples (lines) and the plan's nodes (markers), with zero, tension_min and
-// tension_max marked and the waypoint times.
+// Capacity margin mu and the cable tensions against time: as the commands carry them (the wrench
+// model's values at every sample of the motion: lines) and at the plan's nodes (markers), with
+// zero, tension_min and tension_max marked and the waypoint times.
 std::vector<std::string> PlotMargin(const Scenario& scenario, const Plan& plan,
-                                    const std::vector<MotionSample>& samples,
+                                    const std::vector<CommandSample>& commands,
                                     const std::string& stem);
 
 // Cumulative base path length against the step for each planner (Fig. 5): the bases' total
