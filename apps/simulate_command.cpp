@@ -9,6 +9,7 @@
 #include "mcdpr/io/atomic_file.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/model/resample.h"
 #include "mcdpr/simulation/report.h"
 #include "mcdpr/trajectory/motion_planning.h"
 #include "report_run.h"
@@ -98,10 +99,11 @@ int RunSimulate(const SimulateOptions& o) {
   if (file.nodes.size() < 2) {
     throw io::ScenarioError((plandir / "plan.json").string() + ": nodes: fewer than two");
   }
-  // The plan's own grid; the waypoints belong to the task as planned, not to the motion.
-  task.task.steps = static_cast<int>(file.nodes.size());
-  task.task.dt = file.dt;
-  task.task.waypoints.clear();
+  // The plan's own grid (a refined plan has more nodes than its scenario), with the waypoints at
+  // their times as the planner put them; one past the plan's last node is not part of the motion.
+  task = Resampled(task, static_cast<int>(file.nodes.size()), file.dt);
+  std::erase_if(task.task.waypoints,
+                [&task](const Waypoint& w) { return w.step > task.task.steps; });
   const MotionPlan motion =
       ProfilePlan(task, MakePlan(task, WrenchModelOf(task), file.nodes), o.rate);
   sim::SimulationOptions options = o.sim;
@@ -122,7 +124,8 @@ int RunSimulate(const SimulateOptions& o) {
   WriteReport(dir.string(), SimulationReport(dir.string(), task, file, motion, r, failures, options,
                                              !o.no_plots));
   // sim.json last: a folder with a sim.json holds the whole run.
-  io::WriteFileAtomically((dir / "sim.json").string(), sim::SummaryJson(task, r.summary, options));
+  io::WriteFileAtomically((dir / "sim.json").string(),
+                          sim::SummaryJson(task, r.summary, options, failures));
   const sim::SimulationSummary& s = r.summary;
   std::printf(
       "%s: platform error max %.4f m (t = %.2f s), rms %.4f m; max tension %.3f N; max tilt "

@@ -391,9 +391,10 @@ TEST(CliFigures, CompareDrawsTheComparisonAndLinksEachPlansPage) {
 }
 
 #ifdef MCDPR_WITH_SIMULATION
-TEST(CliFigures, SimulateDrawsTheTrackingFigure) {
+// The simulation's paths and velocities are the plan's, waypoints included: the same files.
+TEST(CliFigures, SimulateDrawsTheTrackingFigureAndThePlansOwn) {
   const std::string plan = ::testing::TempDir() + "/figures_sim_plan";
-  ASSERT_EQ(PlanGreedyScenarioTwo(plan, " --no-plots").code, 0);
+  ASSERT_EQ(PlanGreedyScenarioTwo(plan, "").code, 0);
   const std::string out = ::testing::TempDir() + "/figures_sim";
   const Result r = RunCli("simulate " + plan + " -o " + out + " -q");
   EXPECT_TRUE(r.code == 0 || r.code == 3) << r.out;
@@ -402,6 +403,9 @@ TEST(CliFigures, SimulateDrawsTheTrackingFigure) {
   EXPECT_NE(page.find("simulated in MuJoCo"), std::string::npos);
   EXPECT_NE(page.find("<th>platform error, max (m)</th>"), std::string::npos);
   EXPECT_EQ(Count(page, "src=\"data:image/png;base64,"), 4u);
+  for (const char* figure : {"/paths.png", "/paths.svg", "/velocities.png", "/velocities.svg"}) {
+    EXPECT_EQ(Slurp(out + figure), Slurp(plan + figure)) << figure;
+  }
 }
 #endif  // MCDPR_WITH_SIMULATION
 #endif  // MCDPR_WITH_PLOTS

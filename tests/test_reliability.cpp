@@ -28,38 +28,35 @@ void ExpectHonest(const Scenario& s, const Plan& plan) {
   }
 }
 
-TEST(SolverFailures, AnIterationLimitEndsFeasibleOrNamesTheViolations) {
-  const Scenario s = Load("mopick_scenario1.yaml");
-  PlannerOptions options;
-  options.solver.max_iterations = 3;
+// Plans `file` with a solve that `options` stop early: the plan is not optimal, its solver
+// message names `stop`, and it is honest about its constraints.
+Plan StoppedPlan(const std::string& file, const PlannerOptions& options, const std::string& stop) {
+  const Scenario s = Load(file);
   const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, options);
   EXPECT_NE(plan.status, PlanStatus::kOptimal);
-  EXPECT_NE(plan.solver.message.find("Maximum_Iterations_Exceeded"), std::string::npos)
-      << plan.solver.message;
+  EXPECT_NE(plan.solver.message.find(stop), std::string::npos) << plan.solver.message;
   ExpectHonest(s, plan);
+  return plan;
+}
+
+TEST(SolverFailures, AnIterationLimitEndsFeasibleOrNamesTheViolations) {
+  PlannerOptions options;
+  options.solver.max_iterations = 3;
+  StoppedPlan("mopick_scenario1.yaml", options, "Maximum_Iterations_Exceeded");
 }
 
 TEST(SolverFailures, ATimeLimitEndsFeasibleOrNamesTheViolations) {
-  const Scenario s = Load("mopick_scenario2.yaml");
   PlannerOptions options;
   options.solver.time_limit_s = 0.02;
-  const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, options);
-  EXPECT_NE(plan.status, PlanStatus::kOptimal);
+  const Plan plan = StoppedPlan("mopick_scenario2.yaml", options, "time limit reached");
   EXPECT_LT(plan.solver.wall_time_s, 0.5);
-  EXPECT_NE(plan.solver.message.find("time limit reached"), std::string::npos)
-      << plan.solver.message;
-  ExpectHonest(s, plan);
 }
 
 TEST(SolverFailures, AnInterruptionEndsTheSolveAtOnce) {
-  const Scenario s = Load("mopick_scenario1.yaml");
   PlannerOptions options;
   options.keep_going = [] { return false; };
-  const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, options);
-  EXPECT_NE(plan.status, PlanStatus::kOptimal);
+  const Plan plan = StoppedPlan("mopick_scenario1.yaml", options, "interrupted");
   EXPECT_LE(plan.solver.iterations, 1);
-  EXPECT_NE(plan.solver.message.find("interrupted"), std::string::npos) << plan.solver.message;
-  ExpectHonest(s, plan);
 }
 
 // One constraint row whose value is NaN wherever it is evaluated (as a model bug would make it).

@@ -31,11 +31,10 @@ std::string SimulationCsv(const Scenario& s, const SimulationResult& r) {
   return out.str();
 }
 
-std::string SummaryJson(const Scenario& s, const SimulationSummary& sum,
-                        const SimulationOptions& o) {
+std::string SummaryJson(const Scenario& s, const SimulationSummary& sum, const SimulationOptions& o,
+                        const std::vector<std::string>& failures) {
   nlohmann::json j;
   j["scenario"] = s.name;
-  const std::vector<std::string> failures = Failures(s, sum);
   j["passed"] = failures.empty();
   j["failures"] = failures;
   j["platform_error"] = {{"max_m", sum.max_error},

@@ -6,13 +6,15 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "mcdpr/simulation/simulator.h"
 
 namespace mcdpr::sim {
 
 std::string SimulationCsv(const Scenario& scenario, const SimulationResult& result);
+// `failures`: the failed acceptance checks of the run, Failures(scenario, summary, ...).
 std::string SummaryJson(const Scenario& scenario, const SimulationSummary& summary,
-                        const SimulationOptions& options);
+                        const SimulationOptions& options, const std::vector<std::string>& failures);
 
 }  // namespace mcdpr::sim
