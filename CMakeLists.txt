@@ -46,6 +46,7 @@ add_library(mcdpr_core
   src/wrench/tension_distribution.cpp
   src/wrench/wrench_model.cpp
   src/wrench/workspace_map.cpp
+  src/wrench/traction.cpp
   src/model/resample.cpp
   src/nlp/problem.cpp
   src/nlp/solver.cpp

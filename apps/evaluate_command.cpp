@@ -22,7 +22,13 @@ int RunEvaluate(const EvaluateOptions& o) {
   if (!o.configs.empty()) states = io::ReadConfigurationsCsv(o.configs, scenario.robot.num_bases());
   const WrenchModel model = WrenchModelOf(scenario);
   std::vector<io::EvaluatedConfiguration> items;
-  for (const Eigen::VectorXd& x : states) items.push_back({x, model.Evaluate(x)});
+  for (const Eigen::VectorXd& x : states) {
+    PoseEvaluation e = model.Evaluate(x);
+    // The traction search costs about 1 ms per base: only the JSON report carries it.
+    std::vector<BaseTraction> traction;
+    if (o.format == "json") traction = TractionOf(scenario.robot, e);
+    items.push_back({x, std::move(e), std::move(traction)});
+  }
   if (o.format == "csv") {
     std::cout << io::EvaluationsToCsv(scenario, items);
   } else {

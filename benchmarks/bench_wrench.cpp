@@ -5,6 +5,7 @@
 
 #include "../tests/test_robots.h"
 #include "mcdpr/wrench/differentiable.h"
+#include "mcdpr/wrench/traction.h"
 #include "mcdpr/wrench/wrench_model.h"
 
 namespace mcdpr {
@@ -42,6 +43,22 @@ void BM_FullEvaluation(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(model.Evaluate(xs[i++ % xs.size()]));
 }
 BENCHMARK(BM_FullEvaluation)->Arg(4)->Arg(6);
+
+// The traction of every base of random configurations: parallel to F0, and over every heading.
+void BM_Traction(benchmark::State& state) {
+  const Robot robot = testing::RingRobot(4);
+  const WrenchModel model = Model(4);
+  std::vector<PoseEvaluation> poses;
+  for (const Eigen::VectorXd& x : Sample(4, 256)) {
+    if (PoseEvaluation e = model.Evaluate(x); e.tension.feasible) poses.push_back(std::move(e));
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(TractionOf(robot, poses[i++ % poses.size()]));
+  }
+  state.counters["feasible_poses"] = static_cast<double>(poses.size());
+}
+BENCHMARK(BM_Traction)->Unit(benchmark::kMillisecond);
 
 // mu and its gradient: every facet's signed distance with exact first derivatives (forward AD).
 template <int M>

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -50,6 +51,27 @@ TEST(CliEvaluate, StartOfScenarioOneIsFeasible) {
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("\"wrench_feasible\": true"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"capacity_margin\""), std::string::npos);
+}
+
+// Every cable's length, tipping-limited interval and tipping moment, and its base's traction
+// (traction.h: 1.131 parallel to F0 at the bundled start, less at the best heading, test_traction).
+TEST(CliEvaluate, ReportsEveryCableAndItsBasesTraction) {
+  const Result r = RunCli("evaluate " + kExamples + "/mopick_scenario1.yaml");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 1u);
+  const nlohmann::json& cables = j[0]["cables"];
+  ASSERT_EQ(cables.size(), 4u);
+  for (const nlohmann::json& c : cables) {
+    EXPECT_NEAR(c["length"].get<double>(), 1.14891, 1e-5);
+    EXPECT_EQ(c["interval"], nlohmann::json({0.0, 15.0}));
+    EXPECT_LT(c["worst_tipping_moment"].get<double>(), 0);
+    const double parallel = c["traction"]["parallel_to_F0"]["wheel_friction"];
+    const double best = c["traction"]["best_heading"]["wheel_friction"];
+    EXPECT_NEAR(parallel, 1.13137, 1e-5) << c.dump();
+    EXPECT_GT(best, 1.0);
+    EXPECT_LT(best, parallel);
+  }
 }
 
 TEST(CliEvaluate, CsvConfigurations) {

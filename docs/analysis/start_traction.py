@@ -17,6 +17,9 @@ For each direction of the pull in the base frame it finds, on a grid:
    resist the horizontal pull, each within its own friction cone, with no net yaw moment (the
    cable acts on the base axis), and the wheel loads are any that item 1 allows (an ideal
    suspension).
+The same statics, solved exactly, are in the library (include/mcdpr/wrench/traction.h) and in
+`mcdpr evaluate`'s JSON report; this grid search answers from above (1.156 and 1.068 against the
+exact 1.131 and 1.056) and is kept as an independent check of the derivation.
 """
 import itertools
 import math

@@ -15,6 +15,12 @@ nlohmann::json Vec(const Eigen::VectorXd& v) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
 
+nlohmann::json TractionJson(const TractionRequirement& r) {
+  return {{"wheel_friction", Finite(r.friction)},
+          {"heading", r.heading},
+          {"wheel_loads", {r.wheel_load.x(), r.wheel_load.y()}}};
+}
+
 bool LengthOk(const Scenario& s, double length) {
   return length >= s.robot.cables.length_min && length <= s.robot.cables.length_max;
 }
@@ -41,8 +47,15 @@ nlohmann::json EvaluationsToJson(const Scenario& scenario,
                         {"interval_empty", c.interval.empty()},
                         {"worst_tipping_moment", c.worst_tipping_moment},
                         {"worst_tipping_edge", c.worst_edge}});
+      if (static_cast<int>(item.traction.size()) > b) {
+        cables.back()["traction"] = {{"parallel_to_F0", TractionJson(item.traction[b].parallel)},
+                                     {"best_heading", TractionJson(item.traction[b].best)}};
+      } else {
+        cables.back()["traction"] = nullptr;
+      }
     }
     j["bases"] = bases;
+    j["cables"] = cables;
     j["capacity_margin"] = Finite(e.margin.value);
     if (e.margin.facet >= 0) {
       const Facet& f = e.aws.facets[e.margin.facet];

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mcdpr/model/scenario.h"
+#include "mcdpr/wrench/traction.h"
 #include "mcdpr/wrench/wrench_model.h"
 
 namespace mcdpr::io {
@@ -13,6 +14,7 @@ namespace mcdpr::io {
 struct EvaluatedConfiguration {
   Eigen::VectorXd state;
   PoseEvaluation evaluation;
+  std::vector<BaseTraction> traction;  // TractionOf the evaluation, or empty (JSON: null)
 };
 
 nlohmann::json EvaluationsToJson(const Scenario& scenario,
