@@ -1,4 +1,5 @@
 // mcdpr simulate: runs a planned trajectory in MuJoCo and checks it against the physics.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -56,6 +57,16 @@ io::Report SimulationReport(const std::string& dir, const Scenario& task, const 
                     {"simulated time (s)", Number(s.duration, 2)},
                     {"real-time factor", Number(s.real_time_factor, 1)}};
   report.notes = failures;
+  for (std::size_t b = 0; b < s.start_wheel_friction.size(); ++b) {
+    // Why a base tips or slides from the first instant: the statics of docs/simulation.md.
+    const double need = s.start_wheel_friction[b];
+    if (need <= options.model.wheel_friction) continue;
+    report.notes.push_back("base " + task.robot.bases[b].name + " at its start heading " +
+                           (std::isfinite(need) ? "needs a wheel friction of " + Number(need, 3)
+                                                : "tips whatever the wheel friction") +
+                           " to hold still with free-rolling casters; the model's wheels have " +
+                           Number(options.model.wheel_friction, 3));
+  }
   report.links = {{"sim.json", "sim.json"}, {"sim.csv", "sim.csv"}, {"model.xml", "model.xml"}};
   report.figures = DrawPlanFigures(dir, motion, plots);
 #ifdef MCDPR_WITH_PLOTS

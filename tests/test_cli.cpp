@@ -98,6 +98,12 @@ TEST(CliEvaluate, BadInputExitsTwoWithPosition) {
   EXPECT_NE(r.out.find("/nonexistent.yaml: cannot read"), std::string::npos) << r.out;
 }
 
+std::size_t Count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
 std::string Slurp(const std::string& path) {
   FILE* f = fopen(path.c_str(), "rb");
   if (!f) return "";
@@ -331,6 +337,13 @@ TEST(CliSimulate, WritesTheRunAndItsVerdictBesideThePlan) {
   const bool passed = summary.find("\"passed\": true") != std::string::npos;
   EXPECT_EQ(r.code, passed ? 0 : 3) << r.out;
   EXPECT_NE(summary.find("\"real_time_factor\""), std::string::npos);
+  // The start's statics, per base, and on the page the bases that cannot hold still.
+  const nlohmann::json j = nlohmann::json::parse(summary);
+  ASSERT_EQ(j["start_traction"]["bases"].size(), 4u);
+  EXPECT_EQ(j["start_traction"]["wheel_friction_model"], 1.0);
+  const std::string page = Slurp(out + "/report.html");
+  EXPECT_EQ(Count(page, "to hold still with free-rolling casters; the model's wheels have 1.00"),
+            4u);
   const std::string csv = Slurp(out + "/sim.csv");
   EXPECT_EQ(
       csv.rfind("t_s,px_m,py_m,pz_m,px_plan_m,py_plan_m,pz_plan_m,error_m,cable1_tension_N", 0),
@@ -360,12 +373,6 @@ void ExpectFigures(const std::string& dir, const std::vector<std::string>& stems
     EXPECT_TRUE(mcdpr::test::LooksLikeSvg(svg)) << dir << "/" << stem << ".svg";
     EXPECT_GT(svg.size(), mcdpr::test::kMinFigureSvgBytes) << stem;
   }
-}
-
-std::size_t Count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
 }
 
 TEST(CliFigures, PlanDrawsItsFiguresAndAReportWithThemInside) {

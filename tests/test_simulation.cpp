@@ -162,6 +162,22 @@ TEST(Simulation, APlatformOutsideTheBasesHullShowsAsAFailureNotACrash) {
   EXPECT_TRUE(names_the_error);
 }
 
+// The statics of the start (traction.h) in the summary: the bundled start with its bases parallel
+// to F0 needs a wheel friction of 1.131 at every base (test_traction).
+TEST(Simulation, ReportsTheWheelFrictionEachBaseNeedsAtTheStart) {
+  const Scenario s = Load("mopick_scenario1.yaml");
+  const Eigen::VectorXd x = StartState(s);
+  sim::SimulationOptions options;
+  options.settle_time = 0;
+  const sim::SimulationResult r =
+      sim::SimulateStatic(s, x, LeastNormTensions(s, x), 0.05, {0, 0, 0, 0}, options);
+  ASSERT_EQ(r.summary.start_wheel_friction.size(), 4u);
+  for (int j = 0; j < 4; ++j) {
+    EXPECT_EQ(r.summary.start_headings[j], 0.0);
+    EXPECT_NEAR(r.summary.start_wheel_friction[j], 1.13137, 1e-4) << j;
+  }
+}
+
 // What the bundled plans do in the physics (docs/simulation.md): the platform follows its plan
 // and the winches stay within their limit. Their bases do not all stay down: reported there.
 class BundledSimulation : public ::testing::TestWithParam<const char*> {};
@@ -180,6 +196,12 @@ TEST_P(BundledSimulation, PlatformFollowsThePlanWithinFiveCentimetres) {
   EXPECT_LE(sum.max_tension, (1 + sim::kTensionSlack) * s.robot.cables.tension_max);
   EXPECT_FALSE(sum.unstable);
   EXPECT_EQ(r.samples.size(), motion.samples.size());
+  // Why the bases do not all stay down: facing their first motion, no base of the start can be
+  // held by wheels of the model's friction (most tip whatever the friction).
+  for (std::size_t j = 0; j < sum.start_wheel_friction.size(); ++j) {
+    EXPECT_GT(sum.start_wheel_friction[j], sim::MjcfOptions{}.wheel_friction) << j;
+  }
+  EXPECT_EQ(sum.start_wheel_friction.size(), s.robot.bases.size());
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, BundledSimulation,

@@ -1,5 +1,6 @@
 #include "mcdpr/simulation/report.h"
 
+#include <cmath>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -53,6 +54,15 @@ std::string SummaryJson(const Scenario& s, const SimulationSummary& sum, const S
     tracking[s.robot.bases[b].name] = sum.max_tracking_error[b];
   }
   j["base_tracking_error_max_m"] = tracking;
+  nlohmann::json traction = nlohmann::json::array();
+  for (std::size_t b = 0; b < sum.start_wheel_friction.size(); ++b) {
+    const double need = sum.start_wheel_friction[b];
+    traction.push_back(
+        {{"base", s.robot.bases[b].name},
+         {"heading_rad", sum.start_headings[b]},
+         {"wheel_friction_needed", std::isfinite(need) ? nlohmann::json(need) : nlohmann::json()}});
+  }
+  j["start_traction"] = {{"bases", traction}, {"wheel_friction_model", o.model.wheel_friction}};
   nlohmann::json tipped = nlohmann::json::array();
   for (std::size_t i = 0; i < sum.tipped.size(); ++i) {
     tipped.push_back({{"base", s.robot.bases[sum.tipped[i]].name}, {"t_s", sum.tip_time[i]}});

@@ -11,6 +11,9 @@
 #include <memory>
 #include <stdexcept>
 
+#include "mcdpr/wrench/traction.h"
+#include "mcdpr/wrench/wrench_model.h"
+
 namespace mcdpr::sim {
 namespace {
 
@@ -69,6 +72,7 @@ class Run {
     if (headings.empty()) {
       for (const BaseTracker& t : trackers_) headings.push_back(t.InitialHeading());
     }
+    headings_ = headings;
     mju_user_warning = QuietWarning;
     mjcf_ = BuildMjcf(s, samples.front().x, headings, o.model);
     model_ = LoadModel(mjcf_);
@@ -92,6 +96,7 @@ class Run {
     out.mjcf = mjcf_;
     SimulationSummary& sum = out.summary;
     sum.max_tracking_error.assign(p_, 0.0);
+    StartTraction(sum);
     double squared = 0;
     for (std::size_t k = 0; k < samples_.size(); ++k) {
       out.samples.push_back(Record(k, d->time - t0));
@@ -135,6 +140,18 @@ class Run {
   }
 
  private:
+  void StartTraction(SimulationSummary& sum) const {
+    const Eigen::VectorXd& x = samples_.front().x;
+    sum.start_headings = headings_;
+    for (int j = 0; j < p_; ++j) {
+      // The cable pulls its base toward the platform.
+      const Eigen::Vector3d toward = (x.head<3>() - ExitPoint(s_.robot, x, j)).normalized();
+      const Eigen::Vector3d force = commands_.front().holding[j] * toward;
+      sum.start_wheel_friction.push_back(
+          LeastWheelFriction(s_.robot.bases[j], s_.robot.gravity, headings_[j], force).friction);
+    }
+  }
+
   void Index() {
     const mjModel* m = model_.get();
     geoms_.assign(m->ngeom, GeomRole{});
@@ -274,6 +291,7 @@ class Run {
   const SimulationOptions& o_;
   const int p_;
   std::vector<BaseTracker> trackers_;
+  std::vector<double> headings_;  // rad, every base at the start
   std::string mjcf_;
   std::unique_ptr<mjModel, ModelDeleter> model_;
   std::unique_ptr<mjData, DataDeleter> data_;

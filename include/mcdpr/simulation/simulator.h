@@ -68,7 +68,12 @@ struct SimulationSummary {
   std::vector<Contact> contacts;           // base-furniture and base-base contacts, first time each
   std::vector<int> tipped;                 // bases that lifted off or tilted past the threshold
   std::vector<double> tip_time;            // s, first time, per entry of tipped
-  bool unstable = false;                   // MuJoCo reported an unstable simulation
+  // Per base at its start heading under the start's winch feedforward: the least wheel friction
+  // that holds it still with its free-rolling casters (traction.h; +inf: it tips whatever the
+  // friction), to compare with the model's wheel friction (MjcfOptions::wheel_friction).
+  std::vector<double> start_headings;  // rad
+  std::vector<double> start_wheel_friction;
+  bool unstable = false;  // MuJoCo reported an unstable simulation
   bool interrupted = false;
   double duration = 0;  // simulated s after settling
   double wall_time_s = 0;
