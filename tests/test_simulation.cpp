@@ -178,6 +178,27 @@ TEST(Simulation, ReportsTheWheelFrictionEachBaseNeedsAtTheStart) {
   }
 }
 
+// A start whose winches have no tension vector to hold it (CommandSample::holding empty) runs,
+// with no start traction to report.
+TEST(Simulation, AStartWithoutHoldingTensionsReportsNoTraction) {
+  const Scenario s = OpenFloor();
+  const Eigen::VectorXd x = StartState(s);
+  std::vector<MotionSample> samples(2);
+  std::vector<CommandSample> commands(2);
+  for (int k = 0; k < 2; ++k) {
+    samples[k] = {0.01 * k, x, Eigen::VectorXd::Zero(x.size()), Eigen::VectorXd::Zero(x.size())};
+    commands[k].t = 0.01 * k;
+    for (int j = 0; j < 4; ++j) {
+      commands[k].cables.push_back({(ExitPoint(s.robot, x, j) - x.head<3>()).norm(), 0, 0, 0});
+    }
+  }
+  sim::SimulationOptions options;
+  options.settle_time = 0;
+  const sim::SimulationResult r = sim::Simulate(s, samples, commands, options);
+  EXPECT_TRUE(r.summary.start_wheel_friction.empty());
+  EXPECT_EQ(r.summary.start_headings.size(), 4u);
+}
+
 // What the bundled plans do in the physics (docs/simulation.md): the platform follows its plan
 // and the winches stay within their limit. Their bases do not all stay down: reported there.
 class BundledSimulation : public ::testing::TestWithParam<const char*> {};

@@ -143,6 +143,8 @@ class Run {
   void StartTraction(SimulationSummary& sum) const {
     const Eigen::VectorXd& x = samples_.front().x;
     sum.start_headings = headings_;
+    // No tension vector holds the platform at the start: no cable force to hold against.
+    if (commands_.front().holding.size() != p_) return;
     for (int j = 0; j < p_; ++j) {
       // The cable pulls its base toward the platform.
       const Eigen::Vector3d toward = (x.head<3>() - ExitPoint(s_.robot, x, j)).normalized();

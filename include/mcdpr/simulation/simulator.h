@@ -70,7 +70,8 @@ struct SimulationSummary {
   std::vector<double> tip_time;            // s, first time, per entry of tipped
   // Per base at its start heading under the start's winch feedforward: the least wheel friction
   // that holds it still with its free-rolling casters (traction.h; +inf: it tips whatever the
-  // friction), to compare with the model's wheel friction (MjcfOptions::wheel_friction).
+  // friction), to compare with the model's wheel friction (MjcfOptions::wheel_friction). Empty
+  // when the start has no holding tension vector.
   std::vector<double> start_headings;  // rad
   std::vector<double> start_wheel_friction;
   bool unstable = false;  // MuJoCo reported an unstable simulation
