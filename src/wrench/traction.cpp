@@ -126,20 +126,20 @@ TractionRequirement LeastWheelFriction(const BaseSpec& base, double gravity, dou
     return out;
   }
   // No yaw moment with both wheels on the y axis: their x forces are equal, -fx/2 each; their y
-  // forces a and -fy - a share the rest.
+  // forces a and -fy - a share the rest. `force(a)`: the horizontal force each wheel must carry.
+  const auto force = [&](double a) {
+    return Eigen::Vector2d(std::hypot(fx / 2, a), std::hypot(fx / 2, fy + a));
+  };
   const auto friction = [&](double a) {
-    const Eigen::Vector2d need(std::hypot(fx / 2, a), std::hypot(fx / 2, fy + a));
+    const Eigen::Vector2d need = force(a);
     if (need.maxCoeff() == 0) return 0.0;
     const double t = LargestScale(shares, need);
     return t > 0 ? 1 / t : kInf;
   };
   double a = 0;
   out.friction = Minimise(friction, std::min(0.0, -fy), std::max(0.0, -fy), 32, &a);
-  // The wheel loads at the optimum: the need scaled to the friction found.
-  if (std::isfinite(out.friction) && out.friction > 0) {
-    out.wheel_load =
-        Eigen::Vector2d(std::hypot(fx / 2, a), std::hypot(fx / 2, fy + a)) / out.friction;
-  }
+  // The wheel loads at the optimum: the wheel forces over the friction found.
+  if (std::isfinite(out.friction) && out.friction > 0) out.wheel_load = force(a) / out.friction;
   return out;
 }
 
