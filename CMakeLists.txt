@@ -74,10 +74,17 @@ target_link_libraries(mcdpr_core PUBLIC Eigen3::Eigen)
 target_compile_options(mcdpr_core PRIVATE ${MCDPR_WARNINGS})
 
 # Solver adapter: IPOPT is linked privately, so nothing else sees its headers.
-add_library(mcdpr_ipopt src/solvers/ipopt_solver.cpp)
+# SuiteSparse's LDL and CAMD factor IPOPT's KKT systems (src/solvers/ldl_kkt_solver.h).
+find_path(SUITESPARSE_INCLUDE_DIR suitesparse/ldl.h REQUIRED)
+find_library(LDL_LIBRARY ldl REQUIRED)
+find_library(CAMD_LIBRARY camd REQUIRED)
+add_library(mcdpr_ipopt src/solvers/ipopt_solver.cpp src/solvers/ldl_kkt_solver.cpp
+  src/solvers/ipopt_timers.cpp)
 add_library(mcdpr::ipopt ALIAS mcdpr_ipopt)
 set_target_properties(mcdpr_ipopt PROPERTIES EXPORT_NAME ipopt)
-target_link_libraries(mcdpr_ipopt PUBLIC mcdpr::core PRIVATE PkgConfig::IPOPT)
+target_include_directories(mcdpr_ipopt PRIVATE ${SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(mcdpr_ipopt PUBLIC mcdpr::core
+  PRIVATE PkgConfig::IPOPT ${LDL_LIBRARY} ${CAMD_LIBRARY})
 target_compile_options(mcdpr_ipopt PRIVATE ${MCDPR_WARNINGS})
 
 # I/O: scenario files in, plan files out.

@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev coinor-libipopt-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libeigen3-dev coinor-libipopt-dev libsuitesparse-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libfmt-dev libspdlog-dev libgtest-dev libgmock-dev libbenchmark-dev libqhull-dev
   libmujoco-dev libgl-dev libopengl-dev
   libplplot-dev plplot-driver-cairo fonts-dejavu-core

@@ -68,3 +68,8 @@ endif()
 
 mcdpr_test(test_traction test_traction.cpp)
 target_link_libraries(test_traction PRIVATE mcdpr::core mcdpr::io)
+
+mcdpr_test(test_solvers test_solvers.cpp)
+# The solver adapter's private headers, and IPOPT's MA27 entry points the test calls directly.
+target_include_directories(test_solvers PRIVATE ${PROJECT_SOURCE_DIR}/src/solvers)
+target_link_libraries(test_solvers PRIVATE mcdpr::core mcdpr::ipopt PkgConfig::IPOPT)

@@ -3,9 +3,14 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
+
+#include "ipopt_timers.h"
+#include "ldl_kkt_solver.h"
 
 namespace mcdpr {
 namespace {
@@ -166,6 +171,32 @@ std::string ReturnName(Ipopt::ApplicationReturnStatus s) {
   return "Unknown_Status";
 }
 
+// LDL unless the caller picks IPOPT's linear solver, or changes how IPOPT removes fixed
+// variables (which changes the KKT blocks the LDL ordering relies on).
+bool HasOption(const SolverOptions& options, const std::string& name) {
+  return std::any_of(options.extra.begin(), options.extra.end(),
+                     [&](const auto& option) { return option.first == name; });
+}
+
+bool UsesLdl(const SolverOptions& options) {
+  return !HasOption(options, "linear_solver") && !HasOption(options, "fixed_variable_treatment");
+}
+
+// The blocks of the KKT systems IPOPT will factor: fixed variables are removed (IPOPT's
+// fixed_variable_treatment=make_parameter), rows with equal bounds are equalities.
+detail::KktBlocks BlocksOf(const nlp::Problem& problem) {
+  detail::KktBlocks blocks;
+  const std::vector<double>& lo = problem.variable_lower();
+  const std::vector<double>& hi = problem.variable_upper();
+  for (std::size_t i = 0; i < lo.size(); ++i) blocks.free_variables += lo[i] != hi[i];
+  std::vector<double> g_lo(problem.num_constraints()), g_hi(problem.num_constraints());
+  problem.ConstraintBounds(g_lo.data(), g_hi.data());
+  for (std::size_t r = 0; r < g_lo.size(); ++r) {
+    (g_lo[r] == g_hi[r] ? blocks.equalities : blocks.inequalities) += 1;
+  }
+  return blocks;
+}
+
 // Applies the options; returns what IPOPT rejected, or "" when all were taken.
 std::string Configure(Ipopt::IpoptApplication& app, const SolverOptions& options) {
   // IPOPT reports rejected options on its console journal; mcdpr reports them itself.
@@ -177,6 +208,15 @@ std::string Configure(Ipopt::IpoptApplication& app, const SolverOptions& options
   o.SetNumericValue("constr_viol_tol", options.constraint_tolerance);
   o.SetIntegerValue("max_iter", options.max_iterations);
   o.SetStringValue("mu_strategy", "adaptive");
+  if (UsesLdl(options)) {
+    // The sparse LDL' of ldl_kkt_solver.h behind IPOPT's MA27 interface: about ten times
+    // faster than MUMPS on the planner's KKT systems (docs/benchmarks.md). Its workspace sizes
+    // are exact, so IPOPT's safety factors of 5 would only waste memory.
+    detail::InstallLdlAsMa27();
+    o.SetStringValue("linear_solver", "ma27");
+    o.SetNumericValue("ma27_la_init_factor", 1.0);
+    o.SetNumericValue("ma27_liw_init_factor", 1.0);
+  }
   // Quasi-minimum-degree ordering: measured about 18 % faster than MUMPS's automatic choice on
   // the transcription's KKT systems (docs/benchmarks.md). A later `extra` entry overrides it.
   o.SetIntegerValue("mumps_pivot_order", 6);
@@ -229,6 +269,9 @@ SolverResult SolveWithIpopt(const nlp::Problem& problem, const SolverOptions& op
     return result;
   }
   Ipopt::SmartPtr<ProblemAdapter> adapter = new ProblemAdapter(problem, options, result);
+  const detail::KktBlocksScope blocks(BlocksOf(problem));
+  std::optional<detail::SilencedTimersScope> silenced;
+  if (!HasOption(options, "max_cpu_time")) silenced.emplace();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(adapter);
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
   result.message = ReturnName(status);

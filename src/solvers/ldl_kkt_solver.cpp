@@ -1,0 +1,216 @@
+#include "ldl_kkt_solver.h"
+
+#include <HSLLoader.h>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <mutex>
+#include <vector>
+
+extern "C" {
+#include <suitesparse/camd.h>
+#include <suitesparse/ldl.h>
+}
+
+namespace mcdpr::detail {
+namespace {
+
+thread_local const KktBlocks* t_blocks = nullptr;
+
+// MA27's error codes as IPOPT reads them (INFO(1)).
+constexpr int kBadOrder = -1;    // N < 1, or the matrix is not one of IPOPT's augmented systems
+constexpr int kBadEntries = -2;  // NZ < 0, or an index out of range
+constexpr int kIntsTooSmall = -3;
+constexpr int kRealsTooSmall = -4;
+constexpr int kSingular = 3;  // INFO(2) then holds the rank
+
+// Where the factorization keeps its arrays inside the two workspaces IPOPT owns (IW: integers,
+// A: reals), so that nothing outlives IPOPT's solver object. A[0, nz) holds IPOPT's values.
+struct Workspace {
+  long n, nz, lnz;
+  // integers
+  static constexpr long kHeader = 3;  // nz, lnz, reserved
+  long perm() const { return kHeader; }
+  long inverse_perm() const { return perm() + n; }
+  long col_ptr() const { return inverse_perm() + n; }
+  long row_idx() const { return col_ptr() + n + 1; }
+  long l_ptr() const { return row_idx() + 2 * nz; }
+  long parent() const { return l_ptr() + n + 1; }
+  long l_count() const { return parent() + n; }
+  long flag() const { return l_count() + n; }
+  long pattern() const { return flag() + n; }
+  long l_idx() const { return pattern() + n; }
+  long ints() const { return l_idx() + lnz; }
+  // reals
+  long values() const { return nz; }
+  long l_values() const { return values() + 2 * nz; }
+  long diagonal() const { return l_values() + lnz; }
+  long work() const { return diagonal() + n; }
+  long reals() const { return work() + n; }
+};
+
+// Membership of each row in the constrained ordering: 0 slacks, 1 free variables and inequality
+// rows, 2 equality rows. Empty when n is not the size of the NLP's augmented system, or when a
+// slack is not tied to its inequality row alone (a layout this code does not know).
+std::vector<int> OrderingSets(int n, const std::vector<int>& col_ptr,
+                              const std::vector<int>& row_idx) {
+  if (t_blocks == nullptr) return {};
+  const long primal = t_blocks->free_variables, mc = t_blocks->equalities,
+             md = t_blocks->inequalities;
+  if (n != primal + 2 * md + mc) return {};
+  std::vector<int> sets(n, 1);
+  for (long t = 0; t < md; ++t) {
+    const long slack = primal + t, row = primal + md + mc + t;
+    sets[slack] = 0;
+    for (int q = col_ptr[slack]; q < col_ptr[slack + 1]; ++q) {
+      if (row_idx[q] != slack && row_idx[q] != row) return {};
+    }
+  }
+  std::fill(sets.begin() + primal + md, sets.begin() + primal + md + mc, 2);
+  return sets;
+}
+
+// Both triangles of the symmetric matrix given by its (1-based) triplets, in compressed columns;
+// `values` may be null for the pattern alone. Duplicates stay (LDL sums them). `cursor`: n ints.
+void FullColumns(int n, int nz, const ipfint* irn, const ipfint* icn, const double* values,
+                 int* col_ptr, int* row_idx, double* col_values, int* cursor) {
+  std::fill(col_ptr, col_ptr + n + 1, 0);
+  for (int k = 0; k < nz; ++k) {
+    ++col_ptr[icn[k]];
+    if (irn[k] != icn[k]) ++col_ptr[irn[k]];
+  }
+  for (int j = 0; j < n; ++j) col_ptr[j + 1] += col_ptr[j];
+  std::copy(col_ptr, col_ptr + n, cursor);
+  auto put = [&](int row, int col, int k) {
+    const int q = cursor[col]++;
+    row_idx[q] = row;
+    if (values != nullptr) col_values[q] = values[k];
+  };
+  for (int k = 0; k < nz; ++k) {
+    const int i = irn[k] - 1, j = icn[k] - 1;
+    put(i, j, k);
+    if (i != j) put(j, i, k);
+  }
+}
+
+bool IndicesValid(int n, int nz, const ipfint* irn, const ipfint* icn) {
+  for (int k = 0; k < nz; ++k) {
+    if (irn[k] < 1 || irn[k] > n || icn[k] < 1 || icn[k] > n) return false;
+  }
+  return true;
+}
+
+void Ma27id(ipfint* icntl, double* cntl) {
+  std::fill_n(icntl, 30, 0);
+  std::fill_n(cntl, 5, 0.0);
+}
+
+// Analysis: the constrained ordering (kept in IKEEP, which IPOPT keeps until the next analysis)
+// and the sizes the factorization will need.
+void Ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*, ipfint*,
+            ipfint* ikeep, ipfint*, ipfint* nsteps, ipfint* iflag, ipfint*, double*, ipfint* info,
+            double* ops) {
+  std::fill_n(info, 20, 0);
+  *nsteps = 1;
+  *ops = 0;
+  const int n = *N, nz = *NZ;
+  auto fail = [&](int code) { *iflag = info[0] = code; };
+  if (n < 1) return fail(kBadOrder);
+  if (nz < 0 || !IndicesValid(n, nz, irn, icn)) return fail(kBadEntries);
+  std::vector<int> col_ptr(n + 1), row_idx(2 * static_cast<long>(nz)), cursor(n);
+  FullColumns(n, nz, irn, icn, nullptr, col_ptr.data(), row_idx.data(), nullptr, cursor.data());
+  const std::vector<int> sets = OrderingSets(n, col_ptr, row_idx);
+  if (sets.empty()) return fail(kBadOrder);
+  double control[CAMD_CONTROL], camd_info[CAMD_INFO];
+  camd_defaults(control);
+  control[CAMD_DENSE] = -1;  // a "dense" row would be moved past the equality rows
+  const int status =
+      camd_order(n, col_ptr.data(), row_idx.data(), ikeep, control, camd_info, sets.data());
+  if (status != CAMD_OK && status != CAMD_OK_BUT_JUMBLED) return fail(kBadOrder);
+  std::vector<int> l_ptr(n + 1), parent(n), l_count(n), flag(n), inverse(n);
+  ldl_symbolic(n, col_ptr.data(), row_idx.data(), l_ptr.data(), parent.data(), l_count.data(),
+               flag.data(), ikeep, inverse.data());
+  const Workspace w{n, nz, l_ptr[n]};
+  if (w.ints() > INT_MAX || w.reals() > INT_MAX) return fail(kBadEntries);
+  info[4] = static_cast<int>(w.reals());
+  info[5] = static_cast<int>(w.ints());
+  *iflag = 0;
+}
+
+// Numerical factorization: P A P' = L D L' with the analysis' ordering; INFO(15) the number of
+// negative pivots, INFO(1) = 3 with the rank in INFO(2) at a zero or non-finite pivot.
+void Ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double* a, ipfint* la,
+            ipfint* iw, ipfint* liw, ipfint* ikeep, ipfint*, ipfint* maxfrt, ipfint* iw1, ipfint*,
+            double*, ipfint* info) {
+  std::fill_n(info, 20, 0);
+  const int n = *N, nz = *NZ;
+  // Whether the workspaces hold `w`; else MA27's request for more (IPOPT grows them and calls
+  // again).
+  auto fits = [&](const Workspace& w) {
+    if (*liw < w.ints()) info[0] = kIntsTooSmall, info[1] = static_cast<int>(w.ints());
+    if (*la < w.reals()) info[0] = kRealsTooSmall, info[1] = static_cast<int>(w.reals());
+    return info[0] == 0;
+  };
+  // The factor's size is known only after the symbolic analysis, which needs the rest.
+  const Workspace fixed{n, nz, 0};
+  if (!fits(fixed)) return;
+  int* perm = iw + fixed.perm();
+  int* inverse = iw + fixed.inverse_perm();
+  int* col_ptr = iw + fixed.col_ptr();
+  int* row_idx = iw + fixed.row_idx();
+  int* l_ptr = iw + fixed.l_ptr();
+  int* parent = iw + fixed.parent();
+  int* l_count = iw + fixed.l_count();
+  int* flag = iw + fixed.flag();
+  std::copy(ikeep, ikeep + n, perm);
+  double* col_values = a + fixed.values();
+  FullColumns(n, nz, irn, icn, a, col_ptr, row_idx, col_values, iw1);
+  ldl_symbolic(n, col_ptr, row_idx, l_ptr, parent, l_count, flag, perm, inverse);
+  const Workspace w{n, nz, l_ptr[n]};
+  if (!fits(w)) return;
+  iw[0] = nz;
+  iw[1] = static_cast<int>(w.lnz);
+  double* d = a + w.diagonal();
+  const int rank =
+      ldl_numeric(n, col_ptr, row_idx, col_values, l_ptr, parent, l_count, iw + w.l_idx(),
+                  a + w.l_values(), d, a + w.work(), iw + w.pattern(), flag, perm, inverse);
+  int negative = 0, finite = 0;
+  while (finite < rank && std::isfinite(d[finite])) negative += d[finite++] < 0;
+  info[14] = negative;
+  info[8] = static_cast<int>(w.lnz + n);
+  info[9] = static_cast<int>(w.ints());
+  if (finite < n) info[0] = kSingular, info[1] = finite;
+  *maxfrt = n;  // IPOPT hands the solve a work array of this length
+}
+
+// Solve with the factors in place of the right-hand side.
+void Ma27cd(ipfint* N, double* a, ipfint*, ipfint* iw, ipfint*, double* work, ipfint*, double* rhs,
+            ipfint*, ipfint*, ipfint*, double*) {
+  const int n = *N;
+  const Workspace w{n, iw[0], iw[1]};
+  int* perm = iw + w.perm();
+  int* l_ptr = iw + w.l_ptr();
+  int* l_idx = iw + w.l_idx();
+  double* l_values = a + w.l_values();
+  ldl_perm(n, work, rhs, perm);
+  ldl_lsolve(n, work, l_ptr, l_idx, l_values);
+  ldl_dsolve(n, work, a + w.diagonal());
+  ldl_ltsolve(n, work, l_ptr, l_idx, l_values);
+  ldl_permt(n, rhs, work, perm);
+}
+
+}  // namespace
+
+void InstallLdlAsMa27() {
+  static std::once_flag once;
+  std::call_once(once, [] { LSL_setMA27(&Ma27ad, &Ma27bd, &Ma27cd, &Ma27id); });
+}
+
+KktBlocksScope::KktBlocksScope(const KktBlocks& blocks) : blocks_(blocks), previous_(t_blocks) {
+  t_blocks = &blocks_;
+}
+
+KktBlocksScope::~KktBlocksScope() { t_blocks = previous_; }
+
+}  // namespace mcdpr::detail

@@ -1,0 +1,276 @@
+// The IPOPT adapter's own parts: the LDL' factorization behind IPOPT's MA27 interface
+// (src/solvers/ldl_kkt_solver.h) and the silenced getrusage timers (src/solvers/ipopt_timers.h).
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <Eigen/Dense>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "ipopt_timers.h"
+#include "ldl_kkt_solver.h"
+#include "mcdpr/nlp/element_component.h"
+#include "mcdpr/solvers/ipopt_solver.h"
+
+// IPOPT's HSL loader forwards these to the functions InstallLdlAsMa27 registers.
+extern "C" {
+void ma27id_(int* icntl, double* cntl);
+void ma27ad_(int* n, int* nz, const int* irn, const int* icn, int* iw, int* liw, int* ikeep,
+             int* iw1, int* nsteps, int* iflag, int* icntl, double* cntl, int* info, double* ops);
+void ma27bd_(int* n, int* nz, const int* irn, const int* icn, double* a, int* la, int* iw, int* liw,
+             int* ikeep, int* nsteps, int* maxfrt, int* iw1, int* icntl, double* cntl, int* info);
+void ma27cd_(int* n, double* a, int* la, int* iw, int* liw, double* w, int* maxfrt, double* rhs,
+             int* iw1, int* nsteps, int* icntl, double* cntl);
+}
+
+namespace mcdpr {
+namespace {
+
+using detail::KktBlocks;
+
+// An augmented system in IPOPT's block order [x | s | y_c | y_d]: an indefinite Hessian block
+// W + Sigma_x, slack diagonals Sigma_s, random Jacobians of the equality and inequality rows,
+// -1 between each slack and its row, and -delta_c on the diagonal of every row.
+struct Kkt {
+  KktBlocks blocks;
+  Eigen::MatrixXd dense;
+  std::vector<int> irn, icn;  // 1-based triplets, lower triangle, with one split duplicate
+  std::vector<double> values;
+};
+
+Kkt MakeKkt(const KktBlocks& b, double delta_c, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int nx = b.free_variables, md = b.inequalities, mc = b.equalities;
+  const int n = nx + 2 * md + mc, s0 = nx, c0 = nx + md, d0 = nx + md + mc;
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < nx; ++i) {
+    const double d = u(rng);
+    k(i, i) = (d < 0 ? -1 : 1) * (0.5 + std::abs(d));  // either sign: W is indefinite
+    if (i + 1 < nx) k(i + 1, i) = k(i, i + 1) = u(rng);
+  }
+  for (int t = 0; t < md; ++t) {
+    k(s0 + t, s0 + t) = 0.1 + std::abs(u(rng));
+    k(d0 + t, s0 + t) = k(s0 + t, d0 + t) = -1;
+  }
+  for (int r = 0; r < mc + md; ++r) {
+    const int row = r < mc ? c0 + r : d0 + r - mc;
+    for (int i = 0; i < nx; ++i) {
+      if ((i + r) % 3 == 0) k(row, i) = k(i, row) = u(rng);
+    }
+    k(row, row) = -delta_c;
+  }
+  Kkt kkt{b, k, {}, {}, {}};
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) {
+      if (k(i, j) == 0 && i != j) continue;
+      const bool split = i == 1 && j == 0;  // IPOPT may pass an entry in two parts
+      kkt.irn.push_back(i + 1), kkt.icn.push_back(j + 1);
+      kkt.values.push_back(split ? 0.25 * k(i, j) : k(i, j));
+      if (split) {
+        kkt.irn.push_back(j + 1), kkt.icn.push_back(i + 1);
+        kkt.values.push_back(0.75 * k(i, j));
+      }
+    }
+  }
+  return kkt;
+}
+
+// The MA27 calling sequence of IPOPT's Ma27TSolverInterface, with its workspace handling.
+struct Ma27Run {
+  int iflag = 0, negative = -1, rank = -1;
+  std::vector<double> solution;
+};
+
+Ma27Run Factor(const Kkt& kkt, const Eigen::VectorXd& rhs, bool with_scope = true) {
+  detail::InstallLdlAsMa27();
+  std::optional<detail::KktBlocksScope> scope;
+  if (with_scope) scope.emplace(kkt.blocks);
+  int n = static_cast<int>(kkt.dense.rows()), nz = static_cast<int>(kkt.values.size());
+  std::array<int, 30> icntl{};
+  std::array<double, 5> cntl{};
+  ma27id_(icntl.data(), cntl.data());
+  int liw = 2 * (2 * nz + 3 * n + 1), nsteps = 0, iflag = 0, maxfrt = 0;
+  std::vector<int> iw(liw), ikeep(3 * n), iw1(2 * n);
+  std::array<int, 20> info{};
+  double ops = 0;
+  ma27ad_(&n, &nz, kkt.irn.data(), kkt.icn.data(), iw.data(), &liw, ikeep.data(), iw1.data(),
+          &nsteps, &iflag, icntl.data(), cntl.data(), info.data(), &ops);
+  Ma27Run run;
+  run.iflag = info[0];
+  if (info[0] != 0) return run;
+  liw = info[5];
+  int la = std::max(nz, info[4]) / 2;  // too small on purpose: the factorization asks for more
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    iw.assign(liw, 0);
+    std::vector<double> a(la);
+    std::copy(kkt.values.begin(), kkt.values.end(), a.begin());
+    ma27bd_(&n, &nz, kkt.irn.data(), kkt.icn.data(), a.data(), &la, iw.data(), &liw, ikeep.data(),
+            &nsteps, &maxfrt, iw1.data(), icntl.data(), cntl.data(), info.data());
+    if (info[0] == -3 || info[0] == -4) {
+      EXPECT_GT(info[1], info[0] == -3 ? liw : la);
+      (info[0] == -3 ? liw : la) = info[1];
+      continue;
+    }
+    run.iflag = info[0], run.negative = info[14], run.rank = info[1];
+    if (info[0] != 0) return run;
+    std::vector<double> w(maxfrt);
+    run.solution.assign(rhs.data(), rhs.data() + n);
+    ma27cd_(&n, a.data(), &la, iw.data(), &liw, w.data(), &maxfrt, run.solution.data(), iw1.data(),
+            &nsteps, icntl.data(), cntl.data());
+    return run;
+  }
+  ADD_FAILURE() << "the workspace never became large enough";
+  return run;
+}
+
+int NegativeEigenvalues(const Eigen::MatrixXd& m) {
+  const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues();
+  return static_cast<int>((ev.array() < 0).count());
+}
+
+TEST(LdlKkt, SolvesIpoptsAugmentedSystemsAndCountsTheirNegativeEigenvalues) {
+  for (const KktBlocks& b : {KktBlocks{12, 3, 5}, KktBlocks{30, 0, 9}, KktBlocks{8, 4, 0}}) {
+    for (double delta_c : {0.0, 1e-8}) {
+      for (unsigned seed = 1; seed <= 5; ++seed) {
+        const Kkt kkt = MakeKkt(b, delta_c, seed);
+        const Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(kkt.dense.rows(), -1, 2);
+        const Ma27Run run = Factor(kkt, rhs);
+        ASSERT_EQ(run.iflag, 0);
+        EXPECT_EQ(run.negative, NegativeEigenvalues(kkt.dense));
+        const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(
+            run.solution.data(), static_cast<Eigen::Index>(run.solution.size()));
+        EXPECT_LT((kkt.dense * x - rhs).norm(), 1e-9 * (1 + x.norm()));
+      }
+    }
+  }
+}
+
+TEST(LdlKkt, ReportsTheRankOfASingularSystem) {
+  // An equality row with a zero gradient (and delta_c = 0): a zero pivot, whatever the order.
+  Kkt kkt = MakeKkt({6, 2, 0}, 0.0, 3);
+  const int c0 = 6;
+  kkt.dense.row(c0).setZero();
+  kkt.dense.col(c0).setZero();
+  kkt.irn.clear(), kkt.icn.clear(), kkt.values.clear();
+  for (int j = 0; j < kkt.dense.cols(); ++j) {
+    for (int i = j; i < kkt.dense.rows(); ++i) {
+      if (kkt.dense(i, j) == 0 && i != j) continue;
+      kkt.irn.push_back(i + 1), kkt.icn.push_back(j + 1), kkt.values.push_back(kkt.dense(i, j));
+    }
+  }
+  const Ma27Run run = Factor(kkt, Eigen::VectorXd::Ones(kkt.dense.rows()));
+  EXPECT_EQ(run.iflag, 3);
+  EXPECT_LT(run.rank, kkt.dense.rows());
+}
+
+TEST(LdlKkt, RefusesAMatrixWithoutTheBlocksOfTheNlp) {
+  const Kkt kkt = MakeKkt({6, 2, 2}, 0.0, 1);
+  EXPECT_EQ(Factor(kkt, Eigen::VectorXd::Ones(kkt.dense.rows()), false).iflag, -1);
+  Kkt wrong = kkt;
+  wrong.blocks.free_variables += 1;  // not the size of the system
+  EXPECT_EQ(Factor(wrong, Eigen::VectorXd::Ones(kkt.dense.rows())).iflag, -1);
+}
+
+// Hock-Schittkowski 71: min x1 x4 (x1 + x2 + x3) + x3, x1 x2 x3 x4 >= 25,
+// x1^2 + x2^2 + x3^2 + x4^2 = 40, 1 <= x <= 5 (an inequality and an equality row).
+struct Hs71Objective {
+  static constexpr int kVars = 4;
+  int num_elements() const { return 1; }
+  int rows_per_element() const { return 1; }
+  void Variables(int, int* index) const {
+    for (int i = 0; i < 4; ++i) index[i] = i;
+  }
+  void RowBounds(int, int, double*, double*) const {}
+  template <class T>
+  void Evaluate(int, const T* x, T* out) const {
+    out[0] = x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2];
+  }
+  std::string Label(int, int) const { return "hs71 objective"; }
+};
+
+struct Hs71Constraints {
+  static constexpr int kVars = 4;
+  double product_bound = 25;
+  int num_elements() const { return 1; }
+  int rows_per_element() const { return 2; }
+  void Variables(int, int* index) const {
+    for (int i = 0; i < 4; ++i) index[i] = i;
+  }
+  void RowBounds(int, int r, double* lo, double* hi) const {
+    if (r == 0) *lo = product_bound, *hi = nlp::kInfinity;
+    if (r == 1) *lo = *hi = 40;
+  }
+  template <class T>
+  void Evaluate(int, const T* x, T* out) const {
+    out[0] = x[0] * x[1] * x[2] * x[3];
+    out[1] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3];
+  }
+  std::string Label(int, int r) const { return r == 0 ? "product" : "sphere"; }
+};
+
+nlp::Problem Hs71(double product_bound) {
+  nlp::Problem p;
+  p.AddVariables("x", 4);
+  p.AddCost(std::make_unique<nlp::ElementComponent<Hs71Objective>>("objective", Hs71Objective{},
+                                                                   nlp::Sum::kYes));
+  p.AddConstraint(std::make_unique<nlp::ElementComponent<Hs71Constraints>>(
+      "constraints", Hs71Constraints{product_bound}));
+  for (int i = 0; i < 4; ++i) p.variable_lower()[i] = 1, p.variable_upper()[i] = 5;
+  p.initial_point() = {1, 5, 5, 1};
+  return p;
+}
+
+TEST(LdlKkt, IpoptReachesTheSameOptimumAsWithMumps) {
+  const nlp::Problem p = Hs71(25);
+  SolverOptions mumps;
+  mumps.extra = {{"linear_solver", "mumps"}};
+  const SolverResult with_ldl = SolveWithIpopt(p, {});
+  const SolverResult with_mumps = SolveWithIpopt(p, mumps);
+  ASSERT_EQ(with_ldl.status, SolverStatus::kSolved) << with_ldl.message;
+  ASSERT_EQ(with_mumps.status, SolverStatus::kSolved) << with_mumps.message;
+  EXPECT_NEAR(with_ldl.objective, 17.0140173, 1e-6);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(with_ldl.x[i], with_mumps.x[i], 1e-7);
+}
+
+TEST(LdlKkt, IpoptsRestorationPhaseFactorsToo) {
+  // On the sphere x'x = 40 the product x1 x2 x3 x4 is at most 100 (every x = sqrt(10)), so
+  // >= 700 is out of reach: IPOPT enters its restoration phase and declares the problem locally
+  // infeasible, with either linear solver.
+  const nlp::Problem p = Hs71(700);
+  SolverOptions mumps;
+  mumps.extra = {{"linear_solver", "mumps"}};
+  EXPECT_EQ(SolveWithIpopt(p, {}).status, SolverStatus::kInfeasible);
+  EXPECT_EQ(SolveWithIpopt(p, mumps).status, SolverStatus::kInfeasible);
+}
+
+double CpuSeconds(int who) {
+  rusage usage{};
+  EXPECT_EQ(getrusage(who, &usage), 0);
+  return usage.ru_utime.tv_sec + 1e-6 * usage.ru_utime.tv_usec + usage.ru_stime.tv_sec +
+         1e-6 * usage.ru_stime.tv_usec;
+}
+
+TEST(SilencedTimers, ReadZeroInsideAScopeAndTheSystemOutside) {
+  volatile double sink = 0;
+  for (int i = 0; i < 20'000'000; ++i) sink = sink + std::sqrt(static_cast<double>(i));
+  const double before = CpuSeconds(RUSAGE_SELF);
+  EXPECT_GT(before, 0);
+  {
+    const detail::SilencedTimersScope silenced;
+    EXPECT_EQ(CpuSeconds(RUSAGE_SELF), 0);
+    EXPECT_EQ(CpuSeconds(RUSAGE_THREAD), 0);
+    rusage usage{};
+    EXPECT_EQ(getrusage(RUSAGE_CHILDREN, &usage), 0);  // not IPOPT's: the system answers
+  }
+  EXPECT_GE(CpuSeconds(RUSAGE_SELF), before);
+  rusage usage{};
+  EXPECT_EQ(getrusage(12345, &usage), -1);  // the system call's own error
+}
+
+}  // namespace
+}  // namespace mcdpr
