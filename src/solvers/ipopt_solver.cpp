@@ -171,13 +171,13 @@ std::string ReturnName(Ipopt::ApplicationReturnStatus s) {
   return "Unknown_Status";
 }
 
-// LDL unless the caller picks IPOPT's linear solver, or changes how IPOPT removes fixed
-// variables (which changes the KKT blocks the LDL ordering relies on).
 bool HasOption(const SolverOptions& options, const std::string& name) {
   return std::any_of(options.extra.begin(), options.extra.end(),
                      [&](const auto& option) { return option.first == name; });
 }
 
+// LDL unless the caller picks IPOPT's linear solver, or changes how IPOPT removes fixed
+// variables (which changes the KKT blocks the LDL ordering relies on).
 bool UsesLdl(const SolverOptions& options) {
   return !HasOption(options, "linear_solver") && !HasOption(options, "fixed_variable_treatment");
 }
@@ -269,7 +269,8 @@ SolverResult SolveWithIpopt(const nlp::Problem& problem, const SolverOptions& op
     return result;
   }
   Ipopt::SmartPtr<ProblemAdapter> adapter = new ProblemAdapter(problem, options, result);
-  const detail::KktBlocksScope blocks(BlocksOf(problem));
+  std::optional<detail::KktBlocksScope> blocks;  // only LDL reads them
+  if (UsesLdl(options)) blocks.emplace(BlocksOf(problem));
   std::optional<detail::SilencedTimersScope> silenced;
   if (!HasOption(options, "max_cpu_time")) silenced.emplace();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(adapter);

@@ -23,14 +23,16 @@ constexpr int kBadOrder = -1;    // N < 1, or the matrix is not one of IPOPT's a
 constexpr int kBadEntries = -2;  // NZ < 0, or an index out of range
 constexpr int kIntsTooSmall = -3;
 constexpr int kRealsTooSmall = -4;
-constexpr int kSingular = 3;  // INFO(2) then holds the rank
+// INFO(2) then holds the number of pivots before the first zero or non-finite one (MA27's rank;
+// IPOPT only prints it).
+constexpr int kSingular = 3;
 
 // Where the factorization keeps its arrays inside the two workspaces IPOPT owns (IW: integers,
 // A: reals), so that nothing outlives IPOPT's solver object. A[0, nz) holds IPOPT's values.
 struct Workspace {
   long n, nz, lnz;
   // integers
-  static constexpr long kHeader = 3;  // nz, lnz, reserved
+  static constexpr long kHeader = 2;  // nz, lnz
   long perm() const { return kHeader; }
   long inverse_perm() const { return perm() + n; }
   long col_ptr() const { return inverse_perm() + n; }
@@ -139,7 +141,9 @@ void Ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*
 }
 
 // Numerical factorization: P A P' = L D L' with the analysis' ordering; INFO(15) the number of
-// negative pivots, INFO(1) = 3 with the rank in INFO(2) at a zero or non-finite pivot.
+// negative pivots, INFO(1) = 3 at a zero or non-finite pivot. The compressed columns and the
+// symbolic factorization are formed again at each call: IPOPT replaces IW after the analysis,
+// and rebuilding them costs a fraction of the numerical factorization.
 void Ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double* a, ipfint* la,
             ipfint* iw, ipfint* liw, ipfint* ikeep, ipfint*, ipfint* maxfrt, ipfint* iw1, ipfint*,
             double*, ipfint* info) {
