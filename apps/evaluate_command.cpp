@@ -26,7 +26,7 @@ int RunEvaluate(const EvaluateOptions& o) {
     PoseEvaluation e = model.Evaluate(x);
     // The traction search costs about 1 ms per base: only the JSON report carries it.
     std::vector<BaseTraction> traction;
-    if (o.format == "json") traction = TractionOf(scenario.robot, e);
+    if (o.format == "json") traction = TractionOf(scenario.robot, x, e);
     items.push_back({x, std::move(e), std::move(traction)});
   }
   if (o.format == "csv") {

@@ -60,12 +60,13 @@ io::Report SimulationReport(const std::string& dir, const Scenario& task, const 
   for (std::size_t b = 0; b < s.start_wheel_friction.size(); ++b) {
     // Why a base tips or slides from the first instant: the statics of docs/simulation.md.
     const double need = s.start_wheel_friction[b];
-    if (need <= options.model.wheel_friction) continue;
+    const double has = task.robot.bases[b].wheel_friction;
+    if (need <= has) continue;
     report.notes.push_back("base " + task.robot.bases[b].name + " at its start heading " +
                            (std::isfinite(need) ? "needs a wheel friction of " + Number(need, 3)
                                                 : "tips whatever the wheel friction") +
-                           " to hold still with free-rolling casters; the model's wheels have " +
-                           Number(options.model.wheel_friction, 3));
+                           " to hold still with free-rolling casters; its wheel_friction is " +
+                           Number(has, 3));
   }
   report.links = {{"sim.json", "sim.json"}, {"sim.csv", "sim.csv"}, {"model.xml", "model.xml"}};
   report.figures = DrawPlanFigures(dir, motion, plots);

@@ -33,7 +33,7 @@ struct WorkspaceOptions {
 // (PLAN may be the plan folder).
 Eigen::VectorXd BasePositions(const Scenario& s, const std::string& spec) {
   const int p = s.robot.num_bases();
-  if (spec == "start") return StartState(s).tail(2 * p);
+  if (spec == "start") return StartState(s);
   const std::size_t colon = spec.rfind(':');
   int step = 0;
   if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size()) {
@@ -53,7 +53,7 @@ Eigen::VectorXd BasePositions(const Scenario& s, const std::string& spec) {
     throw io::ScenarioError("--bases: " + plan.string() + " has steps 1 to " +
                             std::to_string(file.nodes.size()) + ", not " + std::to_string(step));
   }
-  return file.nodes[step - 1].tail(2 * p);
+  return file.nodes[step - 1];
 }
 
 int RunWorkspace(const WorkspaceOptions& o) {

@@ -44,17 +44,18 @@ void BM_FullEvaluation(benchmark::State& state) {
 }
 BENCHMARK(BM_FullEvaluation)->Arg(4)->Arg(6);
 
-// The traction of every base of random configurations: parallel to F0, and over every heading.
+// The traction of every base of random configurations: at its heading, and over every heading.
 void BM_Traction(benchmark::State& state) {
   const Robot robot = testing::RingRobot(4);
   const WrenchModel model = Model(4);
-  std::vector<PoseEvaluation> poses;
+  std::vector<std::pair<Eigen::VectorXd, PoseEvaluation>> poses;
   for (const Eigen::VectorXd& x : Sample(4, 256)) {
-    if (PoseEvaluation e = model.Evaluate(x); e.tension.feasible) poses.push_back(std::move(e));
+    if (PoseEvaluation e = model.Evaluate(x); e.tension.feasible) poses.emplace_back(x, e);
   }
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(TractionOf(robot, poses[i++ % poses.size()]));
+    const auto& [x, e] = poses[i++ % poses.size()];
+    benchmark::DoNotOptimize(TractionOf(robot, x, e));
   }
   state.counters["feasible_poses"] = static_cast<double>(poses.size());
 }
@@ -63,7 +64,7 @@ BENCHMARK(BM_Traction)->Unit(benchmark::kMillisecond);
 // mu and its gradient: every facet's signed distance with exact first derivatives (forward AD).
 template <int M>
 void BM_CapacityMarginWithGradient(benchmark::State& state) {
-  constexpr int K = 3 + 2 * M;
+  constexpr int K = Config::Size(M);
   using J = ad::Jet1<K>;
   const WrenchModel model = Model(M);
   const auto xs = Sample(M, 256);
@@ -78,7 +79,7 @@ void BM_CapacityMarginWithGradient(benchmark::State& state) {
     for (int j = 0; j < M; ++j) {
       u[j] = CableOf(model, xj, j).u;
       lo[j] = J(model.tension_min());
-      hi[j] = TensionUpperBound(model, j, u[j]);
+      hi[j] = TensionUpperBound(model, j, u[j], HeadingOf(xj, j));
     }
     auto pos = [](const J& c) { return c.a > 0 ? c : J(0.0); };
     J mu(1e300);

@@ -29,7 +29,7 @@ target_link_libraries(test_scenario_loader PRIVATE mcdpr::core mcdpr::io)
 
 mcdpr_test(test_cli test_cli.cpp)
 add_dependencies(test_cli mcdpr)
-target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(test_cli PRIVATE mcdpr::core nlohmann_json::nlohmann_json)
 if(MCDPR_BUILD_SIMULATION)
   target_compile_definitions(test_cli PRIVATE MCDPR_WITH_SIMULATION=1)
 endif()

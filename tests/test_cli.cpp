@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "image_check.h"
+#include "mcdpr/model/configuration.h"
 
 namespace {
 
@@ -54,7 +55,8 @@ TEST(CliEvaluate, StartOfScenarioOneIsFeasible) {
 }
 
 // Every cable's length, tipping-limited interval and tipping moment, and its base's traction
-// (traction.h: 1.131 parallel to F0 at the bundled start, less at the best heading, test_traction).
+// (traction.h: 0.135 at the bundled start's heading, parallel to F0; less at the best heading,
+// test_traction).
 TEST(CliEvaluate, ReportsEveryCableAndItsBasesTraction) {
   const Result r = RunCli("evaluate " + kExamples + "/mopick_scenario1.yaml");
   ASSERT_EQ(r.code, 0) << r.out;
@@ -63,14 +65,15 @@ TEST(CliEvaluate, ReportsEveryCableAndItsBasesTraction) {
   const nlohmann::json& cables = j[0]["cables"];
   ASSERT_EQ(cables.size(), 4u);
   for (const nlohmann::json& c : cables) {
-    EXPECT_NEAR(c["length"].get<double>(), 1.14891, 1e-5);
+    EXPECT_NEAR(c["length"].get<double>(), 1.2, 1e-12);  // sqrt(0.8^2 + 0.8^2 + 0.4^2)
     EXPECT_EQ(c["interval"], nlohmann::json({0.0, 15.0}));
     EXPECT_LT(c["worst_tipping_moment"].get<double>(), 0);
-    const double parallel = c["traction"]["parallel_to_F0"]["wheel_friction"];
+    const double at_heading = c["traction"]["at_heading"]["wheel_friction"];
     const double best = c["traction"]["best_heading"]["wheel_friction"];
-    EXPECT_NEAR(parallel, 1.13137, 1e-5) << c.dump();
-    EXPECT_GT(best, 1.0);
-    EXPECT_LT(best, parallel);
+    EXPECT_EQ(c["traction"]["at_heading"]["heading"], 0.0);
+    EXPECT_NEAR(at_heading, 0.134687, 1e-6) << c.dump();
+    EXPECT_GT(best, 0.0);
+    EXPECT_LT(best, at_heading);
   }
 }
 
@@ -200,19 +203,23 @@ TEST(CliPlan, GreedyPlannerWritesTheSamePlanFiles) {
   EXPECT_EQ(Slurp(out + "/wheels.csv").rfind("t_s,M1_left_rad_s,M1_right_rad_s", 0), 0u);
 }
 
-// --tipping-heading worst_case plans for every heading of the bases: the bundled start, feasible
-// only near the F0-parallel heading, is then reported as a violation between the first nodes.
+// --tipping-heading worst_case plans for every heading of the bases: the tipping limits, and so
+// mu at the given start, are those of the worst heading (5.83 N against 8.77 N parallel to F0:
+// `mcdpr evaluate` of the start with robot.tipping_heading worst_case gives the same).
 TEST(CliPlan, TippingHeadingOverrideChecksEveryHeading) {
   const std::string scenario = kExamples + "/mopick_scenario2.yaml";
-  const Result fixed =
-      PlanGreedyScenarioTwo(::testing::TempDir() + "/heading_fixed", " --no-plots");
-  const Result any = PlanGreedyScenarioTwo(::testing::TempDir() + "/heading_any",
-                                           " --no-plots --tipping-heading worst_case");
+  const std::string fixed_dir = ::testing::TempDir() + "/heading_fixed";
+  const std::string any_dir = ::testing::TempDir() + "/heading_any";
+  const Result fixed = PlanGreedyScenarioTwo(fixed_dir, " --no-plots");
+  const Result any = PlanGreedyScenarioTwo(any_dir, " --no-plots --tipping-heading worst_case");
   EXPECT_EQ(fixed.code, 0) << fixed.out;
   EXPECT_EQ(any.code, 0) << any.out;
-  const std::string start = "worst at t = 0.01 s: capacity margin -1.78 N < zero";
-  EXPECT_EQ(fixed.out.find(start), std::string::npos) << fixed.out;
-  EXPECT_NE(any.out.find(start), std::string::npos) << any.out;
+  const auto start_margin = [](const std::string& dir) {
+    return nlohmann::json::parse(Slurp(dir + "/plan.json"))["nodes"][0]["capacity_margin"]
+        .get<double>();
+  };
+  EXPECT_NEAR(start_margin(fixed_dir), 8.77433, 1e-5);
+  EXPECT_NEAR(start_margin(any_dir), 5.83102, 1e-5);
   const Result bad = RunCli("plan " + scenario + " -o " + ::testing::TempDir() +
                             "/heading_bad --tipping-heading sideways");
   EXPECT_EQ(bad.code, 2) << bad.out;
@@ -340,10 +347,10 @@ TEST(CliSimulate, WritesTheRunAndItsVerdictBesideThePlan) {
   // The start's statics, per base, and on the page the bases that cannot hold still.
   const nlohmann::json j = nlohmann::json::parse(summary);
   ASSERT_EQ(j["start_traction"]["bases"].size(), 4u);
-  EXPECT_EQ(j["start_traction"]["wheel_friction_model"], 1.0);
+  EXPECT_EQ(j["start_traction"]["bases"][0]["wheel_friction"], 0.8);
   const std::string page = Slurp(out + "/report.html");
-  EXPECT_EQ(Count(page, "to hold still with free-rolling casters; the model's wheels have 1.00"),
-            4u);
+  // Every base of the bundled start is held by its wheels: the page names none.
+  EXPECT_EQ(Count(page, "to hold still with free-rolling casters"), 0u);
   const std::string csv = Slurp(out + "/sim.csv");
   EXPECT_EQ(
       csv.rfind("t_s,px_m,py_m,pz_m,px_plan_m,py_plan_m,pz_plan_m,error_m,cable1_tension_N", 0),
@@ -482,7 +489,8 @@ TEST(CliWorkspace, TheGridAgreesWithEvaluateAtSampledPoints) {
   ASSERT_EQ(evaluated.size(), expected.size());
   int feasible = 0;
   for (std::size_t k = 0; k < expected.size(); ++k) {
-    const double mu = evaluated[k][11];  // after px..pz and 4 bases
+    const double mu =
+        evaluated[k][mcdpr::Config::Size(4)];  // after px..pz and 4 bases (x, y, heading)
     EXPECT_NEAR(mu, expected[k], 1e-8 * std::max(1.0, std::abs(mu))) << "sample " << k;
     feasible += mu >= 0;
   }

@@ -165,16 +165,16 @@ TEST(Greedy, HonoursTheTightenedSpeedAndClearanceBounds) {
   const Scenario s = Load("mopick_scenario2.yaml");
   const int n = s.task.steps, p = s.robot.num_bases();
   PlannerOptions options;
-  options.tightening.speed_scale.assign(n, Eigen::VectorXd::Constant(3 + 2 * p, 0.6));
+  options.tightening.speed_scale.assign(n, Eigen::VectorXd::Constant(Config::Size(p), 0.6));
   options.tightening.clearance_margin.assign(n, Eigen::VectorXd::Constant(p, 0.05));
   const Plan plan = GreedyPlanner().Solve(s, options);
   ASSERT_TRUE(Planned(plan.status)) << plan.solver.message;
   const double reach = 0.6 * s.planner.max_speed_base * s.task.dt;
   for (int i = 1; i < n; ++i) {
     const Eigen::VectorXd d = plan.nodes[i] - plan.nodes[i - 1];
-    EXPECT_LE(d.tail(2 * p).cwiseAbs().maxCoeff(), reach + 1e-12) << i;
     for (int j = 0; j < p; ++j) {
-      const double c = InflatedClearance(plan.nodes[i].segment<2>(3 + 2 * j),
+      EXPECT_LE(Config::BaseOf(d, j).cwiseAbs().maxCoeff(), reach + 1e-12) << i;
+      const double c = InflatedClearance(Config::BaseOf(plan.nodes[i], j),
                                          Inflation(s.robot.bases[j], s.environment), s.environment);
       EXPECT_GE(c, 0.05) << "node " << i << " base " << j;
     }

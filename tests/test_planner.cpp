@@ -41,11 +41,12 @@ TEST_P(BundledScenario, PlansToOptimalAndPassesTheIndependentCheck) {
   ASSERT_EQ(j["nodes"].size(), static_cast<std::size_t>(s.task.steps));
   std::vector<Eigen::VectorXd> nodes;
   for (const auto& n : j["nodes"]) {
-    Eigen::VectorXd x(3 + 2 * s.robot.num_bases());
+    Eigen::VectorXd x(Config::Size(s.robot.num_bases()));
     for (int a = 0; a < 3; ++a) x[a] = n["platform"][a];
     for (int b = 0; b < s.robot.num_bases(); ++b) {
-      x[3 + 2 * b] = n["bases"][b][0];
-      x[4 + 2 * b] = n["bases"][b][1];
+      x[Config::Base(b, 0)] = n["bases"][b][0];
+      x[Config::Base(b, 1)] = n["bases"][b][1];
+      x[Config::Heading(b)] = n["headings"][b];
     }
     nodes.push_back(x);
   }
@@ -116,7 +117,7 @@ TEST(Planner, SixBases) {
   for (const Violation& v : plan.violations) ADD_FAILURE() << v.message;
   EXPECT_TRUE(plan.status == PlanStatus::kOptimal || plan.status == PlanStatus::kFeasible)
       << ToString(plan.status) << " " << plan.solver.message;
-  EXPECT_EQ(plan.nodes.front().size(), 15);
+  EXPECT_EQ(plan.nodes.front().size(), Config::Size(6));
 }
 
 TEST(Planner, WarmStartFromItsOwnPlanConvergesQuickly) {
@@ -126,7 +127,10 @@ TEST(Planner, WarmStartFromItsOwnPlanConvergesQuickly) {
   const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, options);
   EXPECT_EQ(plan.status, PlanStatus::kOptimal);
   EXPECT_EQ(plan.initial_guess, "warm start");
-  EXPECT_LE(plan.objective, PlanOf("mopick_scenario2.yaml").objective + 1e-6);
+  // The same optimum, to the solver's relative tolerance, in fewer iterations.
+  const Plan& cold = PlanOf("mopick_scenario2.yaml");
+  EXPECT_LE(plan.objective, cold.objective + SolverOptions{}.tolerance * std::abs(cold.objective));
+  EXPECT_LT(plan.solver.iterations, cold.solver.iterations);
 }
 
 }  // namespace

@@ -129,7 +129,7 @@ TEST_F(Figures, TrackingOfASimulatedRun) {
 }
 
 TEST_F(Figures, WorkspaceHeatMap) {
-  const Eigen::VectorXd bases = StartState(*scenario_).tail(2 * scenario_->robot.num_bases());
+  const Eigen::VectorXd bases = StartState(*scenario_);
   const WorkspaceGrid grid =
       MapWorkspace(WrenchModelOf(*scenario_), bases, 0.8, scenario_->environment.floor_min,
                    scenario_->environment.floor_max, 0.05);

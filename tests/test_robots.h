@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "mcdpr/model/configuration.h"
 #include "mcdpr/model/scenario.h"
 
 namespace mcdpr::testing {
@@ -38,24 +39,27 @@ inline Robot RingRobot(int m, const Eigen::Vector2d& center = {0, 0}, double rad
   return r;
 }
 
-// A random configuration: bases scattered in a 4 m square, platform inside or near their hull.
-inline Eigen::VectorXd RandomState(int m, std::mt19937& rng) {
-  std::uniform_real_distribution<double> base(-2.0, 2.0), plat(-1.0, 1.0), z(0.2, 1.1);
-  Eigen::VectorXd x(3 + 2 * m);
+// A random configuration: bases scattered in a 4 m square, platform inside or near their hull;
+// the bases parallel to F0, or at any heading drawn from `headings`.
+inline Eigen::VectorXd RandomState(int m, std::mt19937& rng, std::mt19937* headings = nullptr) {
+  std::uniform_real_distribution<double> base(-2.0, 2.0), plat(-1.0, 1.0), z(0.2, 1.1),
+      heading(-M_PI, M_PI);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(Config::Size(m));
   x[0] = plat(rng);
   x[1] = plat(rng);
   x[2] = z(rng);
   for (int j = 0; j < m; ++j) {
-    x[3 + 2 * j] = base(rng);
-    x[4 + 2 * j] = base(rng);
+    x[Config::Base(j)] = base(rng);
+    x[Config::Base(j, 1)] = base(rng);
+    if (headings) x[Config::Heading(j)] = heading(*headings);
   }
   return x;
 }
 
 inline Eigen::VectorXd StateOf(const Eigen::Vector3d& p, const std::vector<Eigen::Vector2d>& b) {
-  Eigen::VectorXd x(3 + 2 * b.size());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(Config::Size(static_cast<int>(b.size())));
   x.head<3>() = p;
-  for (std::size_t j = 0; j < b.size(); ++j) x.segment<2>(3 + 2 * j) = b[j];
+  for (std::size_t j = 0; j < b.size(); ++j) Config::BaseOf(x, j) = b[j];
   return x;
 }
 

@@ -95,7 +95,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"not_a_map", "    mass: 1.0                 # kg", "    # gone", "robot.platform",
                 "must be a mapping"},
         BadCase{"wrong_type", "  dt: 0.75", "  dt: fast", "task.dt", "must be a number"},
-        BadCase{"wrong_shape", "start: [1.2, 2.0, 1.0]", "start: [1.2, 2.0]", "task.start",
+        BadCase{"wrong_shape", "start: [1.2, 2.0, 0.8]", "start: [1.2, 2.0]", "task.start",
                 "list of 3 numbers"},
         BadCase{"negative_mass", "    mass: 9.0 ", "    mass: -9.0 ", "robot.bases[0].mass", "> 0"},
         BadCase{"tension_bounds", "tension_max: 15.0", "tension_max: -1.0",

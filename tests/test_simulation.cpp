@@ -5,6 +5,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <memory>
 
 #include "mcdpr/io/scenario_loader.h"
@@ -13,6 +14,7 @@
 #include "mcdpr/solvers/ipopt_solver.h"
 #include "mcdpr/trajectory/motion_planning.h"
 #include "mcdpr/wrench/wrench_model.h"
+#include "test_robots.h"
 
 namespace mcdpr {
 namespace {
@@ -51,7 +53,7 @@ Eigen::VectorXd LeastNormTensions(const Scenario& s, const Eigen::VectorXd& x) {
   const int p = s.robot.num_bases();
   Eigen::Matrix3Xd w(3, p);
   for (int j = 0; j < p; ++j) {
-    w.col(j) = Eigen::Vector3d(x[3 + 2 * j] - x[0], x[4 + 2 * j] - x[1],
+    w.col(j) = Eigen::Vector3d(x[Config::Base(j)] - x[0], x[Config::Base(j, 1)] - x[1],
                                s.robot.bases[j].exit_height - x[2])
                    .normalized();
   }
@@ -61,8 +63,10 @@ Eigen::VectorXd LeastNormTensions(const Scenario& s, const Eigen::VectorXd& x) {
 
 TEST(MjcfModel, LoadsWithTheScenariosMassesExitPointsCablesAndWinchLimits) {
   const Scenario s = Load("mopick_scenario1.yaml");
-  const Eigen::VectorXd x = StartState(s);
-  const auto m = Compile(sim::BuildMjcf(s, x, {0.3, 0, 0, -1}));
+  Eigen::VectorXd x = StartState(s);
+  x[Config::Heading(0)] = 0.3;
+  x[Config::Heading(3)] = -1;
+  const auto m = Compile(sim::BuildMjcf(s, x));
   ASSERT_NE(m, nullptr);
   mjData* d = mj_makeData(m.get());
   mj_forward(m.get(), d);
@@ -74,10 +78,10 @@ TEST(MjcfModel, LoadsWithTheScenariosMassesExitPointsCablesAndWinchLimits) {
     // The whole base's centre of gravity is the scenario's (wheels included).
     const Eigen::Vector3d com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * body);
     EXPECT_NEAR(com.z(), b.cog.z(), 1e-9) << b.name;
-    EXPECT_NEAR((com.head<2>() - x.segment<2>(3 + 2 * j)).norm(), 0, 1e-9) << b.name;
+    EXPECT_NEAR((com.head<2>() - Config::BaseOf(x, j)).norm(), 0, 1e-9) << b.name;
     const int site = mj_name2id(m.get(), mjOBJ_SITE, sim::MjcfNames::Exit(j).c_str());
     const Eigen::Vector3d exit = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site);
-    const Eigen::Vector3d planned(x[3 + 2 * j], x[4 + 2 * j], b.exit_height);
+    const Eigen::Vector3d planned(x[Config::Base(j)], x[Config::Base(j, 1)], b.exit_height);
     EXPECT_NEAR((exit - planned).norm(), 0, 1e-9) << b.name;
     const int tendon = mj_name2id(m.get(), mjOBJ_TENDON, sim::MjcfNames::Cable(j).c_str());
     EXPECT_NEAR(d->ten_length[tendon], (planned - x.head<3>()).norm(), 1e-9) << b.name;
@@ -92,10 +96,20 @@ TEST(MjcfModel, LoadsWithTheScenariosMassesExitPointsCablesAndWinchLimits) {
       EXPECT_NEAR(m->geom_pos[3 * caster + 1], b.footprint[k].y(), 1e-12);
       EXPECT_EQ(m->geom_condim[caster], 1) << "casters are frictionless";
     }
+    // The base stands at its heading: its exit site is on its axis, its first caster turned.
+    const int caster = mj_name2id(m.get(), mjOBJ_GEOM, sim::MjcfNames::Caster(b, 0).c_str());
+    const Eigen::Vector2d turned =
+        Eigen::Rotation2Dd(x[Config::Heading(j)]) * b.footprint[0] + Config::BaseOf(x, j);
+    EXPECT_NEAR(
+        (Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * caster).head<2>() - turned).norm(), 0,
+        1e-9)
+        << b.name;
     for (const bool left : {true, false}) {
       const int wheel = mj_name2id(m.get(), mjOBJ_BODY, sim::MjcfNames::Wheel(b, left).c_str());
       EXPECT_NEAR(m->body_pos[3 * wheel + 1], (left ? 0.5 : -0.5) * b.wheel_separation, 1e-12);
       EXPECT_NEAR(m->body_pos[3 * wheel + 2], b.wheel_radius, 1e-12);
+      const int geom = mj_name2id(m.get(), mjOBJ_GEOM, sim::MjcfNames::Wheel(b, left).c_str());
+      EXPECT_DOUBLE_EQ(m->geom_friction[3 * geom], b.wheel_friction);
     }
   }
   const int platform = mj_name2id(m.get(), mjOBJ_BODY, "platform");
@@ -112,7 +126,7 @@ TEST(Simulation, CablesNeverPush) {
   sim::SimulationOptions options;
   options.settle_time = 0;
   const sim::SimulationResult r =
-      sim::SimulateStatic(s, x, Eigen::VectorXd::Constant(4, -20.0), 1.0, {}, options);
+      sim::SimulateStatic(s, x, Eigen::VectorXd::Constant(4, -20.0), 1.0, options);
   double least = 1e9;
   int slack = 0;
   for (const sim::SimulationSample& q : r.samples) {
@@ -129,9 +143,10 @@ TEST(Simulation, CablesNeverPush) {
 TEST(Simulation, TippingModelAgreesWithThePhysicsWithinTenPercent) {
   Scenario s = OpenFloor();
   s.robot.cables.tension_max = 1000;  // tipping, not the winches, binds
-  Eigen::VectorXd x(11);
-  x << 2, 2, 0.8, 3, 2, 2, 3, 1, 2, 2, 1;
-  const std::vector<double> headings = {0, M_PI / 2, M_PI, -M_PI / 2};
+  // Each base faces its cable: the pull is along its x axis.
+  Eigen::VectorXd x = testing::StateOf({2, 2, 0.8}, {{3, 2}, {2, 3}, {1, 2}, {2, 1}});
+  const double headings[] = {0, M_PI / 2, M_PI, -M_PI / 2};
+  for (int j = 0; j < 4; ++j) x[Config::Heading(j)] = headings[j];
   double lo = 0.01, hi = 100;  // platform mass, kg: feasible at lo, a base tips at hi
   for (int i = 0; i < 50; ++i) {
     s.robot.platform_mass = 0.5 * (lo + hi);
@@ -140,19 +155,17 @@ TEST(Simulation, TippingModelAgreesWithThePhysicsWithinTenPercent) {
   const double predicted = lo;
   RecordProperty("predicted_tipping_mass_kg", std::to_string(predicted));
   s.robot.platform_mass = 0.9 * predicted;
-  const sim::SimulationResult below =
-      sim::SimulateStatic(s, x, LeastNormTensions(s, x), 3.0, headings);
+  const sim::SimulationResult below = sim::SimulateStatic(s, x, LeastNormTensions(s, x), 3.0);
   EXPECT_TRUE(below.summary.tipped.empty()) << "tipped below the predicted mass";
   s.robot.platform_mass = 1.1 * predicted;
-  const sim::SimulationResult above =
-      sim::SimulateStatic(s, x, LeastNormTensions(s, x), 3.0, headings);
+  const sim::SimulationResult above = sim::SimulateStatic(s, x, LeastNormTensions(s, x), 3.0);
   EXPECT_FALSE(above.summary.tipped.empty()) << "stayed down above the predicted mass";
 }
 
 TEST(Simulation, APlatformOutsideTheBasesHullShowsAsAFailureNotACrash) {
   const Scenario s = OpenFloor();
-  Eigen::VectorXd x(11);  // every base on the left of the platform
-  x << 3, 2, 0.9, 1, 1, 1.7, 1.5, 1.7, 2.5, 1, 3;
+  // Every base on the left of the platform.
+  const Eigen::VectorXd x = testing::StateOf({3, 2, 0.9}, {{1, 1}, {1.7, 1.5}, {1.7, 2.5}, {1, 3}});
   const sim::SimulationResult r = sim::SimulateStatic(s, x, LeastNormTensions(s, x), 2.0);
   const std::vector<std::string> failures = sim::Failures(s, r.summary);
   ASSERT_FALSE(failures.empty());
@@ -163,18 +176,17 @@ TEST(Simulation, APlatformOutsideTheBasesHullShowsAsAFailureNotACrash) {
 }
 
 // The statics of the start (traction.h) in the summary: the bundled start with its bases parallel
-// to F0 needs a wheel friction of 1.131 at every base (test_traction).
+// to F0 needs a wheel friction of 0.135 at every base (test_traction).
 TEST(Simulation, ReportsTheWheelFrictionEachBaseNeedsAtTheStart) {
   const Scenario s = Load("mopick_scenario1.yaml");
   const Eigen::VectorXd x = StartState(s);
   sim::SimulationOptions options;
   options.settle_time = 0;
-  const sim::SimulationResult r =
-      sim::SimulateStatic(s, x, LeastNormTensions(s, x), 0.05, {0, 0, 0, 0}, options);
+  const sim::SimulationResult r = sim::SimulateStatic(s, x, LeastNormTensions(s, x), 0.05, options);
   ASSERT_EQ(r.summary.start_wheel_friction.size(), 4u);
   for (int j = 0; j < 4; ++j) {
     EXPECT_EQ(r.summary.start_headings[j], 0.0);
-    EXPECT_NEAR(r.summary.start_wheel_friction[j], 1.13137, 1e-4) << j;
+    EXPECT_NEAR(r.summary.start_wheel_friction[j], 0.134687, 1e-4) << j;
   }
 }
 
@@ -217,10 +229,9 @@ TEST_P(BundledSimulation, PlatformFollowsThePlanWithinFiveCentimetres) {
   EXPECT_LE(sum.max_tension, (1 + sim::kTensionSlack) * s.robot.cables.tension_max);
   EXPECT_FALSE(sum.unstable);
   EXPECT_EQ(r.samples.size(), motion.samples.size());
-  // Why the bases do not all stay down: facing their first motion, no base of the start can be
-  // held by wheels of the model's friction (most tip whatever the friction).
+  // Facing their first motion, every base of the start is held by its wheels.
   for (std::size_t j = 0; j < sum.start_wheel_friction.size(); ++j) {
-    EXPECT_GT(sum.start_wheel_friction[j], sim::MjcfOptions{}.wheel_friction) << j;
+    EXPECT_LT(sum.start_wheel_friction[j], s.robot.bases[j].wheel_friction) << j;
   }
   EXPECT_EQ(sum.start_wheel_friction.size(), s.robot.bases.size());
 }

@@ -1,6 +1,5 @@
-// The static traction of a base (traction.h): a closed form, the bundled start against the
-// statics of docs/analysis/start_traction.py, and agreement with the tipping model on when a
-// base tips whatever the friction.
+// The static traction of a base (traction.h): a closed form, the bundled start, and agreement
+// with the tipping model on when a base tips whatever the friction.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -36,9 +35,8 @@ TEST(Traction, APullAlongTheBaseAxisHasItsClosedForm) {
 // Every base of the bundled start under its tensions. Parallel to F0 the pull points at a
 // corner; the corner casters must then carry at least M / 0.15 of the load (M the moment about
 // the base y axis), which bounds the wheels' share, and equal wheel loads meet the yaw balance, so
-// the bound H / (W - M / 0.15) is the answer. At the best heading: at or below the 1.060 of the
-// grid search of docs/analysis/start_traction.py (a 0.1 N load grid), above rubber's 1.
-TEST(Traction, TheBundledStartNeedsMoreThanRubberOnTheFloor) {
+// the bound H / (W - M / 0.15) is the answer: 0.135, well inside the bundled wheel_friction 0.8.
+TEST(Traction, TheBundledStartIsHeldByItsWheels) {
   const Scenario s = Bundled();
   const WrenchModel model = WrenchModelOf(s);
   const Eigen::VectorXd x = StartState(s);
@@ -50,9 +48,10 @@ TEST(Traction, TheBundledStartNeedsMoreThanRubberOnTheFloor) {
     const double pull = force.head<2>().norm(), load = 9 * 9.81 - force.z();
     const double moment = 1.2 * std::abs(force.x());  // = 1.2 |force.y()|: 45 degrees
     EXPECT_NEAR(fixed.friction, pull / (load - moment / 0.15), 1e-6) << j;
+    EXPECT_NEAR(fixed.friction, 0.134687, 1e-6) << j;
+    EXPECT_LT(fixed.friction, s.robot.bases[j].wheel_friction) << j;
     const TractionRequirement best = LeastWheelFrictionOverHeadings(s.robot.bases[j], 9.81, force);
-    EXPECT_LE(best.friction, 1.0600) << j;
-    EXPECT_GT(best.friction, 1.0) << j;
+    EXPECT_GT(best.friction, 0.0) << j;
     EXPECT_LE(best.friction, fixed.friction) << j;
     EXPECT_EQ(LeastWheelFriction(s.robot.bases[j], 9.81, best.heading, force).friction,
               best.friction);
@@ -71,7 +70,7 @@ TEST(Traction, InfiniteExactlyWhereTheTippingModelTips) {
     const double heading = k * M_PI / 180;
     const Eigen::Vector3d force = -14.0 * u;
     const Eigen::Vector3d u_base = Eigen::AngleAxisd(-heading, Eigen::Vector3d::UnitZ()) * u;
-    const double moment = WorstTippingMoment(tipping, u_base, 14.0);
+    const double moment = WorstTippingMoment(tipping, u_base, 0.0, 14.0);
     if (std::abs(moment) < 1e-6) continue;  // on the limit itself
     const bool infinite = std::isinf(LeastWheelFriction(base, 9.81, heading, force).friction);
     EXPECT_EQ(infinite, moment > 0) << k << " degrees, tipping moment " << moment;

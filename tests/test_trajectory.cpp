@@ -14,6 +14,7 @@
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/solvers/ipopt_solver.h"
 #include "mcdpr/trajectory/motion_planning.h"
+#include "test_robots.h"
 
 namespace mcdpr {
 namespace {
@@ -67,7 +68,7 @@ const MotionPlan& Scenario1Motion() {
 // midpoint sub-steps per sample period: the positions it drives through, one per sample.
 std::vector<Eigen::Vector2d> DriveWheels(const MotionPlan& m, int j) {
   const BaseSpec& base = m.scenario.robot.bases[j];
-  Eigen::Vector2d pos = m.samples[0].x.segment<2>(3 + 2 * j);
+  Eigen::Vector2d pos = Config::BaseOf(m.samples[0].x, j);
   double th = m.commands[0].bases[j].heading;
   std::vector<Eigen::Vector2d> out = {pos};
   for (std::size_t k = 0; k + 1 < m.samples.size(); ++k) {
@@ -103,13 +104,16 @@ TEST(RobotCommands, WheelSpeedsStayWithinTheirLimitAndDriveTheReportedPoses) {
   }
 }
 
-// Where a pose's tipping conditions fail (the bundled start held at the worst heading), no feasible
-// tension vector exists, but the winches still get one that holds the platform within their limits.
+// Where a pose's tipping conditions fail (the bundled start raised to 1 m, held at the worst
+// heading), no feasible tension vector exists, but the winches still get one that holds the
+// platform within their limits.
 TEST(RobotCommands, TheWinchesHoldThePlatformWhereNoFeasibleTensionExists) {
   Scenario s = io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml");
   s.robot.tipping_heading = TippingHeading::kWorstCase;
   const WrenchModel model = WrenchModelOf(s);
-  MotionSample start{0, StartState(s), Eigen::VectorXd::Zero(11), Eigen::VectorXd::Zero(11)};
+  const int size = Config::Size(4);
+  MotionSample start{0, StartState(s), Eigen::VectorXd::Zero(size), Eigen::VectorXd::Zero(size)};
+  start.x[2] = 1.0;  // shallow cables: the worst heading tips
   MotionSample inside = start;
   inside.t = 0.01;
   inside.x.head<2>() = Eigen::Vector2d(1.2, 2.0);
@@ -139,10 +143,10 @@ TEST(RobotCommands, DrivenPathsAreWithinOneCentimetreWhereNoTrackingErrorIsRepor
     const std::vector<Eigen::Vector2d> driven = DriveWheels(m, j);
     double worst = 0;
     for (std::size_t k = 0; k < m.samples.size(); ++k)
-      worst = std::max(worst, (driven[k] - m.samples[k].x.segment<2>(3 + 2 * j)).norm());
+      worst = std::max(worst, (driven[k] - Config::BaseOf(m.samples[k].x, j)).norm());
     double reported = 0;
     for (const Violation& v : m.plan.motion_violations) {
-      if (v.kind == "tracking" && v.component == 3 + 2 * j)
+      if (v.kind == "tracking" && v.component == Config::Base(j))
         reported = std::max(reported, v.amount + kTrackingTolerance);
     }
     std::printf("base %s: driven path at most %.3g m from the plan, reported %.3g m\n",
@@ -224,11 +228,11 @@ TEST(MotionCheck, FindsACornerCutBetweenFeasibleNodes) {
   s.task.dt = 5.0;
   s.task.waypoints.clear();
   const WrenchModel model = WrenchModelOf(s);
-  Eigen::VectorXd x0(11);
-  x0 << 1.1, 1.5, 1.0, 0.3, 0.7, 1.9, 0.7, 1.9, 2.3, 0.3, 2.3;
+  Eigen::VectorXd x0 =
+      testing::StateOf({1.1, 1.5, 1.0}, {{0.3, 0.7}, {1.9, 0.7}, {1.9, 2.3}, {0.3, 2.3}});
   Eigen::VectorXd x1 = x0, x2 = x0;
-  x1.segment<2>(3) << 1.9, 2.0;  // M1 south-west of box_a
-  x2.segment<2>(3) << 3.3, 3.4;  // M1 north-east of box_a
+  Config::BaseOf(x1, 0) << 1.9, 2.0;  // M1 south-west of box_a
+  Config::BaseOf(x2, 0) << 3.3, 3.4;  // M1 north-east of box_a
   for (const Eigen::VectorXd* x : {&x1, &x2}) {
     for (const Violation& v : CheckPose(s, model, *x, "node", 0, -1)) {
       EXPECT_NE(v.kind, "clearance") << v.message;

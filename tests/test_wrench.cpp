@@ -128,9 +128,9 @@ TEST(CapacityMargin, PlatformOutsideTheBasesHullIsInfeasibleAndFinite) {
 // The workspace map is mu of the full evaluation at every grid point, with the bases fixed.
 TEST(WorkspaceMap, EveryPointIsTheMarginOfThatConfiguration) {
   const WrenchModel model = ModelOf(RingRobot(5));
-  Eigen::VectorXd bases(10);
+  Eigen::VectorXd bases = Eigen::VectorXd::Zero(Config::Size(5));
   for (int j = 0; j < 5; ++j) {
-    bases.segment<2>(2 * j) =
+    Config::BaseOf(bases, j) =
         1.3 * Eigen::Vector2d(std::cos(2 * M_PI * j / 5 + 0.3), std::sin(2 * M_PI * j / 5 + 0.3));
   }
   const WorkspaceGrid g = MapWorkspace(model, bases, 0.7, {-2, -1.5}, {2, 1.5}, 0.1);
@@ -141,8 +141,8 @@ TEST(WorkspaceMap, EveryPointIsTheMarginOfThatConfiguration) {
   int feasible = 0, infeasible = 0;
   for (int i = 0; i < g.xs.size(); ++i) {
     for (int k = 0; k < g.ys.size(); ++k) {
-      Eigen::VectorXd x(13);
-      x << g.xs[i], g.ys[k], 0.7, bases;
+      Eigen::VectorXd x = bases;
+      x.head<3>() << g.xs[i], g.ys[k], 0.7;
       const double mu = model.Evaluate(x).margin.value;
       ASSERT_NEAR(g.margin(i, k), mu, 1e-12) << g.xs[i] << ", " << g.ys[k];
       (mu >= 0 ? feasible : infeasible) += 1;
@@ -193,11 +193,12 @@ TEST(Tipping, MomentsMatchHandComputedCase) {
   const Eigen::Vector3d u = Eigen::Vector3d(-1, 0, 1).normalized();
   const ad::V3<double> uv(u.x(), u.y(), u.z());
   EXPECT_NEAR(tip.edges[0].gravity_moment, -13.2435, 1e-12);
-  EXPECT_NEAR(TippingCableCoefficient(tip, tip.edges[0], uv), 1.05 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(TippingCableCoefficient(tip, tip.edges[0], uv, {}), 1.05 / std::sqrt(2.0), 1e-12);
   int edge = -1;
-  EXPECT_NEAR(WorstTippingMoment(tip, u, 10.0, &edge), -13.2435 + 10.5 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(WorstTippingMoment(tip, u, 0.0, 10.0, &edge), -13.2435 + 10.5 / std::sqrt(2.0),
+              1e-12);
   EXPECT_EQ(edge, 0);
-  const TensionInterval interval = EffectiveTensionInterval(tip, u, 0.0, 30.0);
+  const TensionInterval interval = EffectiveTensionInterval(tip, u, 0.0, 0.0, 30.0);
   EXPECT_NEAR(interval.hi, 13.2435 * std::sqrt(2.0) / 1.05, 1e-9);
   EXPECT_EQ(interval.limiting_edge_hi, 0);
 }
@@ -229,7 +230,7 @@ TEST(Tipping, MomentsMatchEquationFiveOnRandomCases) {
       const double eq5 = edge.dot((g - c).cross(w)) + edge.dot((c - p).cross(u)) * t;
       const ad::V3<double> uv(u.x(), u.y(), u.z());
       const double split =
-          tip.edges[e].gravity_moment + TippingCableCoefficient(tip, tip.edges[e], uv) * t;
+          tip.edges[e].gravity_moment + TippingCableCoefficient(tip, tip.edges[e], uv, {}) * t;
       EXPECT_NEAR(split, eq5, 1e-11);
     }
   }
@@ -240,15 +241,17 @@ TEST(Tipping, WorstCaseHoldsForEveryHeading) {
   const BaseSpec& base = robot.bases[0];
   const TippingModel worst = MakeTippingModel(base, robot.gravity, TippingHeading::kWorstCase);
   const Eigen::Vector3d u = Eigen::Vector3d(-0.8, 0.3, 0.4).normalized();
-  const double hi = EffectiveTensionInterval(worst, u, 0, 100).hi;
+  const double hi = EffectiveTensionInterval(worst, u, 0.7, 0, 100).hi;
+  EXPECT_EQ(hi, EffectiveTensionInterval(worst, u, -2.0, 0, 100).hi);  // no heading dependence
+  const TippingModel fixed = MakeTippingModel(base, robot.gravity, TippingHeading::kFixed);
   double min_over_headings = 1e9;
   for (int k = 0; k < 3600; ++k) {
     // Turning the base by theta is turning the cable by -theta in the base frame.
     const double th = 2 * M_PI * k / 3600;
     const Eigen::Vector3d ur = Eigen::AngleAxisd(-th, Eigen::Vector3d::UnitZ()) * u;
-    BaseSpec b = base;
-    const TippingModel fixed = MakeTippingModel(b, robot.gravity, TippingHeading::kFixed);
-    min_over_headings = std::min(min_over_headings, EffectiveTensionInterval(fixed, ur, 0, 100).hi);
+    const double turned = EffectiveTensionInterval(fixed, u, th, 0, 100).hi;
+    EXPECT_NEAR(turned, EffectiveTensionInterval(fixed, ur, 0, 0, 100).hi, 1e-9) << th;
+    min_over_headings = std::min(min_over_headings, turned);
   }
   EXPECT_LE(hi, min_over_headings + 1e-9);
   EXPECT_NEAR(hi, min_over_headings, 1e-3);  // attained at some heading (sampled every 0.1 deg)
@@ -289,10 +292,10 @@ TEST(Derivatives, FacetDistancesAndTippingMomentsMatchFiniteDifferences) {
   for (int m : {4, 6}) {
     const Robot robot = RingRobot(m);
     const WrenchModel model = ModelOf(robot, Eigen::Vector3d(0.3, 0.2, 0.5));
-    std::mt19937 rng(99 + m);
+    std::mt19937 rng(99 + m), headings(7 + m);
     int checked = 0;
     for (int trial = 0; trial < 40; ++trial) {
-      const Eigen::VectorXd x = RandomState(m, rng);
+      const Eigen::VectorXd x = RandomState(m, rng, &headings);
       const PoseEvaluation e = model.Evaluate(x);
       for (int fi = 0; fi < static_cast<int>(e.aws.facets.size()); fi += 3) {
         const Facet& f = e.aws.facets[fi];
@@ -307,15 +310,15 @@ TEST(Derivatives, FacetDistancesAndTippingMomentsMatchFiniteDifferences) {
         ASSERT_NEAR(value(x), f.offset - f.normal.dot(e.margin.vertex), 1e-10);
         Eigen::VectorXd g = Eigen::VectorXd::Zero(x.size());
         if (m == 4) {
-          using J = ad::Jet1<11>;
+          using J = ad::Jet1<Config::Size(4)>;
           std::vector<J> xj;
-          for (int i = 0; i < 11; ++i) xj.push_back(J::Variable(x[i], i));
+          for (int i = 0; i < x.size(); ++i) xj.push_back(J::Variable(x[i], i));
           g = FacetSignedDistanceAt(model, xj.data(), f.cable_a, f.cable_b, sign, e.margin.vertex)
                   .g;
         } else {
-          using J = ad::Jet1<15>;
+          using J = ad::Jet1<Config::Size(6)>;
           std::vector<J> xj;
-          for (int i = 0; i < 15; ++i) xj.push_back(J::Variable(x[i], i));
+          for (int i = 0; i < x.size(); ++i) xj.push_back(J::Variable(x[i], i));
           g = FacetSignedDistanceAt(model, xj.data(), f.cable_a, f.cable_b, sign, e.margin.vertex)
                   .g;
         }
@@ -352,8 +355,8 @@ TEST(Derivatives, FacetDistancesAndTippingMomentsMatchFiniteDifferences) {
           auto moment = [&](const Eigen::VectorXd& v) {
             return TippingMoment(model, v.data(), j, o, 7.0);
           };
-          using J = ad::Jet1<15>;
-          std::vector<J> xj(15);
+          using J = ad::Jet1<Config::Size(6)>;
+          std::vector<J> xj(Config::Size(6));
           for (int i = 0; i < x.size(); ++i) xj[i] = J::Variable(x[i], i);
           const Eigen::VectorXd g = TippingMoment(model, xj.data(), j, o, J(7.0)).g.head(x.size());
           EXPECT_LT((g - testing::CentralGradient(moment, x)).norm(), 1e-6);

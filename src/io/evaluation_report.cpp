@@ -4,6 +4,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "mcdpr/model/configuration.h"
+
 namespace mcdpr::io {
 namespace {
 
@@ -34,10 +36,11 @@ nlohmann::json EvaluationsToJson(const Scenario& scenario,
     const PoseEvaluation& e = item.evaluation;
     nlohmann::json j;
     j["platform"] = Vec(item.state.head<3>());
-    nlohmann::json bases = nlohmann::json::array();
+    nlohmann::json bases = nlohmann::json::array(), headings = nlohmann::json::array();
     nlohmann::json cables = nlohmann::json::array();
     for (int b = 0; b < scenario.robot.num_bases(); ++b) {
-      bases.push_back({item.state[3 + 2 * b], item.state[4 + 2 * b]});
+      bases.push_back({item.state[Config::Base(b, 0)], item.state[Config::Base(b, 1)]});
+      headings.push_back(item.state[Config::Heading(b)]);
       const CableReport& c = e.cables[b];
       cables.push_back({{"base", scenario.robot.bases[b].name},
                         {"length", c.length},
@@ -48,13 +51,14 @@ nlohmann::json EvaluationsToJson(const Scenario& scenario,
                         {"worst_tipping_moment", c.worst_tipping_moment},
                         {"worst_tipping_edge", c.worst_edge}});
       if (static_cast<int>(item.traction.size()) > b) {
-        cables.back()["traction"] = {{"parallel_to_F0", TractionJson(item.traction[b].parallel)},
+        cables.back()["traction"] = {{"at_heading", TractionJson(item.traction[b].at_heading)},
                                      {"best_heading", TractionJson(item.traction[b].best)}};
       } else {
         cables.back()["traction"] = nullptr;
       }
     }
     j["bases"] = bases;
+    j["headings"] = headings;
     j["cables"] = cables;
     j["capacity_margin"] = Finite(e.margin.value);
     if (e.margin.facet >= 0) {
@@ -78,7 +82,7 @@ std::string EvaluationsToCsv(const Scenario& scenario,
   s << std::setprecision(10);
   const int p = scenario.robot.num_bases();
   s << "px_m,py_m,pz_m";
-  for (int b = 1; b <= p; ++b) s << ",b" << b << "x_m,b" << b << "y_m";
+  for (int b = 1; b <= p; ++b) s << ",b" << b << "x_m,b" << b << "y_m,b" << b << "heading_rad";
   s << ",mu_N,wrench_feasible,facet_cable_a,facet_cable_b,vertex_x_N,vertex_y_N,vertex_z_N";
   for (int b = 1; b <= p; ++b) {
     s << ",length" << b << "_m,length" << b << "_ok,t" << b << "_N,lo" << b << "_N,hi" << b

@@ -41,7 +41,7 @@ std::string TrajectoryCsv(const MotionPlan& m) {
         for (int c = 0; c < 3; ++c) s << "," << x.v[c];
         for (int j = 0; j < p; ++j) {
           const BaseCommand& b = m.commands[k].bases[j];
-          const Eigen::Vector2d planned = x.x.segment<2>(3 + 2 * j);
+          const Eigen::Vector2d planned = Config::BaseOf(x.x, j);
           s << "," << planned.x() << "," << planned.y() << "," << b.heading << "," << b.speed << ","
             << b.yaw_rate << "," << (b.position - planned).norm();
         }

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/model/configuration.h"
 
 namespace mcdpr::io {
 namespace {
@@ -24,14 +25,18 @@ nlohmann::json PlanToJson(const Scenario& s, const Plan& plan) {
   nlohmann::json nodes = nlohmann::json::array();
   for (std::size_t i = 0; i < plan.nodes.size(); ++i) {
     const Eigen::VectorXd& x = plan.nodes[i];
-    nlohmann::json bases = nlohmann::json::array();
-    for (int b = 0; b < s.robot.num_bases(); ++b) bases.push_back({x[3 + 2 * b], x[4 + 2 * b]});
+    nlohmann::json bases = nlohmann::json::array(), headings = nlohmann::json::array();
+    for (int b = 0; b < s.robot.num_bases(); ++b) {
+      bases.push_back({x[Config::Base(b, 0)], x[Config::Base(b, 1)]});
+      headings.push_back(x[Config::Heading(b)]);
+    }
     const Eigen::VectorXd& t = plan.tensions[i];
     nodes.push_back(
         {{"step", i + 1},
          {"t", static_cast<double>(i) * plan.dt},
          {"platform", {x[0], x[1], x[2]}},
          {"bases", bases},
+         {"headings", headings},
          {"capacity_margin", Finite(plan.margins[i])},
          {"tensions", t.size() ? nlohmann::json(std::vector<double>(t.data(), t.data() + t.size()))
                                : nlohmann::json()}});
@@ -82,7 +87,8 @@ PlanFile ReadPlanFile(const std::string& path, int num_bases) {
   for (std::size_t i = 0; i < j["nodes"].size(); ++i) {
     const nlohmann::json& n = j["nodes"][i];
     const std::string key = "nodes[" + std::to_string(i) + "]";
-    Eigen::VectorXd x(3 + 2 * num_bases);
+    // Without headings the bases are parallel to F0 (examples/FORMAT.md).
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(Config::Size(num_bases));
     try {
       for (int a = 0; a < 3; ++a) x[a] = n.at("platform").at(a).get<double>();
       if (n.at("bases").size() != static_cast<std::size_t>(num_bases)) {
@@ -90,7 +96,16 @@ PlanFile ReadPlanFile(const std::string& path, int num_bases) {
                                  " bases, the scenario " + std::to_string(num_bases));
       }
       for (int b = 0; b < num_bases; ++b) {
-        for (int a = 0; a < 2; ++a) x[3 + 2 * b + a] = n.at("bases").at(b).at(a).get<double>();
+        for (int a = 0; a < 2; ++a) x[Config::Base(b, a)] = n.at("bases").at(b).at(a).get<double>();
+      }
+      if (n.contains("headings")) {
+        if (n.at("headings").size() != static_cast<std::size_t>(num_bases)) {
+          fail(key + ".headings", "has " + std::to_string(n.at("headings").size()) +
+                                      " headings, the scenario " + std::to_string(num_bases) +
+                                      " bases");
+        }
+        for (int b = 0; b < num_bases; ++b)
+          x[Config::Heading(b)] = n.at("headings").at(b).get<double>();
       }
     } catch (const nlohmann::json::exception& e) {
       fail(key, std::string("malformed node: ") + e.what());

@@ -209,9 +209,23 @@ class Reader {
   std::map<std::string, YAML::Mark> marks_;
 };
 
-const std::vector<std::string> kBaseFields = {
-    "exit_height",      "radius",          "mass",       "cog", "footprint", "wheel_radius",
-    "wheel_separation", "max_wheel_speed", "drum_radius"};
+const std::vector<std::string> kBaseFields = {"exit_height",
+                                              "radius",
+                                              "mass",
+                                              "cog",
+                                              "footprint",
+                                              "wheel_radius",
+                                              "wheel_separation",
+                                              "max_wheel_speed",
+                                              "max_wheel_acceleration",
+                                              "wheel_friction",
+                                              "start_heading",
+                                              "drum_radius"};
+// Optional base fields; a missing one keeps the BaseSpec default (examples/FORMAT.md, README).
+const std::set<std::string> kOptionalBaseFields = {"max_wheel_acceleration", "wheel_friction",
+                                                   "start_heading", "drum_radius"};
+// Without max_wheel_acceleration a wheel reaches max_wheel_speed in this time.
+constexpr double kDefaultSpeedUpTime = 1.0;  // s
 
 // Base fields come from the base entry when present there, else from robot.base_defaults.
 void ReadBaseField(Reader& r, const std::string& key, const YAML::Node& entry,
@@ -222,7 +236,7 @@ void ReadBaseField(Reader& r, const std::string& key, const YAML::Node& entry,
   const std::string where = Reader::Join(shared ? "robot.base_defaults" : path, key);
   const YAML::Node node = own ? entry[key] : shared ? defaults[key] : YAML::Node();
   if (!own && !shared) {
-    if (key == "drum_radius") return;  // optional, default 0.1 m
+    if (kOptionalBaseFields.count(key)) return;
     r.Fail(entry.Mark(), Reader::Join(path, key),
            "missing (neither in the base entry nor in robot.base_defaults)");
   }
@@ -233,6 +247,9 @@ void ReadBaseField(Reader& r, const std::string& key, const YAML::Node& entry,
   if (key == "wheel_radius") base.wheel_radius = r.Number(node, where);
   if (key == "wheel_separation") base.wheel_separation = r.Number(node, where);
   if (key == "max_wheel_speed") base.max_wheel_speed = r.Number(node, where);
+  if (key == "max_wheel_acceleration") base.max_wheel_acceleration = r.Number(node, where);
+  if (key == "wheel_friction") base.wheel_friction = r.Number(node, where);
+  if (key == "start_heading") base.start_heading = r.Number(node, where);
   if (key == "drum_radius") base.drum_radius = r.Number(node, where);
   if (key == "footprint") {
     r.Sequence(node, where);
@@ -272,6 +289,9 @@ Robot ReadRobot(Reader& r, const YAML::Node& node) {
               for (const std::string& key : kBaseFields) {
                 ReadBaseField(r, key, entry, defaults, path, base);
               }
+              const char* accel = "max_wheel_acceleration";
+              if (!entry[accel] && !(defaults && defaults[accel]))
+                base.max_wheel_acceleration = base.max_wheel_speed / kDefaultSpeedUpTime;
               robot.bases.push_back(base);
             });
   robot.min_base_distance = r.NumberAt(node, "robot", "min_base_distance");

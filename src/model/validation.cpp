@@ -22,6 +22,9 @@ class Checker {
   void NonNegative(double v, const std::string& path) {
     Require(v >= 0, path, "must be >= 0 (got " + Fmt(v) + ")");
   }
+  void Finite(double v, const std::string& path) {
+    Require(std::isfinite(v), path, "must be finite (got " + Fmt(v) + ")");
+  }
   std::vector<ValidationIssue> issues;
 };
 
@@ -120,6 +123,9 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
     c.Positive(b.wheel_radius, path + ".wheel_radius");
     c.Positive(b.wheel_separation, path + ".wheel_separation");
     c.Positive(b.max_wheel_speed, path + ".max_wheel_speed");
+    c.Positive(b.max_wheel_acceleration, path + ".max_wheel_acceleration");
+    c.Positive(b.wheel_friction, path + ".wheel_friction");
+    c.Finite(b.start_heading, path + ".start_heading");
     c.Positive(b.drum_radius, path + ".drum_radius");
     CheckFootprint(c, b, path);
     const bool on_floor = (b.start.array() >= env.floor_min.array()).all() &&

@@ -39,7 +39,7 @@ class StepRater {
     if (!std::isfinite(mu)) r.violation += kEmptyAwsViolation;
     double motion = 0;
     for (int j = 0; j < s_.robot.num_bases(); ++j) {
-      motion += (x.segment<2>(3 + 2 * j) - previous.segment<2>(3 + 2 * j)).squaredNorm();
+      motion += (Config::BaseOf(x, j) - Config::BaseOf(previous, j)).squaredNorm();
     }
     r.score = -s_.planner.weight_capacity_margin * (std::isfinite(mu) ? mu : 0) +
               s_.planner.weight_base_motion * motion;
@@ -54,7 +54,7 @@ class StepRater {
     for (int j = 0; j < s_.robot.num_bases(); ++j) {
       if (!t_.bound_margin.empty()) {
         for (int a = 0; a < 2; ++a) {
-          const int k = 3 + 2 * j + a;
+          const int k = Config::Base(j, a);
           const double m = t_.bound_margin[node][k];
           out += std::max(0.0, env.floor_min[a] + m - x[k]) +
                  std::max(0.0, x[k] - (env.floor_max[a] - m));
@@ -62,7 +62,7 @@ class StepRater {
       }
       if (!t_.clearance_margin.empty() && t_.clearance_margin[node][j] > 0) {
         const double clearance =
-            InflatedClearance(x.segment<2>(3 + 2 * j), Inflation(s_.robot.bases[j], env), env);
+            InflatedClearance(Config::BaseOf(x, j), Inflation(s_.robot.bases[j], env), env);
         out += std::max(0.0, t_.clearance_margin[node][j] - clearance);
       }
     }
@@ -92,7 +92,7 @@ Walk WalkSteps(const Scenario& s, const WrenchModel& model, const PlannerOptions
   // Base j's speed box at node i as a fraction of reach per axis (the tightening's scale).
   const auto scale = [&](int i, int j) -> Eigen::Vector2d {
     if (t.speed_scale.empty()) return Eigen::Vector2d::Ones();
-    return t.speed_scale[i].segment<2>(3 + 2 * j);
+    return Config::BaseOf(t.speed_scale[i], j);
   };
 
   StepRater rater(s, model, t);
@@ -109,7 +109,7 @@ Walk WalkSteps(const Scenario& s, const WrenchModel& model, const PlannerOptions
     const Eigen::Vector2d shift = (platform[i] - platform[i - 1]).head<2>();
     for (int j = 0; j < p; ++j) {
       const Eigen::Vector2d box = reach * scale(i, j);
-      carried.segment<2>(3 + 2 * j) += shift.cwiseMax(-box).cwiseMin(box);
+      Config::BaseOf(carried, j) += shift.cwiseMax(-box).cwiseMin(box);
     }
     if (const Rating r = rater.Rate(carried, previous, i); r < current) {
       current = r;
@@ -118,22 +118,22 @@ Walk WalkSteps(const Scenario& s, const WrenchModel& model, const PlannerOptions
     for (int sweep = 0; sweep < max_sweeps; ++sweep, ++walk.sweeps) {
       bool changed = false;
       for (int j = 0; j < p; ++j) {
-        const Eigen::Vector2d from = previous.segment<2>(3 + 2 * j);
+        const Eigen::Vector2d from = Config::BaseOf(previous, j);
         const Eigen::Vector2d step = reach / half * scale(i, j);
-        Eigen::Vector2d best = x.segment<2>(3 + 2 * j);
+        Eigen::Vector2d best = Config::BaseOf(x, j);
         for (int u = -half; u <= half; ++u) {
           for (int v = -half; v <= half; ++v) {
             Eigen::VectorXd y = x;
-            y.segment<2>(3 + 2 * j) = from + Eigen::Vector2d(u * step.x(), v * step.y());
+            Config::BaseOf(y, j) = from + Eigen::Vector2d(u * step.x(), v * step.y());
             const Rating r = rater.Rate(y, previous, i);
             if (r < current) {
               current = r;
-              best = y.segment<2>(3 + 2 * j);
+              best = Config::BaseOf(y, j);
             }
           }
         }
-        if (best != x.segment<2>(3 + 2 * j)) {
-          x.segment<2>(3 + 2 * j) = best;
+        if (best != Config::BaseOf(x, j)) {
+          Config::BaseOf(x, j) = best;
           changed = true;
         }
       }

@@ -19,11 +19,10 @@ constexpr double kRouteResolution = 0.05;
 Eigen::VectorXd CarriedFormation(const Eigen::VectorXd& from, const Eigen::Vector3d& platform,
                                  double angle) {
   Eigen::VectorXd x = from;
-  x.head<3>() = platform;
+  Config::PlatformOf(x) = platform;
   const Eigen::Rotation2Dd turn(angle);
-  for (int j = 0; 3 + 2 * j < from.size(); ++j) {
-    x.segment<2>(3 + 2 * j) =
-        platform.head<2>() + turn * (from.segment<2>(3 + 2 * j) - from.head<2>());
+  for (int j = 0; j < Config::NumBases(from.size()); ++j) {
+    Config::BaseOf(x, j) = platform.head<2>() + turn * (Config::BaseOf(from, j) - from.head<2>());
   }
   return x;
 }
@@ -50,7 +49,7 @@ Eigen::VectorXd KeyPose(const Scenario& s, const WrenchModel& model, const NlpSo
     const SolverResult r = solver(*problem, options);
     if (Converged(r.status) && r.objective < best_objective) {
       best_objective = r.objective;
-      best = NodesOf(layout, r.x.data())[1];
+      best = NodesOf(layout, r.x.data(), previous)[1];
     }
   }
   return best;
@@ -85,16 +84,17 @@ InitialGuess RoutedGuess(const Scenario& s, const WrenchModel& model, const NlpS
     const Eigen::VectorXd key =
         KeyPose(s, model, solver, options, previous, keys[k].second, n1 - n0);
     for (int j = 0; j < p; ++j) {
-      const Eigen::Vector2d a = previous.segment<2>(3 + 2 * j), b = key.segment<2>(3 + 2 * j);
+      const Eigen::Vector2d a = Config::BaseOf(previous, j), b = Config::BaseOf(key, j);
       const auto route = grids[j].ShortestPath(a, b);
       const std::vector<Eigen::Vector2d> points =
           ResampleByArcLength(route ? *route : std::vector<Eigen::Vector2d>{a, b}, n1 - n0 + 1);
-      for (int i = n0; i <= n1; ++i) guess.nodes[i].segment<2>(3 + 2 * j) = points[i - n0];
+      for (int i = n0; i <= n1; ++i) Config::BaseOf(guess.nodes[i], j) = points[i - n0];
     }
     previous = key;
   }
   for (int i = keys.back().first + 1; i < s.task.steps; ++i) {
-    guess.nodes[i].tail(2 * p) = previous.tail(2 * p);
+    guess.nodes[i].tail(Config::Size(p) - Config::kPlatformSize) =
+        previous.tail(Config::Size(p) - Config::kPlatformSize);
   }
   return guess;
 }

@@ -24,7 +24,8 @@ double Objective(const Scenario& s, const std::vector<Eigen::VectorXd>& nodes,
   for (std::size_t i = 1; i < nodes.size(); ++i) {
     margin_sum += margins[i];
     for (int j = 0; j < s.robot.num_bases(); ++j) {
-      motion += (nodes[i].segment<2>(3 + 2 * j) - nodes[i - 1].segment<2>(3 + 2 * j)).squaredNorm();
+      motion +=
+          (Config::BaseOf(nodes[i], j) - nodes[i - 1].segment<2>(Config::Base(j))).squaredNorm();
     }
   }
   return -s.planner.weight_capacity_margin * margin_sum + s.planner.weight_base_motion * motion;

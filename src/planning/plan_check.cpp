@@ -73,7 +73,7 @@ std::vector<Violation> CheckPose(const Scenario& s, const WrenchModel& model,
     c.Upper("floor", "platform " + ax, pos[a], "floor max", env.floor_max[a], " m", a);
     for (int j = 0; j < p; ++j) {
       const std::string what = "base " + s.robot.bases[j].name + " " + ax;
-      const int k = 3 + 2 * j + a;
+      const int k = Config::Base(j, a);
       c.Lower("floor", what, x[k], "floor min", env.floor_min[a], " m", k);
       c.Upper("floor", what, x[k], "floor max", env.floor_max[a], " m", k);
     }
@@ -88,17 +88,17 @@ std::vector<Violation> CheckPose(const Scenario& s, const WrenchModel& model,
             " m");
     c.Upper("cable_length", cable, e.cables[j].length, "length_max", s.robot.cables.length_max,
             " m");
-    const Eigen::Vector2d b = x.segment<2>(3 + 2 * j);
+    const Eigen::Vector2d b = Config::BaseOf(x, j);
     for (int h = 0; h < j; ++h) {
       c.Lower("base_distance", "distance of bases " + s.robot.bases[h].name + " and " + name,
-              (b - x.segment<2>(3 + 2 * h)).norm(), "min_base_distance", s.robot.min_base_distance,
+              (b - Config::BaseOf(x, h)).norm(), "min_base_distance", s.robot.min_base_distance,
               " m");
     }
     int nearest = -1;
     const double clearance = InflatedClearance(b, Inflation(s.robot.bases[j], env), env, &nearest);
     c.Lower("clearance",
             "base " + name + " clearance to the inflated " + ObstacleName(env, nearest), clearance,
-            "zero", 0.0, " m", 3 + 2 * j);
+            "zero", 0.0, " m", Config::Base(j));
     if (e.cables[j].interval.empty()) {
       c.Add("tipping", 1.0, "base " + name + " tips whatever its cable tension");
     }
@@ -117,10 +117,12 @@ std::vector<Violation> CheckSpeeds(const Scenario& s, const Eigen::VectorXd& v,
   std::vector<Violation> out;
   Collector c(where, step, time, tol, out);
   for (int k = 0; k < v.size(); ++k) {
-    const bool platform = k < 3;
+    if (Config::IsHeading(k)) continue;  // a turn rate: the wheel bounds limit it
+    const bool platform = k < Config::kPlatformSize;
+    const int j = Config::BaseOfComponent(k);
     const std::string what =
         platform ? std::string("platform speed along ") + kAxes[k]
-                 : "base " + s.robot.bases[(k - 3) / 2].name + " speed along " + kAxes[(k - 3) % 2];
+                 : "base " + s.robot.bases[j].name + " speed along " + kAxes[k - Config::Base(j)];
     c.Upper("speed", what, std::abs(v[k]), "max_speed",
             platform ? s.planner.max_speed_platform : s.planner.max_speed_base, " m/s", k);
   }
@@ -146,7 +148,7 @@ std::vector<Violation> CheckNodes(const Scenario& s, const WrenchModel& model,
               "tolerance", 0, " m");
       for (int j = 0; j < p; ++j) {
         c.Upper("start", "base " + s.robot.bases[j].name + " distance to its start",
-                (x.segment<2>(3 + 2 * j) - s.robot.bases[j].start).norm(), "tolerance", 0, " m");
+                (Config::BaseOf(x, j) - s.robot.bases[j].start).norm(), "tolerance", 0, " m");
       }
     }
     for (const Waypoint& w : s.task.waypoints) {

@@ -19,7 +19,7 @@ PlanMetrics MeasurePlan(const Plan& plan, int p) {
     const Eigen::VectorXd d = plan.nodes[i] - plan.nodes[i - 1];
     m.platform_distance[i] = m.platform_distance[i - 1] + d.head<3>().norm();
     for (int j = 0; j < p; ++j) {
-      m.base_distance[i][j] = m.base_distance[i - 1][j] + d.segment<2>(3 + 2 * j).norm();
+      m.base_distance[i][j] = m.base_distance[i - 1][j] + Config::BaseOf(d, j).norm();
     }
     m.min_margin = std::min(m.min_margin, plan.margins[i]);
     m.sum_margin += plan.margins[i];

@@ -114,8 +114,9 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
   for (int i = 0; i < n; ++i) {
     for (int c = 0; c < size; ++c) {
       const int v = layout.State(i, c);
+      const int k = TranscriptionLayout::ConfigComponent(c);
       if (i == 0) {
-        lo[v] = hi[v] = spec.start[c];
+        lo[v] = hi[v] = spec.start[k];
         continue;
       }
       const int axis = c < 3 ? c : (c - 3) % 2;
@@ -127,7 +128,7 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
         hi[v] = s.planner.platform_z_max;
       }
       if (!tight.bound_margin.empty()) {
-        const double margin = std::min(tight.bound_margin[i][c], 0.5 * (hi[v] - lo[v]));
+        const double margin = std::min(tight.bound_margin[i][k], 0.5 * (hi[v] - lo[v]));
         lo[v] += margin;
         hi[v] -= margin;
       }
@@ -135,7 +136,8 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
     if (i == 0) continue;
     for (int c = 0; c < size; ++c) {
       double vmax = c < 3 ? spec.max_speed_platform : spec.max_speed_base;
-      if (!tight.speed_scale.empty()) vmax *= tight.speed_scale[i][c];
+      if (!tight.speed_scale.empty())
+        vmax *= tight.speed_scale[i][TranscriptionLayout::ConfigComponent(c)];
       lo[layout.Velocity(i, c)] = -vmax;
       hi[layout.Velocity(i, c)] = vmax;
     }
@@ -187,9 +189,10 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
   }
   if (any_region) problem->AddConstraint(Block("clearance", std::move(clearance)));
 
-  TippingElement tipping{layout, {}, {}};
+  TippingElement tipping{layout, {}, {}, {}};
   for (int j = 0; j < p; ++j) {
     tipping.tipping.push_back(model.tipping(j));
+    tipping.heading.push_back(DirectionOf(spec.start[Config::Heading(j)]));
     for (int o = 0; o < static_cast<int>(model.tipping(j).edges.size()); ++o) {
       tipping.base_edge.emplace_back(j, o);
     }
@@ -213,11 +216,19 @@ void FillInitialPoint(const Scenario& s, const WrenchModel& model,
                       double dt, std::vector<double>& x) {
   const int size = layout.state_size();
   for (int i = 0; i < layout.num_nodes; ++i) {
-    for (int c = 0; c < size; ++c) x[layout.State(i, c)] = nodes[i][c];
+    for (int c = 0; c < size; ++c)
+      x[layout.State(i, c)] = nodes[i][TranscriptionLayout::ConfigComponent(c)];
     if (i == 0) continue;
-    for (int c = 0; c < size; ++c) x[layout.Velocity(i, c)] = (nodes[i][c] - nodes[i - 1][c]) / dt;
+    for (int c = 0; c < size; ++c) {
+      const int k = TranscriptionLayout::ConfigComponent(c);
+      x[layout.Velocity(i, c)] = (nodes[i][k] - nodes[i - 1][k]) / dt;
+    }
     double margin = std::numeric_limits<double>::infinity();
-    const PoseEvaluation e = model.Evaluate(nodes[i]);
+    // The bases keep their start headings (the paper's state has none).
+    Eigen::VectorXd config = nodes[i];
+    for (int j = 0; j < layout.num_bases; ++j)
+      config[Config::Heading(j)] = nodes[0][Config::Heading(j)];
+    const PoseEvaluation e = model.Evaluate(config);
     for (int j = 0; j < layout.num_bases; ++j) {
       const double hi = std::clamp(e.cables[j].interval.hi, s.robot.cables.tension_min,
                                    s.robot.cables.tension_max);
@@ -230,10 +241,12 @@ void FillInitialPoint(const Scenario& s, const WrenchModel& model,
   }
 }
 
-std::vector<Eigen::VectorXd> NodesOf(const TranscriptionLayout& layout, const double* x) {
-  std::vector<Eigen::VectorXd> nodes(layout.num_nodes, Eigen::VectorXd(layout.state_size()));
+std::vector<Eigen::VectorXd> NodesOf(const TranscriptionLayout& layout, const double* x,
+                                     const Eigen::VectorXd& start) {
+  std::vector<Eigen::VectorXd> nodes(layout.num_nodes, start);
   for (int i = 0; i < layout.num_nodes; ++i) {
-    for (int c = 0; c < layout.state_size(); ++c) nodes[i][c] = x[layout.State(i, c)];
+    for (int c = 0; c < layout.state_size(); ++c)
+      nodes[i][TranscriptionLayout::ConfigComponent(c)] = x[layout.State(i, c)];
   }
   return nodes;
 }

@@ -74,7 +74,8 @@ struct TippingElement {
   static constexpr int kVars = 6;
   TranscriptionLayout layout;
   std::vector<TippingModel> tipping;
-  std::vector<std::pair<int, int>> base_edge;  // (base, edge) of each element within a node
+  std::vector<HeadingDirection<double>> heading;  // per base, fixed
+  std::vector<std::pair<int, int>> base_edge;     // (base, edge) of each element within a node
   int num_elements() const { return (layout.num_nodes - 1) * static_cast<int>(base_edge.size()); }
   int rows_per_element() const { return 1; }
   int Node(int e) const { return 1 + e / static_cast<int>(base_edge.size()); }
@@ -91,8 +92,9 @@ struct TippingElement {
     const auto [j, o] = Which(e);
     const TippingModel& model = tipping[j];
     const ad::V3<T> u = MakeCable(ad::V3<T>(v[0], v[1], v[2]), v[3], v[4], model.exit_height).u;
-    out[0] =
-        model.edges[o].gravity_moment + TippingCableCoefficient(model, model.edges[o], u) * v[5];
+    const HeadingDirection<T> facing{T(heading[j].c), T(heading[j].s)};
+    out[0] = model.edges[o].gravity_moment +
+             TippingCableCoefficient(model, model.edges[o], u, facing) * v[5];
   }
   std::string Label(int e, int) const {
     return Step(Node(e)) + ": base " + std::to_string(Which(e).first + 1) + " tipping about edge " +

@@ -83,7 +83,8 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
   };
   const SolverResult result = solver_(*problem, solve_options);
 
-  Plan plan = MakePlan(s, model, result.x.empty() ? guess.nodes : NodesOf(layout, result.x.data()));
+  Plan plan = MakePlan(
+      s, model, result.x.empty() ? guess.nodes : NodesOf(layout, result.x.data(), spec.start));
   plan.planner = name();
   plan.initial_guess = guess.method;
   plan.solver = {result.solver, result.iterations, result.wall_time_s, result.message};

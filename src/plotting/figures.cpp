@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "canvas.h"
+#include "mcdpr/model/configuration.h"
 #include "mcdpr/model/geometry.h"
 
 namespace mcdpr::plot {
@@ -214,8 +215,8 @@ std::vector<std::string> PlotPaths(const Scenario& s, const Plan& plan,
     px[0].push_back(x[0]);
     py[0].push_back(x[1]);
     for (int j = 0; j < p; ++j) {
-      px[j + 1].push_back(x[3 + 2 * j]);
-      py[j + 1].push_back(x[4 + 2 * j]);
+      px[j + 1].push_back(x[Config::Base(j, 0)]);
+      py[j + 1].push_back(x[Config::Base(j, 1)]);
     }
   };
   if (!samples.empty()) {
@@ -248,12 +249,12 @@ std::vector<std::string> PlotPaths(const Scenario& s, const Plan& plan,
       const Eigen::VectorXd& x = plan.nodes[i];
       std::vector<double> fx, fy;
       for (int j = 0; j <= p; ++j) {
-        fx.push_back(x[3 + 2 * (j % p)]);
-        fy.push_back(x[4 + 2 * (j % p)]);
+        fx.push_back(x[Config::Base(j % p, 0)]);
+        fy.push_back(x[Config::Base(j % p, 1)]);
       }
       c.Line(fx, fy, kGrey, kDotted, 1.2);
       for (int j = 0; j < p; ++j) {
-        c.Line({x[3 + 2 * j], x[0]}, {x[4 + 2 * j], x[1]}, kGrey, kSolid, 0.8);
+        c.Line({x[Config::Base(j, 0)], x[0]}, {x[Config::Base(j, 1)], x[1]}, kGrey, kSolid, 0.8);
       }
     }
     for (int j = 0; j < p; ++j) {
@@ -305,7 +306,9 @@ std::vector<std::string> PlotVelocities(const Scenario& s, const std::vector<Mot
   top.Add({-vp, vp});
   bottom.Add({-vb, vb});
   for (int k = 0; k < 3; ++k) top.Add(Component(samples, k, true));
-  for (int k = 3; k < 3 + 2 * p; ++k) bottom.Add(Component(samples, k, true));
+  for (int j = 0; j < p; ++j) {
+    for (int a = 0; a < 2; ++a) bottom.Add(Component(samples, Config::Base(j, a), true));
+  }
   top = top.Padded(0.08);
   bottom = bottom.Padded(0.08);
   return RenderFigure(stem, {}, [&](Canvas& c) {
@@ -328,8 +331,8 @@ std::vector<std::string> PlotVelocities(const Scenario& s, const std::vector<Mot
     c.HLine(-vb, tr.lo, tr.hi, kRed, kDashed);
     legend.clear();
     for (int j = 0; j < p; ++j) {
-      c.Line(t, Component(samples, 3 + 2 * j, true), SeriesColor(j), kSolid, 1.8);
-      c.Line(t, Component(samples, 4 + 2 * j, true), SeriesColor(j), kDashed, 1.8);
+      c.Line(t, Component(samples, Config::Base(j, 0), true), SeriesColor(j), kSolid, 1.8);
+      c.Line(t, Component(samples, Config::Base(j, 1), true), SeriesColor(j), kDashed, 1.8);
       legend.push_back({s.robot.bases[j].name, SeriesColor(j), kSolid, 1.8, ""});
     }
     legend.push_back({"v#dx#u (solid)", kBlack, kSolid, 1.0, ""});
@@ -608,7 +611,7 @@ std::vector<std::string> PlotWorkspace(const Scenario& s, const WorkspaceGrid& g
     }
     DrawFurniture(c, s.environment, LargestInflation(s), false);
     for (int j = 0; j < s.robot.num_bases(); ++j) {
-      const double bx = g.base_xy[2 * j], by = g.base_xy[2 * j + 1];
+      const double bx = g.bases[Config::Base(j, 0)], by = g.bases[Config::Base(j, 1)];
       c.Markers({bx}, {by}, kWhite, kDisc, 1.1);
       c.Markers({bx}, {by}, kBlack, kCircle, 1.1);
       pl.col0(kBlack);

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mcdpr/model/configuration.h"
+
 namespace mcdpr::sim {
 namespace {
 
@@ -83,7 +85,8 @@ void Base(Xml& xml, const Robot& robot, int j, const Eigen::Vector2d& at, double
     xml << "        <joint name=\"" << wheel << "\" type=\"hinge\" axis=\"0 1 0\" armature=\""
         << o.wheel_armature << "\"/>\n";
     xml << "        <geom name=\"" << wheel << "\" class=\"wheel\" size=\"" << r << " "
-        << 0.5 * o.wheel_width << "\" mass=\"" << o.wheel_mass << "\"/>\n";
+        << 0.5 * o.wheel_width << "\" mass=\"" << o.wheel_mass << "\" friction=\""
+        << b.wheel_friction << " 0.005 0.0001\"/>\n";
     xml << "      </body>\n";
   }
   xml << "    </body>\n";
@@ -91,17 +94,12 @@ void Base(Xml& xml, const Robot& robot, int j, const Eigen::Vector2d& at, double
 
 }  // namespace
 
-std::string BuildMjcf(const Scenario& s, const Eigen::VectorXd& x,
-                      const std::vector<double>& headings, const MjcfOptions& o) {
+std::string BuildMjcf(const Scenario& s, const Eigen::VectorXd& x, const MjcfOptions& o) {
   const Robot& robot = s.robot;
   const int p = robot.num_bases();
-  if (x.size() != 3 + 2 * p) {
+  if (x.size() != Config::Size(p)) {
     throw std::invalid_argument("BuildMjcf: configuration of size " + std::to_string(x.size()) +
                                 " for " + std::to_string(p) + " bases");
-  }
-  if (!headings.empty() && static_cast<int>(headings.size()) != p) {
-    throw std::invalid_argument("BuildMjcf: " + std::to_string(headings.size()) + " headings for " +
-                                std::to_string(p) + " bases");
   }
   const Environment& env = s.environment;
   Xml xml;
@@ -119,8 +117,7 @@ std::string BuildMjcf(const Scenario& s, const Eigen::VectorXd& x,
          "condim=\"1\" priority=\"1\" friction=\"0 0 0\" mass=\"0\" rgba=\"0.8 0.8 0.8 1\"/>"
          "</default>\n";
   xml << "    <default class=\"wheel\"><geom type=\"cylinder\" euler=\"1.5707963267949 0 0\" "
-         "contype=\"1\" conaffinity=\"0\" condim=\"3\" friction=\""
-      << o.wheel_friction << " 0.005 0.0001\" rgba=\"0.1 0.1 0.1 1\"/></default>\n";
+         "contype=\"1\" conaffinity=\"0\" condim=\"3\" rgba=\"0.1 0.1 0.1 1\"/></default>\n";
   xml << "    <default class=\"visual\"><geom contype=\"0\" conaffinity=\"0\" mass=\"0\" "
          "rgba=\"0.6 0.6 0.6 1\"/></default>\n";
   xml << "    <default class=\"furniture\"><geom contype=\"2\" conaffinity=\"2\" "
@@ -149,7 +146,7 @@ std::string BuildMjcf(const Scenario& s, const Eigen::VectorXd& x,
     xml.V(ob.radius, 0.5 * ob.height) << "\"/>\n";
   }
   for (int j = 0; j < p; ++j) {
-    Base(xml, robot, j, x.segment<2>(3 + 2 * j), headings.empty() ? 0.0 : headings[j], o);
+    Base(xml, robot, j, Config::BaseOf(x, j), x[Config::Heading(j)], o);
   }
   xml << "    <body name=\"platform\" pos=\"";
   xml.V(x[0], x[1], x[2]) << "\">\n";

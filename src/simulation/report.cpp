@@ -60,9 +60,10 @@ std::string SummaryJson(const Scenario& s, const SimulationSummary& sum, const S
     traction.push_back(
         {{"base", s.robot.bases[b].name},
          {"heading_rad", sum.start_headings[b]},
-         {"wheel_friction_needed", std::isfinite(need) ? nlohmann::json(need) : nlohmann::json()}});
+         {"wheel_friction_needed", std::isfinite(need) ? nlohmann::json(need) : nlohmann::json()},
+         {"wheel_friction", s.robot.bases[b].wheel_friction}});
   }
-  j["start_traction"] = {{"bases", traction}, {"wheel_friction_model", o.model.wheel_friction}};
+  j["start_traction"] = {{"bases", traction}};
   nlohmann::json tipped = nlohmann::json::array();
   for (std::size_t i = 0; i < sum.tipped.size(); ++i) {
     tipped.push_back({{"base", s.robot.bases[sum.tipped[i]].name}, {"t_s", sum.tip_time[i]}});

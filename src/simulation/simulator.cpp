@@ -61,20 +61,21 @@ struct GeomRole {
 class Run {
  public:
   Run(const Scenario& s, const std::vector<MotionSample>& samples,
-      const std::vector<CommandSample>& commands, const SimulationOptions& o,
-      std::vector<double> headings)
+      const std::vector<CommandSample>& commands, const SimulationOptions& o)
       : s_(s), samples_(samples), commands_(commands), o_(o), p_(s.robot.num_bases()) {
     if (samples.size() < 2 || samples.size() != commands.size()) {
       throw std::invalid_argument("Simulate: need >= 2 samples and one command per sample");
     }
     for (int j = 0; j < p_; ++j) trackers_.emplace_back(s.robot.bases[j], samples, j);
-    // The bases start facing their first motion, as the wheel commands assume, unless told.
-    if (headings.empty()) {
-      for (const BaseTracker& t : trackers_) headings.push_back(t.InitialHeading());
+    // The bases start at the headings the wheel commands start from, or the configuration's
+    // where there are none (a static test).
+    Eigen::VectorXd start = samples.front().x;
+    if (static_cast<int>(commands.front().bases.size()) == p_) {
+      for (int j = 0; j < p_; ++j) start[Config::Heading(j)] = commands.front().bases[j].heading;
     }
-    headings_ = headings;
+    for (int j = 0; j < p_; ++j) headings_.push_back(start[Config::Heading(j)]);
     mju_user_warning = QuietWarning;
-    mjcf_ = BuildMjcf(s, samples.front().x, headings, o.model);
+    mjcf_ = BuildMjcf(s, start, o.model);
     model_ = LoadModel(mjcf_);
     data_.reset(mj_makeData(model_.get()));
     Index();
@@ -236,7 +237,7 @@ class Run {
       r.tensions[j] = -d->actuator_force[winch_[j]];
       r.bases.push_back(BaseState(j));
       r.bases.back().tracking_error =
-          (r.bases.back().position - samples_[k].x.segment<2>(3 + 2 * j)).norm();
+          (r.bases.back().position - Config::BaseOf(samples_[k].x, j)).norm();
     }
     return r;
   }
@@ -336,15 +337,14 @@ std::vector<std::string> Failures(const Scenario& s, const SimulationSummary& su
 SimulationResult Simulate(const Scenario& s, const std::vector<MotionSample>& samples,
                           const std::vector<CommandSample>& commands,
                           const SimulationOptions& options) {
-  return Run(s, samples, commands, options, {}).Execute();
+  return Run(s, samples, commands, options).Execute();
 }
 
 SimulationResult SimulateStatic(const Scenario& s, const Eigen::VectorXd& x,
                                 const Eigen::VectorXd& tensions, double duration,
-                                const std::vector<double>& headings,
                                 const SimulationOptions& options) {
   const int p = s.robot.num_bases();
-  if (x.size() != 3 + 2 * p || tensions.size() != p) {
+  if (x.size() != Config::Size(p) || tensions.size() != p) {
     throw std::invalid_argument("SimulateStatic: configuration or tensions of the wrong size");
   }
   const int count = std::max(2, static_cast<int>(std::ceil(duration * 100)) + 1);
@@ -360,7 +360,7 @@ SimulationResult SimulateStatic(const Scenario& s, const Eigen::VectorXd& x,
       commands[k].cables.push_back({(ExitPoint(s.robot, x, j) - x.head<3>()).norm(), 0, 0, 0});
     }
   }
-  return Run(s, samples, commands, options, headings).Execute();
+  return Run(s, samples, commands, options).Execute();
 }
 
 }  // namespace mcdpr::sim

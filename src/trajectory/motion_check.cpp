@@ -93,12 +93,12 @@ MotionCheck CheckMotion(const Scenario& s, const WrenchModel& model,
       const BaseCommand& cmd = commands[k].bases[j];
       // The wheel commands stay within max_wheel_speed; what the limits and the unicycle's
       // constraints cost shows as the distance between the driven and the planned position.
-      const double error = (cmd.position - m.x.segment<2>(3 + 2 * j)).norm();
+      const double error = (cmd.position - Config::BaseOf(m.x, j)).norm();
       if (error > kTrackingTolerance) {
         char text[128];
         std::snprintf(text, sizeof text, "base %s tracking error %.3g m > %.3g m",
                       base.name.c_str(), error, kTrackingTolerance);
-        add(all, "tracking", error - kTrackingTolerance, text, 3 + 2 * j);
+        add(all, "tracking", error - kTrackingTolerance, text, Config::Base(j));
       }
       const Eigen::Vector3d a = ExitPoint(s.robot, m.x, j);
       const Eigen::Vector3d pos = m.x.head<3>();

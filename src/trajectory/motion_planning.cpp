@@ -22,7 +22,7 @@ constexpr int kReach = 2;                  // nodes tightened on each side of a 
 constexpr double kEndRamp[] = {0.5, 0.8};
 
 Tightening EndRamp(const Scenario& task) {
-  const int n = task.task.steps, size = 3 + 2 * task.robot.num_bases();
+  const int n = task.task.steps, size = Config::Size(task.robot.num_bases());
   Tightening t;
   t.speed_scale.assign(n, Eigen::VectorXd::Ones(size));
   for (int k = 0; k < 2; ++k) {
@@ -36,7 +36,7 @@ Tightening EndRamp(const Scenario& task) {
 
 bool TightenAround(const Scenario& task, const std::vector<Violation>& sample_violations,
                    Tightening& t) {
-  const int n = task.task.steps, p = task.robot.num_bases(), size = 3 + 2 * p;
+  const int n = task.task.steps, p = task.robot.num_bases(), size = Config::Size(p);
   if (t.speed_scale.empty()) t.speed_scale.assign(n, Eigen::VectorXd::Ones(size));
   if (t.bound_margin.empty()) t.bound_margin.assign(n, Eigen::VectorXd::Zero(size));
   if (t.clearance_margin.empty()) t.clearance_margin.assign(n, Eigen::VectorXd::Zero(p));
@@ -47,7 +47,7 @@ bool TightenAround(const Scenario& task, const std::vector<Violation>& sample_vi
   bool any = false;
   for (const Violation& v : sample_violations) {
     if (v.time < 0 || v.component < 0 || v.component >= size) continue;
-    const int k = v.component, j = (k - 3) / 2;
+    const int k = v.component, j = Config::BaseOfComponent(k);
     // The spline between nodes i and i + 1 depends mostly on the nodes nearest to them.
     const int i = std::clamp(static_cast<int>(v.time / task.task.dt), 0, n - 2);
     for (int node = std::max(1, i - kReach + 1); node <= std::min(n - 1, i + kReach); ++node) {
@@ -59,7 +59,7 @@ bool TightenAround(const Scenario& task, const std::vector<Violation>& sample_vi
       } else if (v.kind == "clearance") {
         clearance[node][j] = std::max(clearance[node][j], v.amount + kClearanceSlack);
       } else if (v.kind == "tracking") {
-        scale[node].segment<2>(3 + 2 * j).setConstant(kTrackingSlowdown);
+        Config::BaseOf(scale[node], j).setConstant(kTrackingSlowdown);
       } else {
         continue;
       }

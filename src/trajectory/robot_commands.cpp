@@ -29,7 +29,7 @@ std::optional<Eigen::Vector2d> PointAway(const std::vector<MotionSample>& sample
                                          const Eigen::Vector2d& from, std::size_t k,
                                          double horizon) {
   for (std::size_t m = k + 1; m < samples.size() && samples[m].t - samples[k].t <= horizon; ++m) {
-    const Eigen::Vector2d d = samples[m].x.segment<2>(3 + 2 * j) - from;
+    const Eigen::Vector2d d = Config::BaseOf(samples[m].x, j) - from;
     if (d.norm() >= kLookAheadDistance) return d;
   }
   return std::nullopt;
@@ -68,7 +68,7 @@ BaseTracker::BaseTracker(const BaseSpec& base, const std::vector<MotionSample>& 
 
 double BaseTracker::InitialHeading() const {
   const std::optional<Eigen::Vector2d> d =
-      PointAway(samples_, j_, samples_.front().x.segment<2>(3 + 2 * j_), 0,
+      PointAway(samples_, j_, Config::BaseOf(samples_.front().x, j_), 0,
                 std::numeric_limits<double>::infinity());
   return d ? std::atan2(d->y(), d->x()) : 0;
 }
@@ -78,7 +78,7 @@ BaseCommand BaseTracker::Step(std::size_t k, const Eigen::Vector2d& position, do
   c.position = position;
   c.heading = heading;
   if (k + 1 >= samples_.size()) return c;
-  auto reference = [&](std::size_t m) { return samples_[m].x.segment<2>(3 + 2 * j_); };
+  auto reference = [&](std::size_t m) { return Config::BaseOf(samples_[m].x, j_); };
   const double dt = samples_[k + 1].t - samples_[k].t;
   // Where the reference goes during this sample period, plus the error correction.
   const Eigen::Vector2d aim =
@@ -109,7 +109,7 @@ std::vector<CommandSample> MakeCommands(const Scenario& s, const WrenchModel& mo
   std::vector<CommandSample> out(samples.size());
   for (int j = 0; j < p; ++j) {
     BaseTracker tracker(s.robot.bases[j], samples, j);
-    Eigen::Vector2d position = samples.front().x.segment<2>(3 + 2 * j);
+    Eigen::Vector2d position = Config::BaseOf(samples.front().x, j);
     double heading = tracker.InitialHeading();
     for (std::size_t k = 0; k < samples.size(); ++k) {
       const BaseCommand c = tracker.Step(k, position, heading);
@@ -139,7 +139,8 @@ std::vector<CommandSample> MakeCommands(const Scenario& s, const WrenchModel& mo
     }
     for (int j = 0; j < p; ++j) {
       const Eigen::Vector3d d = ExitPoint(s.robot, m.x, j) - m.x.head<3>();
-      const Eigen::Vector3d dv(m.v[3 + 2 * j] - m.v[0], m.v[4 + 2 * j] - m.v[1], -m.v[2]);
+      const Eigen::Vector3d dv(m.v[Config::Base(j)] - m.v[0], m.v[Config::Base(j, 1)] - m.v[1],
+                               -m.v[2]);
       CableCommand cable;
       cable.length = d.norm();
       cable.rate = d.dot(dv) / cable.length;

@@ -30,15 +30,16 @@ TippingModel MakeTippingModel(const BaseSpec& base, double gravity, TippingHeadi
 }
 
 TensionInterval EffectiveTensionInterval(const TippingModel& model, const Eigen::Vector3d& u,
-                                         double tension_min, double tension_max) {
+                                         double heading, double tension_min, double tension_max) {
   // Below this |b| the cable cannot move the edge's moment: the edge only checks its gravity term.
   constexpr double kTiny = 1e-14;
   TensionInterval interval{tension_min, tension_max, -1, -1};
   const ad::V3<double> uv(u.x(), u.y(), u.z());
+  const HeadingDirection<double> facing = DirectionOf(heading);
   for (int o = 0; o < static_cast<int>(model.edges.size()); ++o) {
     const TippingEdge& edge = model.edges[o];
     const double a = edge.gravity_moment;
-    const double b = TippingCableCoefficient(model, edge, uv);
+    const double b = TippingCableCoefficient(model, edge, uv, facing);
     if (b > kTiny) {
       const double limit = -a / b;
       if (limit < interval.hi) {
@@ -60,13 +61,15 @@ TensionInterval EffectiveTensionInterval(const TippingModel& model, const Eigen:
   return interval;
 }
 
-double WorstTippingMoment(const TippingModel& model, const Eigen::Vector3d& u, double tension,
-                          int* edge) {
+double WorstTippingMoment(const TippingModel& model, const Eigen::Vector3d& u, double heading,
+                          double tension, int* edge) {
   const ad::V3<double> uv(u.x(), u.y(), u.z());
+  const HeadingDirection<double> facing = DirectionOf(heading);
   double worst = -std::numeric_limits<double>::infinity();
   for (int o = 0; o < static_cast<int>(model.edges.size()); ++o) {
     const TippingEdge& e = model.edges[o];
-    const double moment = e.gravity_moment + TippingCableCoefficient(model, e, uv) * tension;
+    const double moment =
+        e.gravity_moment + TippingCableCoefficient(model, e, uv, facing) * tension;
     if (moment > worst) {
       worst = moment;
       if (edge) *edge = o;

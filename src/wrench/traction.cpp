@@ -153,14 +153,17 @@ TractionRequirement LeastWheelFrictionOverHeadings(const BaseSpec& base, double 
   return LeastWheelFriction(base, gravity, heading, cable_force);
 }
 
-std::vector<BaseTraction> TractionOf(const Robot& robot, const PoseEvaluation& e) {
+std::vector<BaseTraction> TractionOf(const Robot& robot, const Eigen::VectorXd& x,
+                                     const PoseEvaluation& e) {
   std::vector<BaseTraction> out;
   if (!e.tension.feasible) return out;
   for (std::size_t j = 0; j < e.cables.size(); ++j) {
     // The cable pulls its base toward the platform: along -u_j.
     const Eigen::Vector3d force = -e.tension.tensions[j] * e.cables[j].direction;
-    out.push_back({LeastWheelFriction(robot.bases[j], robot.gravity, 0.0, force),
-                   LeastWheelFrictionOverHeadings(robot.bases[j], robot.gravity, force)});
+    const int base = static_cast<int>(j);
+    out.push_back(
+        {LeastWheelFriction(robot.bases[j], robot.gravity, x[Config::Heading(base)], force),
+         LeastWheelFrictionOverHeadings(robot.bases[j], robot.gravity, force)});
   }
   return out;
 }

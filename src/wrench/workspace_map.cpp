@@ -21,17 +21,16 @@ Eigen::VectorXd GridCoordinates(double lo, double hi, double resolution) {
   return v;
 }
 
-WorkspaceGrid MapWorkspace(const WrenchModel& model, const Eigen::VectorXd& base_xy, double z,
+WorkspaceGrid MapWorkspace(const WrenchModel& model, const Eigen::VectorXd& bases, double z,
                            const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
                            double resolution) {
-  if (base_xy.size() != 2 * model.num_cables()) {
-    throw std::invalid_argument("MapWorkspace: " + std::to_string(base_xy.size()) +
-                                " base coordinates for " + std::to_string(model.num_cables()) +
-                                " bases");
+  if (bases.size() != model.state_size()) {
+    throw std::invalid_argument("MapWorkspace: a configuration of " + std::to_string(bases.size()) +
+                                " entries for " + std::to_string(model.num_cables()) + " bases");
   }
   WorkspaceGrid g;
   g.z = z;
-  g.base_xy = base_xy;
+  g.bases = bases;
   g.xs = GridCoordinates(lo.x(), hi.x(), resolution);
   g.ys = GridCoordinates(lo.y(), hi.y(), resolution);
   if (static_cast<double>(g.xs.size()) * g.ys.size() > kMaxWorkspacePoints) {
@@ -40,8 +39,7 @@ WorkspaceGrid MapWorkspace(const WrenchModel& model, const Eigen::VectorXd& base
   }
   g.margin.resize(g.xs.size(), g.ys.size());
   WrenchWorkspace ws = model.MakeWorkspace();
-  Eigen::VectorXd x(model.state_size());
-  x.tail(base_xy.size()) = base_xy;
+  Eigen::VectorXd x = bases;
   x[2] = z;
   for (int i = 0; i < g.xs.size(); ++i) {
     x[0] = g.xs[i];

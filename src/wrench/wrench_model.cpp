@@ -26,17 +26,17 @@ bool WrenchModel::ComputeIntervals(const Eigen::VectorXd& state, WrenchWorkspace
                                    std::vector<CableReport>* reports, double* gap) const {
   if (state.size() != state_size()) {
     throw std::invalid_argument("WrenchModel: state has " + std::to_string(state.size()) +
-                                " entries, expected 3 + 2 * " + std::to_string(num_cables()));
+                                " entries, expected 3 + 3 * " + std::to_string(num_cables()));
   }
   const ad::V3<double> p(state[0], state[1], state[2]);
   bool ok = true;
   *gap = 0;
   for (int j = 0; j < num_cables(); ++j) {
     const CableGeometry<double> cable =
-        MakeCable(p, state[3 + 2 * j], state[4 + 2 * j], exit_height(j));
+        MakeCable(p, state[Config::Base(j, 0)], state[Config::Base(j, 1)], exit_height(j));
     const Eigen::Vector3d u(cable.u.x, cable.u.y, cable.u.z);
-    const TensionInterval interval =
-        EffectiveTensionInterval(tipping_[j], u, tension_min_, tension_max_);
+    const TensionInterval interval = EffectiveTensionInterval(
+        tipping_[j], u, state[Config::Heading(j)], tension_min_, tension_max_);
     ws.u.col(j) = u;
     ws.lo[j] = interval.lo;
     ws.hi[j] = interval.hi;
@@ -67,7 +67,8 @@ PoseEvaluation WrenchModel::Evaluate(const Eigen::VectorXd& state) const {
   for (int j = 0; j < num_cables(); ++j) {
     CableReport& c = out.cables[j];
     const double t = out.tension.feasible ? out.tension.tensions[j] : tension_max_;
-    c.worst_tipping_moment = WorstTippingMoment(tipping_[j], c.direction, t, &c.worst_edge);
+    c.worst_tipping_moment =
+        WorstTippingMoment(tipping_[j], c.direction, state[Config::Heading(j)], t, &c.worst_edge);
   }
   return out;
 }
@@ -90,14 +91,17 @@ WrenchModel WrenchModelOf(const Scenario& s) {
 }
 
 Eigen::VectorXd StartState(const Scenario& s) {
-  Eigen::VectorXd x(3 + 2 * s.robot.num_bases());
-  x.head<3>() = s.task.start;
-  for (int j = 0; j < s.robot.num_bases(); ++j) x.segment<2>(3 + 2 * j) = s.robot.bases[j].start;
+  Eigen::VectorXd x(Config::Size(s.robot.num_bases()));
+  Config::PlatformOf(x) = s.task.start;
+  for (int j = 0; j < s.robot.num_bases(); ++j) {
+    Config::BaseOf(x, j) = s.robot.bases[j].start;
+    x[Config::Heading(j)] = s.robot.bases[j].start_heading;
+  }
   return x;
 }
 
 Eigen::Vector3d ExitPoint(const Robot& robot, const Eigen::VectorXd& x, int j) {
-  return {x[3 + 2 * j], x[4 + 2 * j], robot.bases[j].exit_height};
+  return {x[Config::Base(j, 0)], x[Config::Base(j, 1)], robot.bases[j].exit_height};
 }
 
 }  // namespace mcdpr

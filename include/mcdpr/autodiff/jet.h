@@ -150,6 +150,14 @@ Jet1<K> pow(const Jet1<K>& x, double e) {
   const double v = std::pow(x.a, e);
   return x.Chain(v, e * v / x.a);
 }
+template <int K>
+Jet1<K> sin(const Jet1<K>& x) {
+  return x.Chain(std::sin(x.a), std::cos(x.a));
+}
+template <int K>
+Jet1<K> cos(const Jet1<K>& x) {
+  return x.Chain(std::cos(x.a), -std::sin(x.a));
+}
 
 // ---- Jet2 arithmetic -------------------------------------------------------------------------
 template <int K>
@@ -230,6 +238,16 @@ template <int K>
 Jet2<K> pow(const Jet2<K>& x, double e) {
   const double v = std::pow(x.a, e);
   return x.Chain(v, e * v / x.a, e * (e - 1) * v / (x.a * x.a));
+}
+template <int K>
+Jet2<K> sin(const Jet2<K>& x) {
+  const double s = std::sin(x.a), c = std::cos(x.a);
+  return x.Chain(s, c, -s);
+}
+template <int K>
+Jet2<K> cos(const Jet2<K>& x) {
+  const double s = std::sin(x.a), c = std::cos(x.a);
+  return x.Chain(c, -s, -c);
 }
 
 // ---- scalar-generic helpers ------------------------------------------------------------------

@@ -26,6 +26,9 @@ struct BaseSpec {
   double wheel_radius = 0;                 // m
   double wheel_separation = 0;             // m
   double max_wheel_speed = 0;              // rad/s
+  double max_wheel_acceleration = 0;       // rad/s^2 (the loader's default: max_wheel_speed / 1 s)
+  double wheel_friction = 0.8;             // Coulomb coefficient of a drive wheel on the floor
+  double start_heading = 0;                // rad, from F0's x axis to the base's driving direction
   double drum_radius = 0.1;                // winch drum radius, m
 };
 

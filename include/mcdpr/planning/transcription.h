@@ -32,9 +32,9 @@ inline constexpr double kFacetSmoothing = 1e-3;
 inline constexpr int kMaxPlannerBases = 8;
 
 struct TranscriptionSpec {
-  int num_nodes = 0;                                            // N
-  double dt = 0;                                                // s
-  Eigen::VectorXd start;                                        // state of node 0
+  int num_nodes = 0;      // N
+  double dt = 0;          // s
+  Eigen::VectorXd start;  // configuration of node 0 (its headings are kept at every node)
   std::vector<std::pair<int, Eigen::Vector3d>> platform_fixed;  // node -> platform position
   double max_speed_platform = 0;  // m/s per axis (may be nlp::kInfinity)
   double max_speed_base = 0;
@@ -72,7 +72,8 @@ inline constexpr long long kMaxJacobianNonzeros = 5'000'000;
 // kMaxPlannerBases, an NLP above kMaxJacobianNonzeros), or "" when it is not.
 std::string TranscriptionRefusal(const Scenario& scenario);
 
-// The node states held in a decision vector.
-std::vector<Eigen::VectorXd> NodesOf(const TranscriptionLayout& layout, const double* x);
+// The node configurations held in a decision vector, with the headings of `start`.
+std::vector<Eigen::VectorXd> NodesOf(const TranscriptionLayout& layout, const double* x,
+                                     const Eigen::VectorXd& start);
 
 }  // namespace mcdpr

@@ -1,10 +1,14 @@
-// Decision-vector layout of the direct transcription (Eqs. 10-12), nodes numbered from 0
+// Decision-vector layout of the paper's direct transcription (Eqs. 10-12), nodes numbered from 0
 // (node 0 is the paper's step 1, the given start; node i is step i + 1):
 //   states      x_0 .. x_{N-1}, each [p_x p_y p_z b1_x b1_y ... bp_x bp_y]  (x_0 fixed by bounds)
 //   velocities  xdot_1 .. xdot_{N-1}, same layout                            (Euler: Eq. 11)
 //   margins     mu_1 .. mu_{N-1}, epigraph of the capacity margin            (Eq. 8, 13)
 //   capacities  tau_{1,1} .. tau_{N-1,p}, tipping-limited tension capacities (Eq. 4-6)
+// The paper's state has no base heading: its bases keep their start headings (the configurations
+// it returns carry them, model/configuration.h).
 #pragma once
+
+#include "mcdpr/model/configuration.h"
 
 namespace mcdpr {
 
@@ -21,6 +25,10 @@ struct TranscriptionLayout {
   int Margin(int node) const { return margins + node - 1; }
   int Capacity(int node, int j) const { return capacities + (node - 1) * num_bases + j; }
   int num_variables() const { return capacities + (num_nodes - 1) * num_bases; }
+  // The configuration component (model/configuration.h) of state component c.
+  static int ConfigComponent(int c) {
+    return c < 3 ? Config::Platform(c) : Config::Base((c - 3) / 2, (c - 3) % 2);
+  }
 };
 
 }  // namespace mcdpr

@@ -21,14 +21,13 @@
 namespace mcdpr::sim {
 
 struct MjcfOptions {
-  double timestep = 0.002;       // s
-  double caster_radius = 0.02;   // m
-  double wheel_mass = 0.1;       // kg each, part of the base's mass
-  double wheel_width = 0.02;     // m
-  double wheel_armature = 0.01;  // kg m^2, the gear motor's reflected inertia
-  double wheel_gain = 10.0;      // N m s / rad of the velocity actuators (a stiff motor servo)
-  double wheel_torque = 6.0;     // N m, actuator torque limit
-  double wheel_friction = 1.0;
+  double timestep = 0.002;          // s
+  double caster_radius = 0.02;      // m
+  double wheel_mass = 0.1;          // kg each, part of the base's mass
+  double wheel_width = 0.02;        // m
+  double wheel_armature = 0.01;     // kg m^2, the gear motor's reflected inertia
+  double wheel_gain = 10.0;         // N m s / rad of the velocity actuators (a stiff motor servo)
+  double wheel_torque = 6.0;        // N m, actuator torque limit
   double chassis_clearance = 0.05;  // m from the floor to the bottom of the collision cylinder
   double chassis_height = 0.3;      // m
   double platform_radius = 0.03;    // m, drawn only
@@ -51,10 +50,10 @@ struct MjcfNames {
   static std::string Obstacle(const Obstacle& o) { return "obstacle_" + o.name; }
 };
 
-// MJCF of the scenario with the robot at configuration x (F0 layout [p; b_1; ...; b_p], m) and
-// base j turned by headings[j] (rad about z; empty: all 0). Throws std::invalid_argument on
-// sizes that do not match the scenario.
+// MJCF of the scenario with the robot at configuration x (model/configuration.h: the bases at
+// its positions and headings). Throws std::invalid_argument on a size that does not match the
+// scenario.
 std::string BuildMjcf(const Scenario& scenario, const Eigen::VectorXd& x,
-                      const std::vector<double>& headings = {}, const MjcfOptions& options = {});
+                      const MjcfOptions& options = {});
 
 }  // namespace mcdpr::sim

@@ -70,8 +70,8 @@ struct SimulationSummary {
   std::vector<double> tip_time;            // s, first time, per entry of tipped
   // Per base at its start heading under the start's winch feedforward: the least wheel friction
   // that holds it still with its free-rolling casters (traction.h; +inf: it tips whatever the
-  // friction), to compare with the model's wheel friction (MjcfOptions::wheel_friction). Empty
-  // when the start has no holding tension vector.
+  // friction), to compare with its wheel_friction. Empty when the start has no holding tension
+  // vector.
   std::vector<double> start_headings;  // rad
   std::vector<double> start_wheel_friction;
   bool unstable = false;  // MuJoCo reported an unstable simulation
@@ -104,11 +104,10 @@ SimulationResult Simulate(const Scenario& scenario, const std::vector<MotionSamp
                           const std::vector<CommandSample>& commands,
                           const SimulationOptions& options = {});
 
-// Holds configuration x for `duration` seconds with the given tension feedforward (one per
-// cable, N) and the bases turned by `headings` (rad; empty: all 0): a static test.
+// Holds configuration x (the bases at its headings) for `duration` seconds with the given tension
+// feedforward (one per cable, N): a static test.
 SimulationResult SimulateStatic(const Scenario& scenario, const Eigen::VectorXd& x,
                                 const Eigen::VectorXd& tensions, double duration,
-                                const std::vector<double>& headings = {},
                                 const SimulationOptions& options = {});
 
 }  // namespace mcdpr::sim

@@ -33,17 +33,34 @@ struct TippingModel {
 // Precomputes the tipping edges of a base. Precondition: footprint counter-clockwise, >= 3 points.
 TippingModel MakeTippingModel(const BaseSpec& base, double gravity, TippingHeading heading);
 
-// Cable coefficient b_o of edge o for the cable direction u (F0): m_o = a_o + b_o t.
-// With kWorstCase it is the largest b_o over all headings of the base, so the condition holds
-// whatever the heading: b_o = -u_z d_o + h |u_xy|.
+// The heading of a base as its unit direction (cos theta, sin theta) in F0: the footprint, its
+// edges and the centre of gravity turn with the base about O_bj.
 template <class T>
-T TippingCableCoefficient(const TippingModel& model, const TippingEdge& edge, const ad::V3<T>& u) {
+struct HeadingDirection {
+  T c = T(1.0), s = T(0.0);
+};
+template <class T>
+HeadingDirection<T> DirectionOf(const T& heading) {
+  using std::cos;
+  using std::sin;
+  return {cos(heading), sin(heading)};
+}
+
+// Cable coefficient b_o of edge o for the cable direction u (F0) and the base heading:
+// m_o = a_o + b_o t, with the edge direction e_o turned by the heading (a_o and d_o do not change
+// when the base turns). With kWorstCase it is the largest b_o over all headings of the base, so
+// the condition holds whatever the heading: b_o = -u_z d_o + h |u_xy|.
+template <class T>
+T TippingCableCoefficient(const TippingModel& model, const TippingEdge& edge, const ad::V3<T>& u,
+                          const HeadingDirection<T>& heading) {
   using std::sqrt;
   T vertical = -u.z * edge.inner_distance;
   if (model.heading == TippingHeading::kWorstCase) {
     return vertical + model.exit_height * sqrt(u.x * u.x + u.y * u.y);
   }
-  return vertical + model.exit_height * (edge.direction.x() * u.y - edge.direction.y() * u.x);
+  const T ex = heading.c * edge.direction.x() - heading.s * edge.direction.y();
+  const T ey = heading.s * edge.direction.x() + heading.c * edge.direction.y();
+  return vertical + model.exit_height * (ex * u.y - ey * u.x);
 }
 
 // The tension interval [lo, hi] of one cable allowed by its bounds and its base's tipping edges.
@@ -55,11 +72,13 @@ struct TensionInterval {
   bool empty() const { return lo > hi; }
 };
 
+// heading: the base's, rad (F0).
 TensionInterval EffectiveTensionInterval(const TippingModel& model, const Eigen::Vector3d& u,
-                                         double tension_min, double tension_max);
+                                         double heading, double tension_min, double tension_max);
 
-// Largest tipping moment over the edges of the base for tension t along u, N m (<= 0: stable).
-double WorstTippingMoment(const TippingModel& model, const Eigen::Vector3d& u, double tension,
-                          int* edge = nullptr);
+// Largest tipping moment over the edges of the base at `heading` (rad) for tension t along u,
+// N m (<= 0: stable).
+double WorstTippingMoment(const TippingModel& model, const Eigen::Vector3d& u, double heading,
+                          double tension, int* edge = nullptr);
 
 }  // namespace mcdpr

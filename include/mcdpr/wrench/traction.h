@@ -37,12 +37,13 @@ TractionRequirement LeastWheelFrictionOverHeadings(const BaseSpec& base, double 
                                                    const Eigen::Vector3d& cable_force);
 
 struct BaseTraction {
-  TractionRequirement parallel;  // the base parallel to F0 (the `fixed` tipping heading)
-  TractionRequirement best;      // the base at the heading that needs the least friction
+  TractionRequirement at_heading;  // the base at its heading in the configuration
+  TractionRequirement best;        // the base at the heading that needs the least friction
 };
 
-// Every base of an evaluated configuration under the evaluation's tension vector; empty when the
-// configuration has none (it is not wrench feasible).
-std::vector<BaseTraction> TractionOf(const Robot& robot, const PoseEvaluation& evaluation);
+// Every base of the configuration x (evaluated as `evaluation`) under the evaluation's tension
+// vector; empty when the configuration has none (it is not wrench feasible).
+std::vector<BaseTraction> TractionOf(const Robot& robot, const Eigen::VectorXd& x,
+                                     const PoseEvaluation& evaluation);
 
 }  // namespace mcdpr

@@ -13,7 +13,7 @@ struct WorkspaceGrid {
   Eigen::VectorXd xs, ys;  // grid coordinates, F0, m (increasing)
   // mu(xs[i], ys[k]) at (i, k), N; -inf where the AWS is empty
   Eigen::MatrixXd margin;
-  Eigen::VectorXd base_xy;  // the fixed bases [b1x b1y ... bpx bpy], F0, m
+  Eigen::VectorXd bases;  // a configuration holding the fixed bases (its platform unused)
 };
 
 // Grid points from lo to hi in steps of `resolution` (the last one at most hi), m.
@@ -21,9 +21,10 @@ struct WorkspaceGrid {
 inline constexpr long kMaxWorkspacePoints = 4'000'000;  // 2000 x 2000: a 150 MB CSV
 Eigen::VectorXd GridCoordinates(double lo, double hi, double resolution);
 
-// mu at every grid point of the rectangle [lo, hi] at height z with the bases at base_xy
-// (2 p values). Allocation-free per point (WrenchModel::CapacityMarginValue).
-WorkspaceGrid MapWorkspace(const WrenchModel& model, const Eigen::VectorXd& base_xy, double z,
+// mu at every grid point of the rectangle [lo, hi] at height z with the bases (positions and
+// headings) of the configuration `bases`. Allocation-free per point
+// (WrenchModel::CapacityMarginValue).
+WorkspaceGrid MapWorkspace(const WrenchModel& model, const Eigen::VectorXd& bases, double z,
                            const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double resolution);
 
 }  // namespace mcdpr

@@ -1,12 +1,14 @@
 // Wrench feasibility of one MCDPR configuration: cable geometry, tipping-limited tension
 // intervals, the available wrench set, the capacity margin and a feasible tension vector.
 //
-// Configuration layout (the paper's state x_i, Eq. 10): x = [p_x p_y p_z  b1_x b1_y ... bp_x bp_y],
-// the platform position and every base reference point O_bj, all in F0, metres.
+// Configurations in the layout of model/configuration.h: the paper's state x_i (Eq. 10), the
+// platform position and every base reference point O_bj, with each base's heading, at which its
+// footprint is turned in the tipping conditions.
 #pragma once
 
 #include <vector>
 
+#include "mcdpr/model/configuration.h"
 #include "mcdpr/model/scenario.h"
 #include "mcdpr/wrench/available_wrench_set.h"
 #include "mcdpr/wrench/capacity_margin.h"
@@ -48,7 +50,7 @@ class WrenchModel {
   WrenchModel(const Robot& robot, const RequiredWrenchSet& rws);
 
   int num_cables() const { return static_cast<int>(tipping_.size()); }
-  int state_size() const { return 3 + 2 * num_cables(); }
+  int state_size() const { return Config::Size(num_cables()); }
   const RequiredWrenchSet& rws() const { return rws_; }
   const TippingModel& tipping(int j) const { return tipping_[j]; }
   double exit_height(int j) const { return tipping_[j].exit_height; }
@@ -77,7 +79,7 @@ class WrenchModel {
 // The wrench model of a scenario: its robot, and its platform weight +- disturbance as RWS.
 WrenchModel WrenchModelOf(const Scenario& scenario);
 
-// The scenario's start configuration: task.start and every base's start (layout above).
+// The scenario's start configuration: task.start, every base's start and start_heading.
 Eigen::VectorXd StartState(const Scenario& scenario);
 
 // Cable j's exit point A_j in configuration x (layout above): above O_bj at its exit height, F0, m.
