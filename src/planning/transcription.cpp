@@ -10,14 +10,9 @@
 namespace mcdpr {
 namespace {
 
-using detail::BaseDistanceElement;
 using detail::BaseMotionCostElement;
-using detail::CableLengthElement;
-using detail::ClearanceElement;
 using detail::EulerElement;
-using detail::MarginCostElement;
-using detail::TippingElement;
-using detail::WrenchMarginElement;
+using Layout = TranscriptionLayout;
 
 template <class E>
 std::unique_ptr<nlp::Component> Block(const std::string& name, E element,
@@ -39,7 +34,7 @@ std::vector<Eigen::Vector3d> RwsVertices(const RequiredWrenchSet& rws) {
 template <int M>
 std::unique_ptr<nlp::Component> WrenchBlock(const TranscriptionLayout& layout,
                                             const WrenchModel& model) {
-  WrenchMarginElement<M> e;
+  detail::WrenchMarginElement<Layout, M> e;
   e.layout = layout;
   for (int j = 0; j < M; ++j) e.exit_height.push_back(model.exit_height(j));
   e.tension_min = model.tension_min();
@@ -154,20 +149,21 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
 
   problem->AddConstraint(Block("euler", EulerElement{layout, spec.dt}));
 
-  CableLengthElement cable;
+  detail::CableLengthElement<Layout> cable;
   cable.layout = layout;
   for (int j = 0; j < p; ++j) cable.exit_height.push_back(s.robot.bases[j].exit_height);
   cable.length_min = s.robot.cables.length_min;
   cable.length_max = s.robot.cables.length_max;
   problem->AddConstraint(Block("cable_length", std::move(cable)));
 
-  BaseDistanceElement distance{layout, {}, s.robot.min_base_distance};
+  detail::BaseDistanceElement<Layout> distance{layout, {}, s.robot.min_base_distance};
   for (int h = 0; h < p; ++h) {
     for (int j = h + 1; j < p; ++j) distance.pairs.emplace_back(h, j);
   }
   problem->AddConstraint(Block("base_distance", std::move(distance)));
 
-  ClearanceElement clearance{layout, {}, {}};
+  detail::ClearanceElement<Layout> clearance;
+  clearance.layout = layout;
   bool any_region = false;
   for (int j = 0; j < p; ++j) {
     clearance.regions.push_back(MakeKeepOutRegions(env, Inflation(s.robot.bases[j], env)));
@@ -184,12 +180,12 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
     }
     for (int e = 0; e < clearance.num_elements(); ++e) {
       const int j = clearance.Base(e);
-      clearance.lower[e] += tight.clearance_margin[clearance.Node(e)][j] / smallest[j];
+      clearance.lower[e] += tight.clearance_margin[clearance.Point(e) + 1][j] / smallest[j];
     }
   }
   if (any_region) problem->AddConstraint(Block("clearance", std::move(clearance)));
 
-  TippingElement tipping{layout, {}, {}, {}};
+  detail::TippingElement<Layout> tipping{layout, {}, {}, {}};
   for (int j = 0; j < p; ++j) {
     tipping.tipping.push_back(model.tipping(j));
     tipping.heading.push_back(DirectionOf(spec.start[Config::Heading(j)]));
@@ -200,7 +196,9 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
   problem->AddConstraint(Block("tipping", std::move(tipping)));
   problem->AddConstraint(WrenchBlockFor(layout, model));
 
-  problem->AddCost(Block("margin", MarginCostElement{layout, spec.weight_margin}, nlp::Sum::kYes));
+  problem->AddCost(Block("margin",
+                         detail::MarginCostElement<Layout>{layout, n - 1, spec.weight_margin},
+                         nlp::Sum::kYes));
   BaseMotionCostElement motion;
   motion.layout = layout;
   motion.weight = spec.weight_base_motion;

@@ -2,6 +2,7 @@
 // template on the scalar type, so ElementComponent derives its exact Jacobian and Hessian.
 #pragma once
 
+#include <concepts>
 #include <string>
 #include <vector>
 
@@ -41,23 +42,43 @@ struct EulerElement {
   }
 };
 
-// Elements over (node >= 1, base j): the common indexing of the per-base blocks.
-struct PerNodeBase {
-  TranscriptionLayout layout;
-  int num_elements() const { return (layout.num_nodes - 1) * layout.num_bases; }
-  int Node(int e) const { return 1 + e / layout.num_bases; }
-  int Base(int e) const { return e % layout.num_bases; }
+// The pose constraints hold at the points of a layout: the paper's nodes 2..N, and in the
+// differential-drive transcription its nodes and the points between them. A Layout gives
+//   num_points(), bases(), PlatformVar(q, a), BaseVar(q, j, a), CapacityVar(q, j),
+//   MarginVar(q), PointName(q), and kHeadingVariables with HeadingVar(q, j) when it has them
+// (the paper's bases keep fixed headings, given to the tipping block).
+template <class L>
+concept PointLayout = requires(const L& l, int q, int j) {
+  { l.num_points() } -> std::convertible_to<int>;
+  { l.bases() } -> std::convertible_to<int>;
+  { l.PlatformVar(q, j) } -> std::convertible_to<int>;
+  { l.BaseVar(q, j, 0) } -> std::convertible_to<int>;
+  { l.CapacityVar(q, j) } -> std::convertible_to<int>;
+  { l.MarginVar(q) } -> std::convertible_to<int>;
+  { l.PointName(q) } -> std::convertible_to<std::string>;
+  { L::kHeadingVariables } -> std::convertible_to<bool>;
+};
+
+// Elements over (point, base j): the common indexing of the per-base blocks.
+template <PointLayout L>
+struct PerPointBase {
+  L layout;
+  int num_elements() const { return layout.num_points() * layout.bases(); }
+  int Point(int e) const { return e / layout.bases(); }
+  int Base(int e) const { return e % layout.bases(); }
 };
 
 // Cable length |A_j - p| (Eq. 16).
-struct CableLengthElement : PerNodeBase {
+template <PointLayout L>
+struct CableLengthElement : PerPointBase<L> {
+  using PerPointBase<L>::layout, PerPointBase<L>::Point, PerPointBase<L>::Base;
   static constexpr int kVars = 5;
   std::vector<double> exit_height;
   double length_min, length_max;
   int rows_per_element() const { return 1; }
   void Variables(int e, int* index) const {
-    for (int a = 0; a < 3; ++a) index[a] = layout.Platform(Node(e), a);
-    for (int a = 0; a < 2; ++a) index[3 + a] = layout.Base(Node(e), Base(e), a);
+    for (int a = 0; a < 3; ++a) index[a] = layout.PlatformVar(Point(e), a);
+    for (int a = 0; a < 2; ++a) index[3 + a] = layout.BaseVar(Point(e), Base(e), a);
   }
   void RowBounds(int, int, double* lo, double* hi) const { *lo = length_min, *hi = length_max; }
   template <class T>
@@ -65,26 +86,30 @@ struct CableLengthElement : PerNodeBase {
     out[0] = MakeCable(ad::V3<T>(v[0], v[1], v[2]), v[3], v[4], exit_height[Base(e)]).length;
   }
   std::string Label(int e, int) const {
-    return Step(Node(e)) + ": cable " + std::to_string(Base(e) + 1) + " length";
+    return layout.PointName(Point(e)) + ": cable " + std::to_string(Base(e) + 1) + " length";
   }
 };
 
-// Tipping about one footprint edge with the capacity tau_j: a_o + b_o(u_j) tau_j <= 0 (Eq. 5-6).
+// Tipping about one footprint edge with the capacity tau_j: a_o + b_o(u_j, theta_j) tau_j <= 0
+// (Eq. 5-6), the footprint turned by the base's heading (a variable, or fixed per base).
+template <PointLayout L>
 struct TippingElement {
-  static constexpr int kVars = 6;
-  TranscriptionLayout layout;
+  static constexpr int kVars = L::kHeadingVariables ? 7 : 6;
+  L layout;
   std::vector<TippingModel> tipping;
-  std::vector<HeadingDirection<double>> heading;  // per base, fixed
-  std::vector<std::pair<int, int>> base_edge;     // (base, edge) of each element within a node
-  int num_elements() const { return (layout.num_nodes - 1) * static_cast<int>(base_edge.size()); }
+  std::vector<HeadingDirection<double>> heading;  // per base, where headings are not variables
+  std::vector<std::pair<int, int>> base_edge;     // (base, edge) of each element within a point
+  int per_point() const { return static_cast<int>(base_edge.size()); }
+  int num_elements() const { return layout.num_points() * per_point(); }
   int rows_per_element() const { return 1; }
-  int Node(int e) const { return 1 + e / static_cast<int>(base_edge.size()); }
+  int Point(int e) const { return e / per_point(); }
   const std::pair<int, int>& Which(int e) const { return base_edge[e % base_edge.size()]; }
   void Variables(int e, int* index) const {
     const int j = Which(e).first;
-    for (int a = 0; a < 3; ++a) index[a] = layout.Platform(Node(e), a);
-    for (int a = 0; a < 2; ++a) index[3 + a] = layout.Base(Node(e), j, a);
-    index[5] = layout.Capacity(Node(e), j);
+    for (int a = 0; a < 3; ++a) index[a] = layout.PlatformVar(Point(e), a);
+    for (int a = 0; a < 2; ++a) index[3 + a] = layout.BaseVar(Point(e), j, a);
+    index[5] = layout.CapacityVar(Point(e), j);
+    if constexpr (L::kHeadingVariables) index[6] = layout.HeadingVar(Point(e), j);
   }
   void RowBounds(int, int, double* lo, double* hi) const { *lo = -nlp::kInfinity, *hi = 0; }
   template <class T>
@@ -92,30 +117,32 @@ struct TippingElement {
     const auto [j, o] = Which(e);
     const TippingModel& model = tipping[j];
     const ad::V3<T> u = MakeCable(ad::V3<T>(v[0], v[1], v[2]), v[3], v[4], model.exit_height).u;
-    const HeadingDirection<T> facing{T(heading[j].c), T(heading[j].s)};
+    HeadingDirection<T> facing{T(heading[j].c), T(heading[j].s)};
+    if constexpr (L::kHeadingVariables) facing = DirectionOf(v[6]);
     out[0] = model.edges[o].gravity_moment +
              TippingCableCoefficient(model, model.edges[o], u, facing) * v[5];
   }
   std::string Label(int e, int) const {
-    return Step(Node(e)) + ": base " + std::to_string(Which(e).first + 1) + " tipping about edge " +
-           std::to_string(Which(e).second + 1);
+    return layout.PointName(Point(e)) + ": base " + std::to_string(Which(e).first + 1) +
+           " tipping about edge " + std::to_string(Which(e).second + 1);
   }
 };
 
 // Squared distance between two bases (Eq. 17, squared to stay smooth).
+template <PointLayout L>
 struct BaseDistanceElement {
   static constexpr int kVars = 4;
-  TranscriptionLayout layout;
+  L layout;
   std::vector<std::pair<int, int>> pairs;
   double min_distance;
-  int num_elements() const { return (layout.num_nodes - 1) * static_cast<int>(pairs.size()); }
+  int num_elements() const { return layout.num_points() * static_cast<int>(pairs.size()); }
   int rows_per_element() const { return 1; }
-  int Node(int e) const { return 1 + e / static_cast<int>(pairs.size()); }
+  int Point(int e) const { return e / static_cast<int>(pairs.size()); }
   const std::pair<int, int>& Pair(int e) const { return pairs[e % pairs.size()]; }
   void Variables(int e, int* index) const {
     for (int a = 0; a < 2; ++a) {
-      index[a] = layout.Base(Node(e), Pair(e).first, a);
-      index[2 + a] = layout.Base(Node(e), Pair(e).second, a);
+      index[a] = layout.BaseVar(Point(e), Pair(e).first, a);
+      index[2 + a] = layout.BaseVar(Point(e), Pair(e).second, a);
     }
   }
   void RowBounds(int, int, double* lo, double* hi) const {
@@ -127,27 +154,25 @@ struct BaseDistanceElement {
     out[0] = dx * dx + dy * dy;
   }
   std::string Label(int e, int) const {
-    return Step(Node(e)) + ": distance of bases " + std::to_string(Pair(e).first + 1) + " and " +
-           std::to_string(Pair(e).second + 1) + " (squared)";
+    return layout.PointName(Point(e)) + ": distance of bases " + std::to_string(Pair(e).first + 1) +
+           " and " + std::to_string(Pair(e).second + 1) + " (squared)";
   }
 };
 
-// A base outside every keep-out region (Eq. 18), one row per base and node: the soft minimum
+// A base outside every keep-out region (Eq. 18), one row per base and point: the soft minimum
 // (sum_k rho_k^-Q)^(-1/Q) >= 1 of the regions' radii. It lies below min_k rho_k, so it is
 // conservative, and equals it near a single region; one row instead of one per region keeps the
 // KKT system small (IPOPT's cost per iteration grows with its rows).
-struct ClearanceElement {
+template <PointLayout L>
+struct ClearanceElement : PerPointBase<L> {
+  using PerPointBase<L>::layout, PerPointBase<L>::Point, PerPointBase<L>::Base;
   static constexpr int kVars = 2;
-  static constexpr double kSoftMinExponent = 16;  // Q
-  TranscriptionLayout layout;
+  static constexpr double kSoftMinExponent = 16;    // Q
   std::vector<std::vector<KeepOutRegion>> regions;  // per base
   std::vector<double> lower;                        // per element: 1, or more for a margin
-  int num_elements() const { return (layout.num_nodes - 1) * layout.num_bases; }
   int rows_per_element() const { return 1; }
-  int Node(int e) const { return 1 + e / layout.num_bases; }
-  int Base(int e) const { return e % layout.num_bases; }
   void Variables(int e, int* index) const {
-    for (int a = 0; a < 2; ++a) index[a] = layout.Base(Node(e), Base(e), a);
+    for (int a = 0; a < 2; ++a) index[a] = layout.BaseVar(Point(e), Base(e), a);
   }
   void RowBounds(int e, int, double* lo, double* hi) const { *lo = lower[e], *hi = nlp::kInfinity; }
   template <class T>
@@ -159,27 +184,29 @@ struct ClearanceElement {
     out[0] = pow(sum, -1.0 / kSoftMinExponent);
   }
   std::string Label(int e, int) const {
-    return Step(Node(e)) + ": base " + std::to_string(Base(e) + 1) +
+    return layout.PointName(Point(e)) + ": base " + std::to_string(Base(e) + 1) +
            " clear of every table and obstacle";
   }
 };
 
-// Epigraph of the capacity margin at one node: for every facet (a, b, sign) and RWS vertex,
+// Epigraph of the capacity margin at one point: for every facet (a, b, sign) and RWS vertex,
 // s(p, b, tau) - mu >= 0, with the facet offsets smoothed by ad::SmoothPositivePart.
-template <int M>
+template <PointLayout L, int M>
 struct WrenchMarginElement {
   static constexpr int kVars = 3 + 3 * M + 1;
-  TranscriptionLayout layout;
+  L layout;
   std::vector<double> exit_height;
   double tension_min;
   std::vector<Eigen::Vector3d> vertices;
-  int num_elements() const { return layout.num_nodes - 1; }
+  int num_elements() const { return layout.num_points(); }
   int rows_per_element() const { return M * (M - 1) * static_cast<int>(vertices.size()); }
-  void Variables(int e, int* index) const {
-    const int node = e + 1;
-    for (int c = 0; c < layout.state_size(); ++c) index[c] = layout.State(node, c);
-    for (int j = 0; j < M; ++j) index[3 + 2 * M + j] = layout.Capacity(node, j);
-    index[3 + 3 * M] = layout.Margin(node);
+  void Variables(int q, int* index) const {
+    for (int a = 0; a < 3; ++a) index[a] = layout.PlatformVar(q, a);
+    for (int j = 0; j < M; ++j) {
+      for (int a = 0; a < 2; ++a) index[3 + 2 * j + a] = layout.BaseVar(q, j, a);
+      index[3 + 2 * M + j] = layout.CapacityVar(q, j);
+    }
+    index[3 + 3 * M] = layout.MarginVar(q);
   }
   void RowBounds(int, int, double* lo, double* hi) const { *lo = 0, *hi = nlp::kInfinity; }
   template <class T>
@@ -213,34 +240,40 @@ struct WrenchMarginElement {
       }
     }
   }
-  std::string Label(int e, int r) const {
+  std::string Label(int q, int r) const {
     const int per_facet = static_cast<int>(vertices.size());
-    return Step(e + 1) + ": capacity margin, facet " + std::to_string(r / per_facet) +
+    return layout.PointName(q) + ": capacity margin, facet " + std::to_string(r / per_facet) +
            ", RWS vertex " + std::to_string(r % per_facet);
   }
 };
 
-// -k1 mu_i (Eq. 13, first term).
+// -k1 mu at the first `nodes` points, the nodes 2..N of both layouts (Eq. 13, first term).
+template <PointLayout L>
 struct MarginCostElement {
   static constexpr int kVars = 1;
   static constexpr bool kLinear = true;
-  TranscriptionLayout layout;
+  L layout;
+  int nodes;
   double weight;
-  int num_elements() const { return layout.num_nodes - 1; }
+  int num_elements() const { return nodes; }
   int rows_per_element() const { return 1; }
-  void Variables(int e, int* index) const { index[0] = layout.Margin(e + 1); }
+  void Variables(int q, int* index) const { index[0] = layout.MarginVar(q); }
   void RowBounds(int, int, double*, double*) const {}
   template <class T>
   void Evaluate(int, const T* v, T* out) const {
     out[0] = -weight * v[0];
   }
-  std::string Label(int e, int) const { return Step(e + 1) + ": margin cost"; }
+  std::string Label(int q, int) const { return layout.PointName(q) + ": margin cost"; }
 };
 
 // k2 |b_j,i - b_j,i-1|^2 = k2 dt^2 |bdot_j,i|^2 (Eq. 13, second term, through Eq. 11).
-struct BaseMotionCostElement : PerNodeBase {
+struct BaseMotionCostElement {
   static constexpr int kVars = 2;
+  TranscriptionLayout layout;
   double weight, dt;
+  int num_elements() const { return (layout.num_nodes - 1) * layout.num_bases; }
+  int Node(int e) const { return 1 + e / layout.num_bases; }
+  int Base(int e) const { return e % layout.num_bases; }
   int rows_per_element() const { return 1; }
   void Variables(int e, int* index) const {
     for (int a = 0; a < 2; ++a) index[a] = layout.Velocity(Node(e), 3 + 2 * Base(e) + a);

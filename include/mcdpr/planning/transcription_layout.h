@@ -8,6 +8,8 @@
 // it returns carry them, model/configuration.h).
 #pragma once
 
+#include <string>
+
 #include "mcdpr/model/configuration.h"
 
 namespace mcdpr {
@@ -25,6 +27,16 @@ struct TranscriptionLayout {
   int Margin(int node) const { return margins + node - 1; }
   int Capacity(int node, int j) const { return capacities + (node - 1) * num_bases + j; }
   int num_variables() const { return capacities + (num_nodes - 1) * num_bases; }
+  // The points where the pose constraints hold: nodes 1..N-1 (the paper's steps 2..N).
+  static constexpr bool kHeadingVariables = false;
+  int num_points() const { return num_nodes - 1; }
+  int PlatformVar(int q, int axis) const { return Platform(q + 1, axis); }
+  int BaseVar(int q, int j, int axis) const { return Base(q + 1, j, axis); }
+  int CapacityVar(int q, int j) const { return Capacity(q + 1, j); }
+  int MarginVar(int q) const { return Margin(q + 1); }
+  std::string PointName(int q) const { return "step " + std::to_string(q + 2); }
+  int bases() const { return num_bases; }
+
   // The configuration component (model/configuration.h) of state component c.
   static int ConfigComponent(int c) {
     return c < 3 ? Config::Platform(c) : Config::Base((c - 3) / 2, (c - 3) % 2);

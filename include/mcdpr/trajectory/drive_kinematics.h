@@ -1,0 +1,131 @@
+// The motion of the differential-drive formulation between two nodes, written once on any scalar
+// type: the NLP constrains it (with exact derivatives through ad::Jet1 / ad::Jet2) and the motion
+// profile samples the very same functions, so the plan and the commands cannot disagree.
+//
+// On an interval [t_k, t_k + h], with s = (t - t_k) / h in [0, 1]:
+//   - every platform axis and every drive wheel's angular speed is the cubic Hermite polynomial of
+//     its values and first derivatives at the two nodes (towr's node splines): C1 by construction,
+//     and each constraint between the nodes touches only the interval's two nodes;
+//   - a base drives along its heading theta at v = r (w_L + w_R) / 2 and turns at
+//     omega = r (w_R - w_L) / b (r the wheel radius, b the wheel separation): no sideways motion;
+//   - theta(t) = theta_k + integral of omega, exact (omega is a cubic);
+//   - x(t) = x_k + integral of v cos(theta), y(t) = y_k + integral of v sin(theta), by composite
+//     three-point Gauss-Legendre quadrature over QuadraturePanels(h, s) panels of [t_k, t]
+//     (error below 1e-7 m per interval for |omega| <= 6 rad/s: docs/formulation.md).
+// Bezier control points bound a cubic (its convex hull property): the wheel speed, the wheel
+// acceleration and the base speed stay within their bounds at every instant when their control
+// points do (BezierSpeed, BezierAcceleration).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "mcdpr/autodiff/jet.h"
+
+namespace mcdpr::drive {
+
+// Values and derivatives of one scalar at the two ends of an interval of length h.
+template <class T>
+struct HermiteEnds {
+  T p0, v0, p1, v1;
+};
+
+template <class T>
+T HermiteValue(const HermiteEnds<T>& e, double h, double s) {
+  const double s2 = s * s, s3 = s2 * s;
+  return (2 * s3 - 3 * s2 + 1) * e.p0 + (h * (s3 - 2 * s2 + s)) * e.v0 + (3 * s2 - 2 * s3) * e.p1 +
+         (h * (s3 - s2)) * e.v1;
+}
+
+template <class T>
+T HermiteRate(const HermiteEnds<T>& e, double h, double s) {
+  const double s2 = s * s;
+  return ((6 * s2 - 6 * s) / h) * (e.p0 - e.p1) + (3 * s2 - 4 * s + 1) * e.v0 +
+         (3 * s2 - 2 * s) * e.v1;
+}
+
+template <class T>
+T HermiteAcceleration(const HermiteEnds<T>& e, double h, double s) {
+  return ((12 * s - 6) / (h * h)) * (e.p0 - e.p1) + ((6 * s - 4) / h) * e.v0 +
+         ((6 * s - 2) / h) * e.v1;
+}
+
+// Integral over [0, s h].
+template <class T>
+T HermiteIntegral(const HermiteEnds<T>& e, double h, double s) {
+  const double s2 = s * s, s3 = s2 * s, s4 = s3 * s;
+  return h * ((s4 / 2 - s3 + s) * e.p0 + (h * (s4 / 4 - 2 * s3 / 3 + s2 / 2)) * e.v0 +
+              (s3 - s4 / 2) * e.p1 + (h * (s4 / 4 - s3 / 3)) * e.v1);
+}
+
+// The two inner Bezier control points of the cubic (the outer ones are p0 and p1).
+template <class T>
+T BezierInner(const HermiteEnds<T>& e, double h, int which) {
+  return which == 0 ? e.p0 + (h / 3) * e.v0 : e.p1 - (h / 3) * e.v1;
+}
+
+// The middle Bernstein coefficient of the cubic's derivative (the outer ones are v0 and v1).
+template <class T>
+T BezierRateMiddle(const HermiteEnds<T>& e, double h) {
+  return (3 / h) * (e.p1 - e.p0) - e.v0 - e.v1;
+}
+
+struct WheelGeometry {
+  double radius = 0;      // m
+  double separation = 0;  // m
+};
+
+// One base over one interval: its pose at the start and its wheels at both ends.
+template <class T>
+struct BaseInterval {
+  T x, y, theta;               // at t_k: m, m, rad
+  HermiteEnds<T> left, right;  // wheel speeds (rad/s) and accelerations (rad/s^2)
+  HermiteEnds<T> Speed(const WheelGeometry& g) const {  // v, m/s and m/s^2
+    const double c = 0.5 * g.radius;
+    return {c * (left.p0 + right.p0), c * (left.v0 + right.v0), c * (left.p1 + right.p1),
+            c * (left.v1 + right.v1)};
+  }
+  HermiteEnds<T> TurnRate(const WheelGeometry& g) const {  // omega, rad/s and rad/s^2
+    const double c = g.radius / g.separation;
+    return {c * (right.p0 - left.p0), c * (right.v0 - left.v0), c * (right.p1 - left.p1),
+            c * (right.v1 - left.v1)};
+  }
+};
+
+// Panels of the quadrature over [0, s h]: about one per 0.2 s, at least one, fixed by h and s
+// alone so that the NLP and the motion profile integrate alike.
+inline int QuadraturePanels(double h, double s) {
+  return std::max(1, static_cast<int>(std::ceil(s * h / 0.2 - 1e-9)));
+}
+
+template <class T>
+struct Pose2 {
+  T x, y, theta;
+};
+
+// The base pose at fraction s of the interval.
+template <class T>
+Pose2<T> PoseAt(const BaseInterval<T>& b, const WheelGeometry& g, double h, double s) {
+  using std::cos;
+  using std::sin;
+  const HermiteEnds<T> v = b.Speed(g), w = b.TurnRate(g);
+  Pose2<T> out{b.x, b.y, b.theta + HermiteIntegral(w, h, s)};
+  if (s <= 0) return out;
+  static constexpr double kNode[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
+  static constexpr double kWeight[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
+  const int panels = QuadraturePanels(h, s);
+  const double width = s / panels;  // in units of s
+  for (int k = 0; k < panels; ++k) {
+    for (int q = 0; q < 3; ++q) {
+      const double at = width * (k + 0.5 + 0.5 * kNode[q]);
+      const T speed = HermiteValue(v, h, at);
+      const T theta = b.theta + HermiteIntegral(w, h, at);
+      const double weight = 0.5 * width * h * kWeight[q];
+      out.x = out.x + weight * (speed * cos(theta));
+      out.y = out.y + weight * (speed * sin(theta));
+    }
+  }
+  return out;
+}
+
+}  // namespace mcdpr::drive
