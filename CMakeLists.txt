@@ -52,6 +52,7 @@ add_library(mcdpr_core
   src/nlp/solver.cpp
   src/planning/keep_out_region.cpp
   src/planning/transcription.cpp
+  src/planning/drive_transcription.cpp
   src/planning/plan.cpp
   src/planning/plan_check.cpp
   src/planning/grid_path.cpp

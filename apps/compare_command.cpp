@@ -96,7 +96,7 @@ int RunCompare(const CompareOptions& o) {
   }
   std::vector<PlanningRun> runs;
   for (const std::string& name : kPlannerNames) {
-    const std::unique_ptr<Planner> planner = MakePlanner(name);
+    const std::unique_ptr<Planner> planner = MakePlanner(name, o.planning.formulation);
     runs.push_back(RunPlanning(*planner, scenario, options, o.planning, name));
     if (runs.back().interrupted) {
       std::cerr << "interrupted: nothing written\n";

@@ -35,7 +35,7 @@ int RunPlan(const PlanOptions& o) {
       throw io::ScenarioError(o.scenario + ": " + refusal);
     }
   }
-  const std::unique_ptr<Planner> planner = MakePlanner(o.planner);
+  const std::unique_ptr<Planner> planner = MakePlanner(o.planner, o.planning.formulation);
   const PlanningRun run = RunPlanning(*planner, scenario, options, o.planning);
   if (run.interrupted) {
     std::cerr << "interrupted: no plan written\n";

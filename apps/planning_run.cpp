@@ -32,6 +32,11 @@ void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
                  "Tipping conditions for the bases parallel to F0 (fixed) or for every heading "
                  "(worst_case, what a differential drive needs); default: the scenario's")
       ->check(CLI::IsMember({"fixed", "worst_case"}));
+  cmd.add_option("--formulation", o.formulation,
+                 "drive: differential-drive bases and the motion between the nodes in the NLP "
+                 "(default); paper: the paper's Eqs. 9-19, bases as points, constraints at the "
+                 "nodes, spline and repairs afterwards")
+      ->check(CLI::IsMember({"drive", "paper"}));
   cmd.add_option("--k1", o.k1, "Weight of the capacity margin term")->check(CLI::NonNegativeNumber);
   cmd.add_option("--k2", o.k2, "Weight of the base motion term")->check(CLI::NonNegativeNumber);
   cmd.add_option("--tol", o.tolerance, "IPOPT tolerance")->check(CLI::PositiveNumber);
@@ -93,9 +98,12 @@ PlannerOptions MakePlannerOptions(const PlanningOptions& o) {
   return options;
 }
 
-std::unique_ptr<Planner> MakePlanner(const std::string& name) {
+std::unique_ptr<Planner> MakePlanner(const std::string& name, const std::string& formulation) {
   if (name == "greedy") return std::make_unique<GreedyPlanner>();
-  if (name == "transcription") return std::make_unique<TranscriptionPlanner>(SolveWithIpopt);
+  if (name == "transcription") {
+    return std::make_unique<TranscriptionPlanner>(
+        SolveWithIpopt, formulation == "paper" ? Formulation::kPaper : Formulation::kDrive);
+  }
   throw io::ScenarioError("--planner: unknown planner '" + name + "'");
 }
 

@@ -30,6 +30,7 @@ struct PlanningOptions {
   bool verbose = false;
   bool no_plots = false;
   std::string tipping_heading;  // empty: the scenario's
+  std::string formulation = "drive";
 };
 
 // Registers the options above on a subcommand.
@@ -41,8 +42,8 @@ Scenario LoadTask(const std::string& path, const PlanningOptions& o);
 // Solver settings from the options (throws io::ScenarioError for a malformed IPOPT option).
 PlannerOptions MakePlannerOptions(const PlanningOptions& o);
 
-// "transcription" (IPOPT) or "greedy".
-std::unique_ptr<Planner> MakePlanner(const std::string& name);
+// "transcription" (IPOPT, of the given formulation: "drive" or "paper") or "greedy".
+std::unique_ptr<Planner> MakePlanner(const std::string& name, const std::string& formulation);
 
 struct PlanningRun {
   MotionPlan motion;

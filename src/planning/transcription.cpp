@@ -11,56 +11,9 @@ namespace mcdpr {
 namespace {
 
 using detail::BaseMotionCostElement;
+using detail::Block;
 using detail::EulerElement;
 using Layout = TranscriptionLayout;
-
-template <class E>
-std::unique_ptr<nlp::Component> Block(const std::string& name, E element,
-                                      nlp::Sum sum = nlp::Sum::kNo) {
-  return std::make_unique<nlp::ElementComponent<E>>(name, std::move(element), sum);
-}
-
-std::vector<Eigen::Vector3d> RwsVertices(const RequiredWrenchSet& rws) {
-  std::vector<Eigen::Vector3d> vertices;
-  if (rws.half_width.isZero()) return {rws.center};
-  for (int corner = 0; corner < 8; ++corner) {
-    Eigen::Vector3d v = rws.center;
-    for (int a = 0; a < 3; ++a) v[a] += ((corner >> a) & 1 ? 1 : -1) * rws.half_width[a];
-    vertices.push_back(v);
-  }
-  return vertices;
-}
-
-template <int M>
-std::unique_ptr<nlp::Component> WrenchBlock(const TranscriptionLayout& layout,
-                                            const WrenchModel& model) {
-  detail::WrenchMarginElement<Layout, M> e;
-  e.layout = layout;
-  for (int j = 0; j < M; ++j) e.exit_height.push_back(model.exit_height(j));
-  e.tension_min = model.tension_min();
-  e.vertices = RwsVertices(model.rws());
-  return Block("wrench_margin", std::move(e));
-}
-
-std::unique_ptr<nlp::Component> WrenchBlockFor(const TranscriptionLayout& layout,
-                                               const WrenchModel& model) {
-  switch (layout.num_bases) {
-    case 3:
-      return WrenchBlock<3>(layout, model);
-    case 4:
-      return WrenchBlock<4>(layout, model);
-    case 5:
-      return WrenchBlock<5>(layout, model);
-    case 6:
-      return WrenchBlock<6>(layout, model);
-    case 7:
-      return WrenchBlock<7>(layout, model);
-    case 8:
-      return WrenchBlock<8>(layout, model);
-    default:
-      throw std::logic_error("WrenchBlockFor: unsupported base count");
-  }
-}
 
 }  // namespace
 
@@ -149,52 +102,10 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
 
   problem->AddConstraint(Block("euler", EulerElement{layout, spec.dt}));
 
-  detail::CableLengthElement<Layout> cable;
-  cable.layout = layout;
-  for (int j = 0; j < p; ++j) cable.exit_height.push_back(s.robot.bases[j].exit_height);
-  cable.length_min = s.robot.cables.length_min;
-  cable.length_max = s.robot.cables.length_max;
-  problem->AddConstraint(Block("cable_length", std::move(cable)));
-
-  detail::BaseDistanceElement<Layout> distance{layout, {}, s.robot.min_base_distance};
-  for (int h = 0; h < p; ++h) {
-    for (int j = h + 1; j < p; ++j) distance.pairs.emplace_back(h, j);
-  }
-  problem->AddConstraint(Block("base_distance", std::move(distance)));
-
-  detail::ClearanceElement<Layout> clearance;
-  clearance.layout = layout;
-  bool any_region = false;
-  for (int j = 0; j < p; ++j) {
-    clearance.regions.push_back(MakeKeepOutRegions(env, Inflation(s.robot.bases[j], env)));
-    any_region = any_region || !clearance.regions.back().empty();
-  }
-  clearance.lower.assign(clearance.num_elements(), 1.0);
-  if (!tight.clearance_margin.empty()) {
-    // rho grows by distance / semi-axis away from a region, so a margin over the smallest
-    // semi-axis is at least that margin in distance from every region.
-    std::vector<double> smallest(p, nlp::kInfinity);
-    for (int j = 0; j < p; ++j) {
-      for (const KeepOutRegion& r : clearance.regions[j])
-        smallest[j] = std::min(smallest[j], r.semi_axes.minCoeff());
-    }
-    for (int e = 0; e < clearance.num_elements(); ++e) {
-      const int j = clearance.Base(e);
-      clearance.lower[e] += tight.clearance_margin[clearance.Point(e) + 1][j] / smallest[j];
-    }
-  }
-  if (any_region) problem->AddConstraint(Block("clearance", std::move(clearance)));
-
-  detail::TippingElement<Layout> tipping{layout, {}, {}, {}};
-  for (int j = 0; j < p; ++j) {
-    tipping.tipping.push_back(model.tipping(j));
-    tipping.heading.push_back(DirectionOf(spec.start[Config::Heading(j)]));
-    for (int o = 0; o < static_cast<int>(model.tipping(j).edges.size()); ++o) {
-      tipping.base_edge.emplace_back(j, o);
-    }
-  }
-  problem->AddConstraint(Block("tipping", std::move(tipping)));
-  problem->AddConstraint(WrenchBlockFor(layout, model));
+  detail::AddPoseConstraints(
+      *problem, s, model, layout, detail::FixedHeadings(spec.start, p), [&](int q, int j) {
+        return tight.clearance_margin.empty() ? 0.0 : tight.clearance_margin[q + 1][j];
+      });
 
   problem->AddCost(Block("margin",
                          detail::MarginCostElement<Layout>{layout, n - 1, spec.weight_margin},
@@ -221,22 +132,25 @@ void FillInitialPoint(const Scenario& s, const WrenchModel& model,
       const int k = TranscriptionLayout::ConfigComponent(c);
       x[layout.Velocity(i, c)] = (nodes[i][k] - nodes[i - 1][k]) / dt;
     }
-    double margin = std::numeric_limits<double>::infinity();
     // The bases keep their start headings (the paper's state has none).
     Eigen::VectorXd config = nodes[i];
     for (int j = 0; j < layout.num_bases; ++j)
       config[Config::Heading(j)] = nodes[0][Config::Heading(j)];
-    const PoseEvaluation e = model.Evaluate(config);
-    for (int j = 0; j < layout.num_bases; ++j) {
-      const double hi = std::clamp(e.cables[j].interval.hi, s.robot.cables.tension_min,
-                                   s.robot.cables.tension_max);
-      x[layout.Capacity(i, j)] = hi;
-    }
-    if (!e.interval_empty) margin = e.margin.value;
-    // The smoothed facets are at most eps/2 per cable below the exact ones.
-    margin -= 0.5 * kFacetSmoothing * layout.num_bases * s.robot.cables.tension_max;
-    x[layout.Margin(i)] = std::max(0.0, std::isfinite(margin) ? margin : 0.0);
+    FillWrenchGuess(s, model, config, &x[layout.Capacity(i, 0)], &x[layout.Margin(i)]);
   }
+}
+
+void FillWrenchGuess(const Scenario& s, const WrenchModel& model, const Eigen::VectorXd& config,
+                     double* capacities, double* margin) {
+  const PoseEvaluation e = model.Evaluate(config);
+  for (int j = 0; j < model.num_cables(); ++j) {
+    capacities[j] =
+        std::clamp(e.cables[j].interval.hi, s.robot.cables.tension_min, s.robot.cables.tension_max);
+  }
+  double mu = e.interval_empty ? std::numeric_limits<double>::infinity() : e.margin.value;
+  // The smoothed facets are at most eps/2 per cable below the exact ones.
+  mu -= 0.5 * kFacetSmoothing * model.num_cables() * s.robot.cables.tension_max;
+  *margin = std::max(0.0, std::isfinite(mu) ? mu : 0.0);
 }
 
 std::vector<Eigen::VectorXd> NodesOf(const TranscriptionLayout& layout, const double* x,

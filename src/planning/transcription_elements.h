@@ -3,10 +3,14 @@
 #pragma once
 
 #include <concepts>
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "mcdpr/model/geometry.h"
 #include "mcdpr/nlp/element_component.h"
+#include "mcdpr/nlp/problem.h"
 #include "mcdpr/planning/keep_out_region.h"
 #include "mcdpr/planning/transcription.h"
 #include "mcdpr/wrench/available_wrench_set.h"
@@ -285,5 +289,116 @@ struct BaseMotionCostElement {
   }
   std::string Label(int e, int) const { return Step(Node(e)) + ": base motion cost"; }
 };
+
+template <class E>
+std::unique_ptr<nlp::Component> Block(const std::string& name, E element,
+                                      nlp::Sum sum = nlp::Sum::kNo) {
+  return std::make_unique<nlp::ElementComponent<E>>(name, std::move(element), sum);
+}
+
+inline std::vector<Eigen::Vector3d> RwsVertices(const RequiredWrenchSet& rws) {
+  std::vector<Eigen::Vector3d> vertices;
+  if (rws.half_width.isZero()) return {rws.center};
+  for (int corner = 0; corner < 8; ++corner) {
+    Eigen::Vector3d v = rws.center;
+    for (int a = 0; a < 3; ++a) v[a] += ((corner >> a) & 1 ? 1 : -1) * rws.half_width[a];
+    vertices.push_back(v);
+  }
+  return vertices;
+}
+
+template <PointLayout L, int M>
+std::unique_ptr<nlp::Component> WrenchBlock(const L& layout, const WrenchModel& model) {
+  WrenchMarginElement<L, M> e;
+  e.layout = layout;
+  for (int j = 0; j < M; ++j) e.exit_height.push_back(model.exit_height(j));
+  e.tension_min = model.tension_min();
+  e.vertices = RwsVertices(model.rws());
+  return Block("wrench_margin", std::move(e));
+}
+
+template <PointLayout L>
+std::unique_ptr<nlp::Component> WrenchBlockFor(const L& layout, const WrenchModel& model) {
+  switch (layout.bases()) {
+    case 3:
+      return WrenchBlock<L, 3>(layout, model);
+    case 4:
+      return WrenchBlock<L, 4>(layout, model);
+    case 5:
+      return WrenchBlock<L, 5>(layout, model);
+    case 6:
+      return WrenchBlock<L, 6>(layout, model);
+    case 7:
+      return WrenchBlock<L, 7>(layout, model);
+    case 8:
+      return WrenchBlock<L, 8>(layout, model);
+    default:
+      throw std::logic_error("WrenchBlockFor: unsupported base count");
+  }
+}
+
+// The headings of a configuration's bases, for a layout without heading variables.
+inline std::vector<HeadingDirection<double>> FixedHeadings(const Eigen::VectorXd& config, int p) {
+  std::vector<HeadingDirection<double>> out;
+  for (int j = 0; j < p; ++j) out.push_back(DirectionOf(config[Config::Heading(j)]));
+  return out;
+}
+
+// The paper's pose constraints at every point of the layout (Eqs. 5-8, 16-18): cable_length,
+// base_distance, clearance (with clearance_margin(point, base) m of extra distance; omitted when
+// there is nothing to clear), tipping and wrench_margin.
+template <PointLayout L, class ClearanceMargin>
+void AddPoseConstraints(nlp::Problem& problem, const Scenario& s, const WrenchModel& model,
+                        const L& layout,
+                        const std::vector<HeadingDirection<double>>& fixed_headings,
+                        ClearanceMargin&& clearance_margin) {
+  const int p = s.robot.num_bases();
+  const Environment& env = s.environment;
+  CableLengthElement<L> cable;
+  cable.layout = layout;
+  for (int j = 0; j < p; ++j) cable.exit_height.push_back(s.robot.bases[j].exit_height);
+  cable.length_min = s.robot.cables.length_min;
+  cable.length_max = s.robot.cables.length_max;
+  problem.AddConstraint(Block("cable_length", std::move(cable)));
+
+  BaseDistanceElement<L> distance{layout, {}, s.robot.min_base_distance};
+  for (int h = 0; h < p; ++h) {
+    for (int j = h + 1; j < p; ++j) distance.pairs.emplace_back(h, j);
+  }
+  problem.AddConstraint(Block("base_distance", std::move(distance)));
+
+  ClearanceElement<L> clearance;
+  clearance.layout = layout;
+  bool any_region = false;
+  for (int j = 0; j < p; ++j) {
+    clearance.regions.push_back(MakeKeepOutRegions(env, Inflation(s.robot.bases[j], env)));
+    any_region = any_region || !clearance.regions.back().empty();
+  }
+  clearance.lower.assign(clearance.num_elements(), 1.0);
+  {
+    // rho grows by distance / semi-axis away from a region, so a margin over the smallest
+    // semi-axis is at least that margin in distance from every region.
+    std::vector<double> smallest(p, nlp::kInfinity);
+    for (int j = 0; j < p; ++j) {
+      for (const KeepOutRegion& r : clearance.regions[j])
+        smallest[j] = std::min(smallest[j], r.semi_axes.minCoeff());
+    }
+    for (int e = 0; e < clearance.num_elements(); ++e) {
+      const int j = clearance.Base(e);
+      clearance.lower[e] += clearance_margin(clearance.Point(e), j) / smallest[j];
+    }
+  }
+  if (any_region) problem.AddConstraint(Block("clearance", std::move(clearance)));
+
+  TippingElement<L> tipping{layout, {}, fixed_headings, {}};
+  for (int j = 0; j < p; ++j) {
+    tipping.tipping.push_back(model.tipping(j));
+    for (int o = 0; o < static_cast<int>(model.tipping(j).edges.size()); ++o) {
+      tipping.base_edge.emplace_back(j, o);
+    }
+  }
+  problem.AddConstraint(Block("tipping", std::move(tipping)));
+  problem.AddConstraint(WrenchBlockFor(layout, model));
+}
 
 }  // namespace mcdpr::detail

@@ -1,6 +1,7 @@
 #include "mcdpr/planning/transcription_planner.h"
 
 #include "../common/format.h"
+#include "mcdpr/planning/drive_transcription.h"
 #include "mcdpr/planning/initial_guess.h"
 #include "mcdpr/planning/transcription.h"
 
@@ -26,6 +27,10 @@ PlanStatus StatusOf(SolverStatus solver, bool constraints_hold) {
 }
 
 }  // namespace
+
+std::string ToString(Formulation formulation) {
+  return formulation == Formulation::kDrive ? "drive" : "paper";
+}
 
 std::vector<Violation> UnreachableWaypoints(const Scenario& s) {
   std::vector<Violation> out;
@@ -58,10 +63,14 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
     return plan;
   }
 
-  TranscriptionLayout layout;
   TranscriptionSpec spec = TaskSpec(s);
   spec.tightening = options.tightening;
-  const std::unique_ptr<nlp::Problem> problem = BuildTranscription(s, model, spec, &layout);
+  TranscriptionLayout layout;
+  DriveLayout drive_layout;
+  const bool drive = formulation_ == Formulation::kDrive;
+  const std::unique_ptr<nlp::Problem> problem =
+      drive ? BuildDriveTranscription(s, model, spec, &drive_layout)
+            : BuildTranscription(s, model, spec, &layout);
   InitialGuess guess;
   if (options.warm_start) {
     guess = {*options.warm_start, "warm start"};
@@ -74,7 +83,12 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
     quiet.on_iteration = [&options](const IterationInfo&) { return !options.stopped(); };
     guess = RoutedGuess(s, model, solver_, quiet);
   }
-  FillInitialPoint(s, model, layout, guess.nodes, spec.dt, problem->initial_point());
+  if (drive) {
+    FillDriveInitialPoint(s, model, drive_layout, guess.nodes, options.warm_start_drive,
+                          problem->initial_point());
+  } else {
+    FillInitialPoint(s, model, layout, guess.nodes, spec.dt, problem->initial_point());
+  }
 
   SolverOptions solve_options = options.solver;
   solve_options.on_iteration = [&options](const IterationInfo& it) {
@@ -83,15 +97,20 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
   };
   const SolverResult result = solver_(*problem, solve_options);
 
-  Plan plan = MakePlan(
-      s, model, result.x.empty() ? guess.nodes : NodesOf(layout, result.x.data(), spec.start));
+  std::vector<Eigen::VectorXd> nodes = guess.nodes;
+  if (!result.x.empty())
+    nodes = drive ? DriveNodesOf(drive_layout, result.x.data())
+                  : NodesOf(layout, result.x.data(), spec.start);
+  Plan plan = MakePlan(s, model, nodes);
+  if (drive && !result.x.empty()) plan.drive = DriveRatesOf(drive_layout, result.x.data());
   plan.planner = name();
   plan.initial_guess = guess.method;
   plan.solver = {result.solver, result.iterations, result.wall_time_s, result.message};
   plan.status = StatusOf(result.status, plan.violations.empty());
-  if (!Planned(plan.status) && !Converged(result.status)) {
+  if (!drive && !Planned(plan.status) && !Converged(result.status)) {
     // Stopped early (a limit, an interruption, a failure) on an iterate that breaks a constraint:
-    // the initial guess is the best feasible point known when it meets every constraint.
+    // the initial guess is the best feasible point known when it meets every constraint. (Not for
+    // differential-drive bases: node positions alone are no motion they can drive.)
     Plan fallback = MakePlan(s, model, guess.nodes);
     if (fallback.violations.empty()) {
       fallback.planner = name();

@@ -73,6 +73,88 @@ std::vector<int> OrderingSets(int n, const std::vector<int>& col_ptr,
   return sets;
 }
 
+// The elimination order (ikeep[k]: the row eliminated k-th). LDL does not pivot, so the order
+// must give every row a nonzero pivot: slacks first (positive), which gives each inequality row
+// a negative one; each equality row right after a variable it couples to (its partner, from a
+// greedy matching: the variable's positive pivot gives the row a negative one). Minimum degree
+// (CAMD) orders the slacks, then the variables, inequality rows and (variable, equality row)
+// pairs as single nodes, then the equality rows left without a partner. Ordering every equality
+// row after every variable instead fills the factor of a transcription whose rows are mostly
+// equalities (each node linked to the next): 0.9 s a factorization for 15 000 rows.
+bool ConstrainedOrder(int n, const std::vector<int>& col_ptr, const std::vector<int>& row_idx,
+                      const std::vector<int>& sets, int* ikeep) {
+  const long primal = t_blocks->free_variables;
+  constexpr int kNone = -1;
+  std::vector<int> equalities_of(primal, 0);  // equality rows touching each variable
+  std::vector<int> rows;
+  for (int r = 0; r < n; ++r) {
+    if (sets[r] != 2) continue;
+    rows.push_back(r);
+    for (int q = col_ptr[r]; q < col_ptr[r + 1]; ++q) {
+      if (row_idx[q] < primal) ++equalities_of[row_idx[q]];
+    }
+  }
+  auto candidates = [&](int r) {
+    int count = 0;
+    for (int q = col_ptr[r]; q < col_ptr[r + 1]; ++q) count += row_idx[q] < primal;
+    return count;
+  };
+  // Rows with the fewest variables choose first; each takes its free variable that touches the
+  // fewest equality rows (ties: the lowest index), so that the matching is deterministic.
+  std::stable_sort(rows.begin(), rows.end(),
+                   [&](int a, int b) { return candidates(a) < candidates(b); });
+  std::vector<int> partner(n, kNone);
+  for (int r : rows) {
+    int best = kNone;
+    for (int q = col_ptr[r]; q < col_ptr[r + 1]; ++q) {
+      const int v = row_idx[q];
+      if (v >= primal || partner[v] != kNone) continue;
+      if (best == kNone || equalities_of[v] < equalities_of[best] ||
+          (equalities_of[v] == equalities_of[best] && v < best))
+        best = v;
+    }
+    if (best != kNone) partner[best] = r, partner[r] = best;
+  }
+  // The quotient graph: a matched row joins its variable's node.
+  std::vector<int> node(n), first(n, kNone);
+  int count = 0;
+  for (int i = 0; i < n; ++i) {
+    if (sets[i] == 2 && partner[i] != kNone) continue;
+    node[i] = count;
+    first[count++] = i;
+    if (i < primal && partner[i] != kNone) node[partner[i]] = node[i];
+  }
+  std::vector<std::vector<int>> adjacent(count);
+  for (int i = 0; i < n; ++i) {
+    for (int q = col_ptr[i]; q < col_ptr[i + 1]; ++q) {
+      if (node[row_idx[q]] != node[i]) adjacent[node[i]].push_back(node[row_idx[q]]);
+    }
+  }
+  std::vector<int> ptr(count + 1, 0), idx, node_sets(count);
+  for (int c = 0; c < count; ++c) {
+    std::sort(adjacent[c].begin(), adjacent[c].end());
+    adjacent[c].erase(std::unique(adjacent[c].begin(), adjacent[c].end()), adjacent[c].end());
+    idx.insert(idx.end(), adjacent[c].begin(), adjacent[c].end());
+    ptr[c + 1] = static_cast<int>(idx.size());
+    node_sets[c] = sets[first[c]];
+  }
+  if (idx.empty()) idx.push_back(0);  // CAMD reads Ai even when there are no entries
+  double control[CAMD_CONTROL], camd_info[CAMD_INFO];
+  camd_defaults(control);
+  control[CAMD_DENSE] = -1;  // a "dense" node would be moved past the unmatched equality rows
+  std::vector<int> order(count);
+  const int status =
+      camd_order(count, ptr.data(), idx.data(), order.data(), control, camd_info, node_sets.data());
+  if (status != CAMD_OK && status != CAMD_OK_BUT_JUMBLED) return false;
+  int k = 0;
+  for (int c : order) {
+    const int i = first[c];
+    ikeep[k++] = i;
+    if (i < primal && partner[i] != kNone) ikeep[k++] = partner[i];
+  }
+  return k == n;
+}
+
 // Both triangles of the symmetric matrix given by its (1-based) triplets, in compressed columns;
 // `values` may be null for the pattern alone. Duplicates stay (LDL sums them). `cursor`: n ints.
 void FullColumns(int n, int nz, const ipfint* irn, const ipfint* icn, const double* values,
@@ -124,12 +206,7 @@ void Ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*
   FullColumns(n, nz, irn, icn, nullptr, col_ptr.data(), row_idx.data(), nullptr, cursor.data());
   const std::vector<int> sets = OrderingSets(n, col_ptr, row_idx);
   if (sets.empty()) return fail(kBadOrder);
-  double control[CAMD_CONTROL], camd_info[CAMD_INFO];
-  camd_defaults(control);
-  control[CAMD_DENSE] = -1;  // a "dense" row would be moved past the equality rows
-  const int status =
-      camd_order(n, col_ptr.data(), row_idx.data(), ikeep, control, camd_info, sets.data());
-  if (status != CAMD_OK && status != CAMD_OK_BUT_JUMBLED) return fail(kBadOrder);
+  if (!ConstrainedOrder(n, col_ptr, row_idx, sets, ikeep)) return fail(kBadOrder);
   std::vector<int> l_ptr(n + 1), parent(n), l_count(n), flag(n), inverse(n);
   ldl_symbolic(n, col_ptr.data(), row_idx.data(), l_ptr.data(), parent.data(), l_count.data(),
                flag.data(), ikeep, inverse.data());

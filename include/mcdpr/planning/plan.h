@@ -37,6 +37,17 @@ struct Violation {
   int component = -1;
 };
 
+// The rates at one node of a differential-drive plan (docs/formulation.md): with the node
+// configurations they define the whole motion (trajectory/drive_kinematics.h).
+struct WheelState {
+  double left = 0, right = 0;                            // wheel speeds, rad/s
+  double left_acceleration = 0, right_acceleration = 0;  // rad/s^2
+};
+struct DriveNode {
+  Eigen::Vector3d platform_velocity = Eigen::Vector3d::Zero();  // F0, m/s
+  std::vector<WheelState> wheels;                               // per base
+};
+
 struct SolverSummary {
   std::string name;
   int iterations = 0;
@@ -49,7 +60,11 @@ struct Plan {
   std::string planner;
   PlanStatus status = PlanStatus::kFailed;
   double dt = 0;
-  std::vector<Eigen::VectorXd> nodes;     // all N states, node 1 first
+  std::vector<Eigen::VectorXd> nodes;  // all N configurations, node 1 first
+  // Per node, for a plan of differential-drive bases whose motion the NLP constrained between
+  // the nodes; empty for bases planned as points (the paper's formulation, the greedy planner),
+  // whose motion is the spline through the nodes (motion_profile.h).
+  std::vector<DriveNode> drive;
   std::vector<double> margins;            // exact mu per node, N (-inf: AWS empty)
   std::vector<Eigen::VectorXd> tensions;  // one feasible tension vector per node (empty if none)
   double objective = 0;                   // Eq. (13) over nodes 2..N with the exact margins

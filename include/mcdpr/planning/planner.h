@@ -29,6 +29,8 @@ struct PlannerOptions {
   Tightening tightening;
   // Start from these node states (N of them, e.g. an earlier plan) instead of the built-in guess.
   std::optional<std::vector<Eigen::VectorXd>> warm_start;
+  // With a warm start: the rates of a differential-drive plan (Plan::drive), or empty.
+  std::vector<DriveNode> warm_start_drive;
   // Progress of the main solve (iteration, objective, violation); return false to stop.
   std::function<bool(const IterationInfo&)> on_iteration;
   // Asked during every solve (the initial guess's too) and between them; false stops the planner

@@ -57,6 +57,11 @@ void FillInitialPoint(const Scenario& scenario, const WrenchModel& model,
                       const TranscriptionLayout& layout, const std::vector<Eigen::VectorXd>& nodes,
                       double dt, std::vector<double>& x);
 
+// A point's capacities (p of them, contiguous: at their tipping limits) and margin (the smoothed
+// facet minimum, kept >= 0) for configuration `config`.
+void FillWrenchGuess(const Scenario& scenario, const WrenchModel& model,
+                     const Eigen::VectorXd& config, double* capacities, double* margin);
+
 // Size of the NLP of a task: every block is per node, so it is extrapolated exactly from the
 // transcriptions of 2 and 3 nodes (built without waypoints, in milliseconds).
 struct TranscriptionSize {

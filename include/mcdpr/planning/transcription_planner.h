@@ -1,19 +1,30 @@
-// The direct-transcription planner of Section III.A: builds the NLP of transcription.h, starts it
-// from the routed guess (or a warm start) and solves it with the given NLP solver.
+// The direct-transcription planner: builds the NLP of its formulation, starts it from the routed
+// guess (or a warm start) and solves it with the given NLP solver.
 #pragma once
+
+#include <string>
 
 #include "mcdpr/planning/planner.h"
 
 namespace mcdpr {
 
+enum class Formulation {
+  kDrive,  // differential-drive bases, the motion between the nodes constrained (default)
+  kPaper,  // the paper's Eqs. 9-19: bases as points, constraints at the nodes (transcription.h)
+};
+std::string ToString(Formulation formulation);  // "drive", "paper"
+
 class TranscriptionPlanner : public Planner {
  public:
-  explicit TranscriptionPlanner(NlpSolver solver) : solver_(std::move(solver)) {}
+  explicit TranscriptionPlanner(NlpSolver solver, Formulation formulation = Formulation::kDrive)
+      : solver_(std::move(solver)), formulation_(formulation) {}
   std::string name() const override { return "transcription"; }
+  Formulation formulation() const { return formulation_; }
   Plan Solve(const Scenario& scenario, const PlannerOptions& options) const override;
 
  private:
   NlpSolver solver_;
+  Formulation formulation_;
 };
 
 // Violations that no plan can avoid, found before solving (e.g. a waypoint below the cables'

@@ -1,0 +1,321 @@
+#include "mcdpr/planning/drive_transcription.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "../common/format.h"
+#include "drive_elements.h"
+#include "transcription_elements.h"
+
+namespace mcdpr {
+namespace {
+
+using detail::Block;
+
+// The node whose tightening applies at point q: its own, or for an interior point the nearer
+// end of its interval.
+int NodeOfPoint(const DriveLayout& l, int q) {
+  if (l.IsNode(q)) return q + 1;
+  return l.IntervalOf(q) + (l.FractionOf(q) > 0.5 ? 1 : 0);
+}
+
+double Tightened(const std::vector<Eigen::VectorXd>& per_node, int node, int c, double value,
+                 double neutral) {
+  return per_node.empty() ? neutral : per_node[node][c] * value;
+}
+
+}  // namespace
+
+std::string DriveLayout::PointName(int q) const {
+  if (IsNode(q)) return "step " + std::to_string(q + 2);
+  const int k = IntervalOf(q);
+  return "t = " + detail::FormatNumber(PointTime(q), 4) + " s (steps " + std::to_string(k + 1) +
+         "-" + std::to_string(k + 2) + ")";
+}
+
+drive::WheelGeometry WheelGeometryOf(const BaseSpec& base) {
+  return {base.wheel_radius, base.wheel_separation};
+}
+
+std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const WrenchModel& model,
+                                                      const TranscriptionSpec& spec,
+                                                      DriveLayout* layout_out) {
+  const int p = s.robot.num_bases();
+  const int n = spec.num_nodes;
+  if (p < 3 || p > kMaxPlannerBases) {
+    throw std::invalid_argument("the planner supports 3 to " + std::to_string(kMaxPlannerBases) +
+                                " bases (the scenario has " + std::to_string(p) + ")");
+  }
+  const Tightening& tight = spec.tightening;
+  for (const auto* per_node : {&tight.speed_scale, &tight.bound_margin, &tight.clearance_margin}) {
+    if (!per_node->empty() && static_cast<int>(per_node->size()) != n)
+      throw std::invalid_argument("tightening: one entry per node expected");
+  }
+  auto problem = std::make_unique<nlp::Problem>();
+  DriveLayout l;
+  l.num_nodes = n;
+  l.num_bases = p;
+  l.dt = spec.dt;
+  l.platform = problem->AddVariables("platform", n * DriveLayout::kPlatformPerNode);
+  for (const BaseSpec& b : s.robot.bases)
+    l.base_sets.push_back(problem->AddVariables("base " + b.name, n * DriveLayout::kBasePerNode));
+  const int interior_points = l.num_points() - (n - 1);
+  l.interior_configs = problem->AddVariables("interior", interior_points * Config::Size(p));
+  l.capacities = problem->AddVariables("capacities", l.num_points() * p);
+  l.margins = problem->AddVariables("margins", l.num_points());
+
+  auto& lo = problem->variable_lower();
+  auto& hi = problem->variable_upper();
+  auto fix = [&](int v, double value) { lo[v] = hi[v] = value; };
+  auto bound = [&](int v, double low, double high) {
+    lo[v] = low;
+    hi[v] = high;
+  };
+  const Environment& env = s.environment;
+  // The floor and platform_z bounds of configuration component c at point q, with the margin.
+  auto position_bounds = [&](int q, int c, int v) {
+    const int j = Config::BaseOfComponent(c);
+    const int axis = j < 0 ? c : c - Config::Base(j);
+    double low = axis < 2 ? env.floor_min[axis] : s.planner.platform_z_min;
+    double high = axis < 2 ? env.floor_max[axis] : s.planner.platform_z_max;
+    if (!tight.bound_margin.empty()) {
+      const double margin = std::min(tight.bound_margin[NodeOfPoint(l, q)][c], 0.5 * (high - low));
+      low += margin;
+      high -= margin;
+    }
+    bound(v, low, high);
+  };
+  for (int i = 0; i < n; ++i) {
+    const bool end = i == 0 || i == n - 1;
+    for (int a = 0; a < 3; ++a) {
+      const double vmax =
+          Tightened(tight.speed_scale, i, a, spec.max_speed_platform, spec.max_speed_platform);
+      if (end) {
+        fix(l.Velocity(i, a), 0.0);
+      } else {
+        bound(l.Velocity(i, a), -vmax, vmax);
+      }
+      if (i == 0) {
+        fix(l.Position(i, a), spec.start[Config::Platform(a)]);
+      } else {
+        position_bounds(i - 1, Config::Platform(a), l.Position(i, a));
+      }
+    }
+    for (int j = 0; j < p; ++j) {
+      const BaseSpec& b = s.robot.bases[j];
+      for (int c = 0; c < 3; ++c) {
+        const int k = c < 2 ? Config::Base(j, c) : Config::Heading(j);
+        if (i == 0) {
+          fix(l.Pose(i, j, c), spec.start[k]);
+        } else if (c < 2) {
+          position_bounds(i - 1, k, l.Pose(i, j, c));
+        }
+      }
+      // The paper's zero velocity and acceleration at both ends are the wheels' rest.
+      for (int w = 0; w < 4; ++w) {
+        const int v = l.WheelVar(i, j, DriveLayout::Wheel(w));
+        const double limit = w < 2 ? b.max_wheel_speed : b.max_wheel_acceleration;
+        if (end) {
+          fix(v, 0.0);
+        } else {
+          bound(v, -limit, limit);
+        }
+      }
+    }
+  }
+  for (int q = n - 1; q < l.num_points(); ++q) {
+    for (int a = 0; a < 3; ++a) position_bounds(q, Config::Platform(a), l.PlatformVar(q, a));
+    for (int j = 0; j < p; ++j) {
+      for (int a = 0; a < 2; ++a) position_bounds(q, Config::Base(j, a), l.BaseVar(q, j, a));
+    }
+  }
+  for (int q = 0; q < l.num_points(); ++q) {
+    lo[l.MarginVar(q)] = 0.0;
+    for (int j = 0; j < p; ++j)
+      bound(l.CapacityVar(q, j), s.robot.cables.tension_min, s.robot.cables.tension_max);
+  }
+  for (const auto& [node, position] : spec.platform_fixed) {
+    for (int a = 0; a < 3; ++a) fix(l.Position(node, a), position[a]);
+  }
+
+  problem->AddConstraint(Block("platform_c2", detail::PlatformC2Element{l}));
+  problem->AddConstraint(
+      Block("platform_end_acceleration", detail::PlatformEndAccelerationElement{l}));
+  detail::PlatformSpeedElement speed{l, {}};
+  for (int k = 0; k + 1 < n; ++k) {
+    for (int a = 0; a < 3; ++a) {
+      // The tighter of the interval's two nodes.
+      const double scale = tight.speed_scale.empty()
+                               ? 1.0
+                               : std::min(tight.speed_scale[k][a], tight.speed_scale[k + 1][a]);
+      speed.bound.push_back(scale * spec.max_speed_platform);
+    }
+  }
+  problem->AddConstraint(Block("platform_speed", std::move(speed)));
+  if (l.interior > 0)
+    problem->AddConstraint(Block("platform_interior", detail::PlatformInteriorElement{l}));
+
+  detail::BasePathElement path{l, {}};
+  detail::WheelBoundsElement wheels{l, s.robot.bases, {}};
+  for (const BaseSpec& b : s.robot.bases) path.geometry.push_back(WheelGeometryOf(b));
+  for (int e = 0; e < wheels.num_elements(); ++e) {
+    const int j = wheels.Base(e), k = wheels.Interval(e);
+    double scale = 1.0;
+    if (!tight.speed_scale.empty()) {
+      scale = std::min({tight.speed_scale[k][Config::Base(j, 0)],
+                        tight.speed_scale[k][Config::Base(j, 1)],
+                        tight.speed_scale[k + 1][Config::Base(j, 0)],
+                        tight.speed_scale[k + 1][Config::Base(j, 1)]});
+    }
+    wheels.speed_bound.push_back(scale * spec.max_speed_base);
+  }
+  problem->AddConstraint(Block("base_path", std::move(path)));
+  problem->AddConstraint(Block("wheel_bounds", std::move(wheels)));
+
+  detail::AddPoseConstraints(*problem, s, model, l, {}, [&](int q, int j) {
+    return tight.clearance_margin.empty() ? 0.0 : tight.clearance_margin[NodeOfPoint(l, q)][j];
+  });
+
+  problem->AddCost(Block("margin",
+                         detail::MarginCostElement<DriveLayout>{l, n - 1, spec.weight_margin},
+                         nlp::Sum::kYes));
+  problem->AddCost(Block("base_motion",
+                         detail::DriveBaseMotionCostElement{l, spec.weight_base_motion},
+                         nlp::Sum::kYes));
+  problem->AddCost(
+      Block("wheel_effort", detail::WheelEffortCostElement{l, kWheelEffortWeight}, nlp::Sum::kYes));
+  if (layout_out) *layout_out = l;
+  return problem;
+}
+
+namespace {
+
+double Unwrapped(double angle, double near) {
+  return near + std::remainder(angle - near, 2 * M_PI);
+}
+
+// Headings along a base's node path: the direction of travel at each node, or its opposite when
+// that turns less; held where the base does not move.
+std::vector<double> PathHeadings(const std::vector<Eigen::VectorXd>& nodes, int j) {
+  const int n = static_cast<int>(nodes.size());
+  std::vector<double> heading(n, nodes[0][Config::Heading(j)]);
+  constexpr double kStill = 1e-4;  // m between neighbouring nodes
+  for (int i = 1; i < n; ++i) {
+    const Eigen::Vector2d d =
+        Config::BaseOf(nodes[std::min(i + 1, n - 1)], j) - Config::BaseOf(nodes[i - 1], j);
+    heading[i] = heading[i - 1];
+    if (i == n - 1 || d.norm() < kStill) continue;
+    const double forward = Unwrapped(std::atan2(d.y(), d.x()), heading[i - 1]);
+    const double backward = Unwrapped(forward + M_PI, heading[i - 1]);
+    heading[i] = std::abs(forward - heading[i - 1]) <= std::abs(backward - heading[i - 1])
+                     ? forward
+                     : backward;
+  }
+  return heading;
+}
+
+}  // namespace
+
+void FillDriveInitialPoint(const Scenario& s, const WrenchModel& model, const DriveLayout& l,
+                           const std::vector<Eigen::VectorXd>& nodes,
+                           const std::vector<DriveNode>& drive, std::vector<double>& x) {
+  const int n = l.num_nodes, p = l.num_bases;
+  const double h = l.dt;
+  const bool given = static_cast<int>(drive.size()) == n;
+  std::vector<Eigen::VectorXd> config = nodes;
+  for (int j = 0; j < p; ++j) {
+    const std::vector<double> heading = PathHeadings(nodes, j);
+    for (int i = 0; i < n; ++i) {
+      if (!given) config[i][Config::Heading(j)] = heading[i];
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const int prev = std::max(0, i - 1), next = std::min(n - 1, i + 1);
+    const double span = (next - prev) * h;
+    for (int a = 0; a < 3; ++a) {
+      x[l.Position(i, a)] = config[i][Config::Platform(a)];
+      x[l.Velocity(i, a)] =
+          given ? drive[i].platform_velocity[a]
+                : (i == 0 || i == n - 1 ? 0.0 : (config[next][a] - config[prev][a]) / span);
+    }
+    for (int j = 0; j < p; ++j) {
+      const BaseSpec& b = s.robot.bases[j];
+      x[l.Pose(i, j, 0)] = config[i][Config::Base(j, 0)];
+      x[l.Pose(i, j, 1)] = config[i][Config::Base(j, 1)];
+      x[l.Pose(i, j, 2)] = config[i][Config::Heading(j)];
+      WheelState w;
+      if (given) {
+        w = drive[i].wheels[j];
+      } else if (i > 0 && i < n - 1) {
+        const Eigen::Vector2d d = Config::BaseOf(config[next], j) - Config::BaseOf(config[prev], j);
+        const double theta = config[i][Config::Heading(j)];
+        const double v = d.dot(Eigen::Vector2d(std::cos(theta), std::sin(theta))) / span;
+        const double turn =
+            (config[next][Config::Heading(j)] - config[prev][Config::Heading(j)]) / span;
+        const double half = 0.5 * b.wheel_separation * turn;
+        w.left = std::clamp((v - half) / b.wheel_radius, -b.max_wheel_speed, b.max_wheel_speed);
+        w.right = std::clamp((v + half) / b.wheel_radius, -b.max_wheel_speed, b.max_wheel_speed);
+      }
+      x[l.WheelVar(i, j, DriveLayout::kLeftSpeed)] = w.left;
+      x[l.WheelVar(i, j, DriveLayout::kRightSpeed)] = w.right;
+      x[l.WheelVar(i, j, DriveLayout::kLeftAcceleration)] = w.left_acceleration;
+      x[l.WheelVar(i, j, DriveLayout::kRightAcceleration)] = w.right_acceleration;
+    }
+  }
+  // Interior points halfway along their interval.
+  for (int q = n - 1; q < l.num_points(); ++q) {
+    const int k = l.IntervalOf(q);
+    const double f = l.FractionOf(q);
+    const Eigen::VectorXd c = (1 - f) * config[k] + f * config[k + 1];
+    for (int i = 0; i < c.size(); ++i) x[l.InteriorConfig(q, i)] = c[i];
+  }
+  for (int q = 0; q < l.num_points(); ++q) {
+    Eigen::VectorXd c(Config::Size(p));
+    for (int a = 0; a < 3; ++a) c[Config::Platform(a)] = x[l.PlatformVar(q, a)];
+    for (int j = 0; j < p; ++j) {
+      for (int a = 0; a < 2; ++a) c[Config::Base(j, a)] = x[l.BaseVar(q, j, a)];
+      c[Config::Heading(j)] = x[l.HeadingVar(q, j)];
+    }
+    FillWrenchGuess(s, model, c, &x[l.CapacityVar(q, 0)], &x[l.MarginVar(q)]);
+  }
+}
+
+std::vector<Eigen::VectorXd> DriveNodesOf(const DriveLayout& l, const double* x) {
+  std::vector<Eigen::VectorXd> nodes(l.num_nodes, Eigen::VectorXd(Config::Size(l.num_bases)));
+  for (int i = 0; i < l.num_nodes; ++i) {
+    for (int a = 0; a < 3; ++a) nodes[i][Config::Platform(a)] = x[l.Position(i, a)];
+    for (int j = 0; j < l.num_bases; ++j) {
+      for (int a = 0; a < 2; ++a) nodes[i][Config::Base(j, a)] = x[l.Pose(i, j, a)];
+      nodes[i][Config::Heading(j)] = x[l.Pose(i, j, 2)];
+    }
+  }
+  return nodes;
+}
+
+std::vector<DriveNode> DriveRatesOf(const DriveLayout& l, const double* x) {
+  std::vector<DriveNode> out(l.num_nodes);
+  for (int i = 0; i < l.num_nodes; ++i) {
+    for (int a = 0; a < 3; ++a) out[i].platform_velocity[a] = x[l.Velocity(i, a)];
+    for (int j = 0; j < l.num_bases; ++j) {
+      out[i].wheels.push_back({x[l.WheelVar(i, j, DriveLayout::kLeftSpeed)],
+                               x[l.WheelVar(i, j, DriveLayout::kRightSpeed)],
+                               x[l.WheelVar(i, j, DriveLayout::kLeftAcceleration)],
+                               x[l.WheelVar(i, j, DriveLayout::kRightAcceleration)]});
+    }
+  }
+  return out;
+}
+
+drive::BaseInterval<double> BaseIntervalOf(const std::vector<Eigen::VectorXd>& nodes,
+                                           const std::vector<DriveNode>& drive, int k, int j) {
+  const WheelState& a = drive[k].wheels[j];
+  const WheelState& b = drive[k + 1].wheels[j];
+  return {nodes[k][Config::Base(j, 0)],
+          nodes[k][Config::Base(j, 1)],
+          nodes[k][Config::Heading(j)],
+          {a.left, a.left_acceleration, b.left, b.left_acceleration},
+          {a.right, a.right_acceleration, b.right, b.right_acceleration}};
+}
+
+}  // namespace mcdpr
