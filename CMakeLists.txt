@@ -63,6 +63,7 @@ add_library(mcdpr_core
   src/planning/transcription_planner.cpp
   src/trajectory/cubic_spline.cpp
   src/trajectory/motion_profile.cpp
+  src/trajectory/drive_profile.cpp
   src/trajectory/robot_commands.cpp
   src/trajectory/motion_check.cpp
   src/trajectory/motion_planning.cpp

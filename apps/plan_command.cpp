@@ -23,7 +23,9 @@ int RunPlan(const PlanOptions& o) {
   const Scenario scenario = LoadTask(o.scenario, o.planning);
   PlannerOptions options = MakePlannerOptions(o.planning);
   if (!o.init.empty()) {
-    options.warm_start = io::ReadPlanNodes(o.init, scenario.robot.num_bases());
+    io::PlanFile init = io::ReadPlanFile(o.init, scenario.robot.num_bases());
+    options.warm_start = std::move(init.nodes);
+    options.warm_start_drive = std::move(init.drive);
     if (static_cast<int>(options.warm_start->size()) != scenario.task.steps) {
       throw io::ScenarioError(o.init + ": nodes: has " +
                               std::to_string(options.warm_start->size()) +

@@ -116,9 +116,11 @@ int RunSimulate(const SimulateOptions& o) {
   task = Resampled(task, static_cast<int>(file.nodes.size()), file.dt);
   std::erase_if(task.task.waypoints,
                 [&task](const Waypoint& w) { return w.step > task.task.steps; });
-  const MotionPlan motion =
-      ProfilePlan(task, MakePlan(task, WrenchModelOf(task), file.nodes), o.rate);
+  Plan plan = MakePlan(task, WrenchModelOf(task), file.nodes);
+  plan.drive = file.drive;
+  const MotionPlan motion = ProfilePlan(task, std::move(plan), o.rate);
   sim::SimulationOptions options = o.sim;
+  options.base_motion = motion.base_motion;
   options.keep_going = [] { return !Interrupted(); };
   const sim::SimulationResult r = sim::Simulate(task, motion.samples, motion.commands, options);
   if (r.summary.interrupted) {

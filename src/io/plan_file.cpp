@@ -19,6 +19,7 @@ nlohmann::json PlanToJson(const Scenario& s, const Plan& plan) {
   j["format"] = "mcdpr-plan/1";
   j["scenario"] = s.name;
   j["planner"] = plan.planner;
+  j["base_model"] = plan.drive.empty() ? "points" : "differential_drive";
   j["status"] = ToString(plan.status);
   j["objective"] = Finite(plan.objective);
   j["dt"] = plan.dt;
@@ -40,6 +41,17 @@ nlohmann::json PlanToJson(const Scenario& s, const Plan& plan) {
          {"capacity_margin", Finite(plan.margins[i])},
          {"tensions", t.size() ? nlohmann::json(std::vector<double>(t.data(), t.data() + t.size()))
                                : nlohmann::json()}});
+  }
+  if (!plan.drive.empty()) {
+    for (std::size_t i = 0; i < plan.drive.size(); ++i) {
+      const DriveNode& d = plan.drive[i];
+      nlohmann::json wheels = nlohmann::json::array();
+      for (const WheelState& w : d.wheels)
+        wheels.push_back({w.left, w.right, w.left_acceleration, w.right_acceleration});
+      nodes[i]["platform_velocity"] = {d.platform_velocity.x(), d.platform_velocity.y(),
+                                       d.platform_velocity.z()};
+      nodes[i]["wheels"] = wheels;
+    }
   }
   j["nodes"] = nodes;
   j["solver"] = {{"name", plan.solver.name},
@@ -84,6 +96,7 @@ PlanFile ReadPlanFile(const std::string& path, int num_bases) {
     fail("format", "must be 'mcdpr-plan/1'");
   if (!j.contains("nodes") || !j["nodes"].is_array()) fail("nodes", "missing or not a list");
   std::vector<Eigen::VectorXd> nodes;
+  std::vector<DriveNode> drive;
   for (std::size_t i = 0; i < j["nodes"].size(); ++i) {
     const nlohmann::json& n = j["nodes"][i];
     const std::string key = "nodes[" + std::to_string(i) + "]";
@@ -112,9 +125,37 @@ PlanFile ReadPlanFile(const std::string& path, int num_bases) {
     }
     if (!x.allFinite()) fail(key, "non-finite coordinate");
     nodes.push_back(x);
+    // A differential-drive plan's rates: at every node or at none.
+    if (n.contains("wheels") != j["nodes"][0].contains("wheels")) {
+      fail(key + ".wheels", "present at some nodes only");
+    }
+    if (!n.contains("wheels")) continue;
+    DriveNode d;
+    try {
+      for (int a = 0; a < 3; ++a) d.platform_velocity[a] = n.at("platform_velocity").at(a);
+      if (n.at("wheels").size() != static_cast<std::size_t>(num_bases)) {
+        fail(key + ".wheels", "has " + std::to_string(n.at("wheels").size()) +
+                                  " entries, the scenario " + std::to_string(num_bases) + " bases");
+      }
+      for (int b = 0; b < num_bases; ++b) {
+        const nlohmann::json& w = n.at("wheels").at(b);
+        if (w.size() != 4) fail(key + ".wheels", "every entry needs 4 numbers");
+        d.wheels.push_back({w.at(0), w.at(1), w.at(2), w.at(3)});
+      }
+    } catch (const nlohmann::json::exception& e) {
+      fail(key, std::string("malformed rates: ") + e.what());
+    }
+    bool finite = d.platform_velocity.allFinite();
+    for (const WheelState& w : d.wheels) {
+      finite = finite && std::isfinite(w.left) && std::isfinite(w.right) &&
+               std::isfinite(w.left_acceleration) && std::isfinite(w.right_acceleration);
+    }
+    if (!finite) fail(key, "non-finite rate");
+    drive.push_back(std::move(d));
   }
   PlanFile out;
   out.nodes = std::move(nodes);
+  out.drive = std::move(drive);
   out.status = j.value("status", "");
   out.scenario = j.value("scenario", "");
   if (!j.contains("dt") || !j["dt"].is_number() || !(j["dt"].get<double>() > 0)) {
@@ -133,10 +174,6 @@ PlanFile ReadPlanFile(const std::string& path, int num_bases) {
   out.iterations = std::isfinite(iterations) ? static_cast<int>(iterations) : -1;
   out.solve_time_s = number(solver, "wall_time_s");
   return out;
-}
-
-std::vector<Eigen::VectorXd> ReadPlanNodes(const std::string& path, int num_bases) {
-  return ReadPlanFile(path, num_bases).nodes;
 }
 
 }  // namespace mcdpr::io

@@ -173,8 +173,16 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   problem->AddConstraint(Block("base_path", std::move(path)));
   problem->AddConstraint(Block("wheel_bounds", std::move(wheels)));
 
-  detail::AddPoseConstraints(*problem, s, model, l, {}, [&](int q, int j) {
-    return tight.clearance_margin.empty() ? 0.0 : tight.clearance_margin[NodeOfPoint(l, q)][j];
+  // Between two neighbouring points a base travels at most max_speed dt / (K + 1); a straight
+  // chord of that length dips into a round keep-out region of radius R by at most its sagitta
+  // chord^2 / (8 R), R at least the base's inflation. Every point keeps that much more clearance.
+  const double chord = spec.max_speed_base * spec.dt / (l.interior + 1);
+  std::vector<double> sagitta;
+  for (const BaseSpec& b : s.robot.bases)
+    sagitta.push_back(chord * chord / (8 * std::max(Inflation(b, env), 1e-3)));
+  detail::AddPoseConstraints(*problem, s, model, l, {}, kCableLengthMargin, [&](int q, int j) {
+    return sagitta[j] +
+           (tight.clearance_margin.empty() ? 0.0 : tight.clearance_margin[NodeOfPoint(l, q)][j]);
   });
 
   problem->AddCost(Block("margin",

@@ -344,21 +344,21 @@ inline std::vector<HeadingDirection<double>> FixedHeadings(const Eigen::VectorXd
   return out;
 }
 
-// The paper's pose constraints at every point of the layout (Eqs. 5-8, 16-18): cable_length,
-// base_distance, clearance (with clearance_margin(point, base) m of extra distance; omitted when
-// there is nothing to clear), tipping and wrench_margin.
+// The paper's pose constraints at every point of the layout (Eqs. 5-8, 16-18): cable_length
+// (length_margin m inside its bounds), base_distance, clearance (with clearance_margin(point,
+// base) m of extra distance; omitted when there is nothing to clear), tipping and wrench_margin.
 template <PointLayout L, class ClearanceMargin>
 void AddPoseConstraints(nlp::Problem& problem, const Scenario& s, const WrenchModel& model,
                         const L& layout,
                         const std::vector<HeadingDirection<double>>& fixed_headings,
-                        ClearanceMargin&& clearance_margin) {
+                        double length_margin, ClearanceMargin&& clearance_margin) {
   const int p = s.robot.num_bases();
   const Environment& env = s.environment;
   CableLengthElement<L> cable;
   cable.layout = layout;
   for (int j = 0; j < p; ++j) cable.exit_height.push_back(s.robot.bases[j].exit_height);
-  cable.length_min = s.robot.cables.length_min;
-  cable.length_max = s.robot.cables.length_max;
+  cable.length_min = s.robot.cables.length_min + length_margin;
+  cable.length_max = s.robot.cables.length_max - length_margin;
   problem.AddConstraint(Block("cable_length", std::move(cable)));
 
   BaseDistanceElement<L> distance{layout, {}, s.robot.min_base_distance};

@@ -66,7 +66,8 @@ class Run {
     if (samples.size() < 2 || samples.size() != commands.size()) {
       throw std::invalid_argument("Simulate: need >= 2 samples and one command per sample");
     }
-    for (int j = 0; j < p_; ++j) trackers_.emplace_back(s.robot.bases[j], samples, j);
+    for (int j = 0; j < p_; ++j)
+      trackers_.push_back(MakeWheelController(o.base_motion, s.robot.bases[j], samples, j));
     // The bases start at the headings the wheel commands start from, or the configuration's
     // where there are none (a static test).
     Eigen::VectorXd start = samples.front().x;
@@ -121,7 +122,7 @@ class Run {
       if (k + 1 == samples_.size()) break;
       std::vector<BaseCommand> wheels;
       for (int j = 0; j < p_; ++j) {
-        wheels.push_back(trackers_[j].Step(k, r.bases[j].position, r.bases[j].heading));
+        wheels.push_back(trackers_[j]->Step(k, r.bases[j].position, r.bases[j].heading));
       }
       SetWheels(wheels);
       const double t1 = samples_[k + 1].t, ta = samples_[k].t;
@@ -293,7 +294,7 @@ class Run {
   const std::vector<CommandSample>& commands_;
   const SimulationOptions& o_;
   const int p_;
-  std::vector<BaseTracker> trackers_;
+  std::vector<std::unique_ptr<WheelController>> trackers_;
   std::vector<double> headings_;  // rad, every base at the start
   std::string mjcf_;
   std::unique_ptr<mjModel, ModelDeleter> model_;

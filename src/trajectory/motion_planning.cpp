@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "mcdpr/model/resample.h"
+#include "mcdpr/trajectory/drive_profile.h"
 
 namespace mcdpr {
 
@@ -75,11 +76,16 @@ bool TightenAround(const Scenario& task, const std::vector<Violation>& sample_vi
 }
 
 MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate) {
-  MotionPlan out{scenario, std::move(plan), {}, {}, {}};
+  MotionPlan out{scenario, std::move(plan), BaseMotion::kTrackPath, {}, {}, {}};
   const WrenchModel model = WrenchModelOf(scenario);
-  const MotionProfile profile(out.plan.nodes, scenario.task.dt);
-  out.samples = profile.Sample(sample_rate);
-  out.commands = MakeCommands(scenario, model, out.samples);
+  if (out.plan.drive.empty()) {
+    out.samples = MotionProfile(out.plan.nodes, scenario.task.dt).Sample(sample_rate);
+  } else {
+    out.base_motion = BaseMotion::kDrive;
+    out.samples = DriveProfile(scenario.robot, out.plan.nodes, out.plan.drive, scenario.task.dt)
+                      .Sample(sample_rate);
+  }
+  out.commands = MakeCommands(scenario, model, out.samples, out.base_motion);
   MotionCheck check = CheckMotion(scenario, model, out.samples, out.commands);
   out.plan.motion_checked = true;
   out.plan.motion_violations = check.violations;
@@ -93,7 +99,8 @@ MotionPlan PlanMotion(const Planner& planner, const Scenario& scenario,
                       int max_repairs) {
   Scenario task = scenario;
   PlannerOptions opts = options;
-  if (max_repairs > 0 && opts.tightening.empty()) opts.tightening = EndRamp(task);
+  if (max_repairs > 0 && opts.tightening.empty() && !planner.PlansTheMotion())
+    opts.tightening = EndRamp(task);
   for (int refinement = 0;; ++refinement) {
     std::optional<MotionPlan> best;  // the last motion whose nodes were planned
     PlanStatus first_status = PlanStatus::kFailed;
@@ -102,7 +109,7 @@ MotionPlan PlanMotion(const Planner& planner, const Scenario& scenario,
       plan.refinements = refinement;
       plan.repairs = repair;
       // Stopped: the caller discards the run, so no motion is profiled.
-      if (opts.stopped()) return MotionPlan{task, std::move(plan), {}, {}, {}};
+      if (opts.stopped()) return MotionPlan{task, std::move(plan), {}, {}, {}, {}};
       // A repair must meet its tightened bounds and be no worse a verdict than the first plan
       // (converged if that one converged); else the motion before it is the answer.
       if (repair == 0) first_status = plan.status;
@@ -120,13 +127,29 @@ MotionPlan PlanMotion(const Planner& planner, const Scenario& scenario,
           !TightenAround(task, best->sample_violations, opts.tightening))
         break;
       opts.warm_start = best->plan.nodes;
+      opts.warm_start_drive = best->plan.drive;
     }
     if (best->plan.motion_violations.empty() || refinement == max_refinements) return *best;
     // Twice as fine, warm-started from the motion at the new node times.
-    const MotionProfile profile(best->plan.nodes, task.task.dt);
+    const Plan& coarse = best->plan;
+    const double coarse_dt = task.task.dt;
     task = Resampled(task, 2 * (task.task.steps - 1) + 1, task.task.dt / 2);
     std::vector<Eigen::VectorXd> start;
-    for (int i = 0; i < task.task.steps; ++i) start.push_back(profile.At(i * task.task.dt).x);
+    opts.warm_start_drive.clear();
+    if (coarse.drive.empty()) {
+      const MotionProfile profile(coarse.nodes, coarse_dt);
+      for (int i = 0; i < task.task.steps; ++i) start.push_back(profile.At(i * task.task.dt).x);
+    } else {
+      const DriveProfile profile(task.robot, coarse.nodes, coarse.drive, coarse_dt);
+      for (int i = 0; i < task.task.steps; ++i) {
+        const double t = i * task.task.dt;
+        const MotionSample m = profile.At(t);
+        start.push_back(m.x);
+        DriveNode d{m.v.head<3>(), {}};
+        for (int j = 0; j < task.robot.num_bases(); ++j) d.wheels.push_back(profile.Wheels(t, j));
+        opts.warm_start_drive.push_back(d);
+      }
+    }
     opts.warm_start = start;
     opts.tightening = {};
   }

@@ -30,12 +30,18 @@ MotionSample MotionProfile::At(double t) const {
   return s;
 }
 
+std::vector<double> SampleTimes(double duration, double rate) {
+  if (!(rate > 0)) throw std::invalid_argument("SampleTimes: rate must be > 0");
+  const int count = static_cast<int>(std::floor(duration * rate + 1e-9));
+  std::vector<double> out;
+  for (int k = 0; k <= count; ++k) out.push_back(k / rate);
+  if (out.back() < duration - 1e-12) out.push_back(duration);
+  return out;
+}
+
 std::vector<MotionSample> MotionProfile::Sample(double rate) const {
-  if (!(rate > 0)) throw std::invalid_argument("MotionProfile::Sample: rate must be > 0");
-  const int count = static_cast<int>(std::floor(duration_ * rate + 1e-9));
   std::vector<MotionSample> out;
-  for (int k = 0; k <= count; ++k) out.push_back(At(k / rate));
-  if (out.back().t < duration_ - 1e-12) out.push_back(At(duration_));
+  for (double t : SampleTimes(duration_, rate)) out.push_back(At(t));
   return out;
 }
 

@@ -103,16 +103,59 @@ BaseCommand BaseTracker::Step(std::size_t k, const Eigen::Vector2d& position, do
   return c;
 }
 
+DriveTracker::DriveTracker(const BaseSpec& base, const std::vector<MotionSample>& samples, int j)
+    : base_(base), samples_(samples), j_(j) {}
+
+double DriveTracker::InitialHeading() const { return samples_.front().x[Config::Heading(j_)]; }
+
+BaseCommand DriveTracker::Step(std::size_t k, const Eigen::Vector2d& position, double heading) {
+  // Gains: an error along the base halves in about 0.14 s, as BaseTracker's; the lateral and
+  // heading gains put the poles of the linearised error dynamics (s^2 + k_theta s + v^2 k_y) at
+  // -1 and -4 1/s at 0.2 m/s.
+  constexpr double kAlong = 5.0, kLateral = 100.0, kHeading = 5.0;  // 1/s, 1/m^2, 1/s
+  BaseCommand c;
+  c.position = position;
+  c.heading = heading;
+  if (k + 1 >= samples_.size()) return c;
+  const MotionSample &a = samples_[k], &b = samples_[k + 1];
+  const double dt = b.t - a.t;
+  const Eigen::Vector2d from = Config::BaseOf(a.x, j_), to = Config::BaseOf(b.x, j_);
+  const double theta0 = a.x[Config::Heading(j_)], turn = b.x[Config::Heading(j_)] - theta0;
+  // The arc from the planned pose at t_k to the one at t_k+1: its chord, over its length.
+  const double mid = theta0 + 0.5 * turn;
+  const double chord = (to - from).dot(Eigen::Vector2d(std::cos(mid), std::sin(mid)));
+  const double half = 0.5 * turn;
+  const double arc = std::abs(half) < 1e-9 ? 1.0 : half / std::sin(half);
+  const double v_ff = chord * arc / dt, w_ff = turn / dt;
+  const Eigen::Vector2d d = from - position;
+  const double e_x = std::cos(heading) * d.x() + std::sin(heading) * d.y();
+  const double e_y = -std::sin(heading) * d.x() + std::cos(heading) * d.y();
+  const double e_theta = std::remainder(theta0 - heading, 2 * M_PI);
+  c.speed = v_ff * std::cos(e_theta) + kAlong * e_x;
+  c.yaw_rate = w_ff + v_ff * kLateral * e_y + kHeading * std::sin(e_theta);
+  SetWheels(base_, c);
+  return c;
+}
+
+std::unique_ptr<WheelController> MakeWheelController(BaseMotion motion, const BaseSpec& base,
+                                                     const std::vector<MotionSample>& samples,
+                                                     int j) {
+  if (motion == BaseMotion::kDrive) return std::make_unique<DriveTracker>(base, samples, j);
+  return std::make_unique<BaseTracker>(base, samples, j);
+}
+
 std::vector<CommandSample> MakeCommands(const Scenario& s, const WrenchModel& model,
-                                        const std::vector<MotionSample>& samples) {
+                                        const std::vector<MotionSample>& samples,
+                                        BaseMotion motion) {
   const int p = s.robot.num_bases();
   std::vector<CommandSample> out(samples.size());
   for (int j = 0; j < p; ++j) {
-    BaseTracker tracker(s.robot.bases[j], samples, j);
+    const std::unique_ptr<WheelController> tracker =
+        MakeWheelController(motion, s.robot.bases[j], samples, j);
     Eigen::Vector2d position = Config::BaseOf(samples.front().x, j);
-    double heading = tracker.InitialHeading();
+    double heading = tracker->InitialHeading();
     for (std::size_t k = 0; k < samples.size(); ++k) {
-      const BaseCommand c = tracker.Step(k, position, heading);
+      const BaseCommand c = tracker->Step(k, position, heading);
       if (k + 1 < samples.size()) {
         IntegrateUnicycle(position, heading, c.speed, c.yaw_rate, samples[k + 1].t - samples[k].t);
       }

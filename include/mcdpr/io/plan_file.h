@@ -1,6 +1,8 @@
 // The plan file `mcdpr-plan/1` (examples/FORMAT.md): JSON with every node, its exact mu and one
 // feasible tension vector, the status, the objective and the solver summary. mcdpr adds
-// `planner`, `initial_guess`, `violations` and `solver.message`.
+// `planner`, `formulation`, `initial_guess`, `violations` and `solver.message`, and at every node
+// of a differential-drive plan its rates (`platform_velocity`, and `wheels`: per base the left and
+// right wheel speeds, rad/s, and accelerations, rad/s^2), which define its motion.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -15,6 +17,7 @@ nlohmann::json PlanToJson(const Scenario& scenario, const Plan& plan);
 
 struct PlanFile {
   std::vector<Eigen::VectorXd> nodes;  // configuration layout, F0, m
+  std::vector<DriveNode> drive;        // per node, for a differential-drive plan; else empty
   double dt = 0;                       // s between nodes
   std::string status;
   std::string scenario;  // its name
@@ -27,8 +30,5 @@ struct PlanFile {
 
 // A plan file's nodes and dt. Throws ScenarioError naming the file and key.
 PlanFile ReadPlanFile(const std::string& path, int num_bases);
-
-// Node states of a plan file, for a warm start. Throws ScenarioError naming the file and key.
-std::vector<Eigen::VectorXd> ReadPlanNodes(const std::string& path, int num_bases);
 
 }  // namespace mcdpr::io

@@ -41,6 +41,10 @@ namespace mcdpr {
 // Interior points per interval, at fractions 1/(K+1) .. K/(K+1): docs/formulation.md says why
 // this many, with the margins below, keep the dense check at 100 Hz clean.
 inline constexpr int kDriveInteriorPoints = 1;
+// How far inside its bounds every point keeps each cable's length, m: the largest overshoot
+// between the points on the bundled scenarios and the stress tasks is below 1 mm
+// (docs/formulation.md); the dense check of the motion stays the judge.
+inline constexpr double kCableLengthMargin = 2e-3;
 // Weight of the wheel-acceleration effort, per (rad/s^2)^2 s.
 inline constexpr double kWheelEffortWeight = 1e-4;
 

@@ -43,6 +43,9 @@ class Planner {
  public:
   virtual ~Planner() = default;
   virtual std::string name() const = 0;
+  // Whether its plans constrain the motion between the nodes (Plan::drive), so that no end ramp
+  // is needed before the first repair.
+  virtual bool PlansTheMotion() const { return false; }
   // Plans the scenario's task. Never throws for an infeasible task: the status says so.
   virtual Plan Solve(const Scenario& scenario, const PlannerOptions& options) const = 0;
 };

@@ -20,6 +20,7 @@ class TranscriptionPlanner : public Planner {
       : solver_(std::move(solver)), formulation_(formulation) {}
   std::string name() const override { return "transcription"; }
   Formulation formulation() const { return formulation_; }
+  bool PlansTheMotion() const override { return formulation_ == Formulation::kDrive; }
   Plan Solve(const Scenario& scenario, const PlannerOptions& options) const override;
 
  private:

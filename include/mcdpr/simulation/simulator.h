@@ -31,6 +31,8 @@ struct SimulationOptions {
   bool localised_lengths = true;   // length reference from the simulated exit points (else planned)
   double lift_threshold = 0.002;   // m: a caster this far above the floor has lifted off
   double tilt_threshold = 0.0524;  // rad (3 degrees): a base tilted more has tipped
+  // How the simulated bases follow the samples: the motion's own (MotionPlan::base_motion).
+  BaseMotion base_motion = BaseMotion::kTrackPath;
   // Called once per sample; return false to stop (the result is then marked interrupted).
   std::function<bool()> keep_going;
 };

@@ -22,6 +22,7 @@ namespace mcdpr {
 struct MotionPlan {
   Scenario scenario;  // the task as finally planned (steps and dt after any refinement)
   Plan plan;
+  BaseMotion base_motion = BaseMotion::kTrackPath;  // kDrive when plan.drive is not empty
   std::vector<MotionSample> samples;
   std::vector<CommandSample> commands;
   std::vector<Violation> sample_violations;  // every violating sample of the motion, ungrouped

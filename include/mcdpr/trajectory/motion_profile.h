@@ -16,6 +16,10 @@ struct MotionSample {
   Eigen::VectorXd x, v, a;
 };
 
+// Times from 0 to `duration` at `rate` Hz, the end included (s). Throws std::invalid_argument
+// for a rate that is not > 0.
+std::vector<double> SampleTimes(double duration, double rate);
+
 class MotionProfile {
  public:
   // nodes: N >= 2 states of equal size; dt > 0 (s).

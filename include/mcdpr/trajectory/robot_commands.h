@@ -18,6 +18,7 @@
 // tracking error that the motion check bounds.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "mcdpr/model/scenario.h"
@@ -56,19 +57,32 @@ struct CommandSample {
   Eigen::VectorXd holding;
 };
 
-// The tracking controller of one base (above), stepped one sample period at a time from the pose
-// the base is at: the unicycle model's in MakeCommands, a simulated or localised one elsewhere.
-class BaseTracker {
+// How the bases follow a motion.
+enum class BaseMotion {
+  kTrackPath,  // a path of points (the paper's formulation, the greedy planner): BaseTracker
+  kDrive,      // a differential-drive plan's own motion, headings included: DriveTracker
+};
+
+// The wheel controller of one base, stepped one sample period at a time from the pose the base
+// is at: the unicycle model's in MakeCommands, a simulated or localised one elsewhere.
+class WheelController {
  public:
-  // samples: the reference motion (kept by reference: it must outlive the tracker); j: the base.
-  BaseTracker(const BaseSpec& base, const std::vector<MotionSample>& samples, int j);
-
-  // The heading to start with: the direction of the first 3 cm of the base's path (rad, F0).
-  double InitialHeading() const;
-
+  virtual ~WheelController() = default;
+  // The heading to start with, rad (F0).
+  virtual double InitialHeading() const = 0;
   // The command held over [t_k, t_k+1] from the pose (position in F0, m; heading, rad) at t_k;
   // at the last sample, a stop. Its position and heading are the given pose.
-  BaseCommand Step(std::size_t k, const Eigen::Vector2d& position, double heading);
+  virtual BaseCommand Step(std::size_t k, const Eigen::Vector2d& position, double heading) = 0;
+};
+
+// The tracking controller of a path (above). samples: the reference motion (kept by reference:
+// it must outlive the tracker); j: the base.
+class BaseTracker : public WheelController {
+ public:
+  BaseTracker(const BaseSpec& base, const std::vector<MotionSample>& samples, int j);
+  // The direction of the first 3 cm of the base's path.
+  double InitialHeading() const override;
+  BaseCommand Step(std::size_t k, const Eigen::Vector2d& position, double heading) override;
 
  private:
   const BaseSpec& base_;
@@ -77,10 +91,32 @@ class BaseTracker {
   bool backward_ = false;
 };
 
+// The planned motion of a differential-drive base: over each sample period the speed and turn
+// rate that carry the planned pose at t_k to the one at t_k+1 along an arc (its feedforward),
+// plus a unicycle tracking feedback on the pose error in the base frame (Kanayama et al. 1990):
+//   v = v_ff cos(e_theta) + k_x e_x,   w = w_ff + v_ff k_y e_y + k_theta sin(e_theta).
+class DriveTracker : public WheelController {
+ public:
+  DriveTracker(const BaseSpec& base, const std::vector<MotionSample>& samples, int j);
+  // The plan's start heading.
+  double InitialHeading() const override;
+  BaseCommand Step(std::size_t k, const Eigen::Vector2d& position, double heading) override;
+
+ private:
+  const BaseSpec& base_;
+  const std::vector<MotionSample>& samples_;
+  int j_;
+};
+
+std::unique_ptr<WheelController> MakeWheelController(BaseMotion motion, const BaseSpec& base,
+                                                     const std::vector<MotionSample>& samples,
+                                                     int j);
+
 // Pose of a unicycle after `dt` seconds at constant speed v (m/s) and yaw rate w (rad/s).
 void IntegrateUnicycle(Eigen::Vector2d& position, double& heading, double v, double w, double dt);
 
 std::vector<CommandSample> MakeCommands(const Scenario& scenario, const WrenchModel& model,
-                                        const std::vector<MotionSample>& samples);
+                                        const std::vector<MotionSample>& samples,
+                                        BaseMotion motion = BaseMotion::kTrackPath);
 
 }  // namespace mcdpr

@@ -1,0 +1,92 @@
+#include "mcdpr/trajectory/drive_profile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "mcdpr/model/configuration.h"
+#include "mcdpr/planning/drive_transcription.h"
+
+namespace mcdpr {
+
+DriveProfile::DriveProfile(const Robot& robot, std::vector<Eigen::VectorXd> nodes,
+                           std::vector<DriveNode> drive, double dt)
+    : nodes_(std::move(nodes)), drive_(std::move(drive)), dt_(dt) {
+  if (nodes_.size() < 2 || nodes_.size() != drive_.size() || !(dt > 0)) {
+    throw std::invalid_argument("DriveProfile: needs N >= 2 nodes with their rates and dt > 0");
+  }
+  for (const BaseSpec& b : robot.bases) geometry_.push_back(WheelGeometryOf(b));
+  duration_ = dt * static_cast<double>(nodes_.size() - 1);
+}
+
+int DriveProfile::Interval(double t, double* s) const {
+  const int last = static_cast<int>(nodes_.size()) - 2;
+  const int k = std::clamp(static_cast<int>(std::floor(t / dt_)), 0, last);
+  *s = std::clamp(t / dt_ - k, 0.0, 1.0);
+  return k;
+}
+
+MotionSample DriveProfile::At(double t) const {
+  double s = 0;
+  const int k = Interval(t, &s);
+  const int size = static_cast<int>(nodes_.front().size()), p = Config::NumBases(size);
+  MotionSample out{t, Eigen::VectorXd(size), Eigen::VectorXd(size), Eigen::VectorXd(size)};
+  for (int a = 0; a < 3; ++a) {
+    const drive::HermiteEnds<double> e{nodes_[k][a], drive_[k].platform_velocity[a],
+                                       nodes_[k + 1][a], drive_[k + 1].platform_velocity[a]};
+    out.x[Config::Platform(a)] = drive::HermiteValue(e, dt_, s);
+    out.v[Config::Platform(a)] = drive::HermiteRate(e, dt_, s);
+    out.a[Config::Platform(a)] = drive::HermiteAcceleration(e, dt_, s);
+  }
+  for (int j = 0; j < p; ++j) {
+    const drive::BaseInterval<double> b = BaseIntervalOf(nodes_, drive_, k, j);
+    const drive::Pose2<double> pose = drive::PoseAt(b, geometry_[j], dt_, s);
+    const drive::HermiteEnds<double> v = b.Speed(geometry_[j]), w = b.TurnRate(geometry_[j]);
+    const double speed = drive::HermiteValue(v, dt_, s), accel = drive::HermiteRate(v, dt_, s);
+    const double turn = drive::HermiteValue(w, dt_, s);
+    const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
+    out.x.segment<3>(Config::Base(j)) << pose.x, pose.y, pose.theta;
+    out.v.segment<3>(Config::Base(j)) << speed * c, speed * sn, turn;
+    out.a.segment<3>(Config::Base(j)) << accel * c - speed * turn * sn,
+        accel * sn + speed * turn * c, drive::HermiteRate(w, dt_, s);
+  }
+  return out;
+}
+
+std::vector<MotionSample> DriveProfile::Sample(double rate) const {
+  std::vector<MotionSample> out;
+  for (double t : SampleTimes(duration_, rate)) out.push_back(At(t));
+  return out;
+}
+
+WheelState DriveProfile::Wheels(double t, int j) const {
+  double s = 0;
+  const int k = Interval(t, &s);
+  const drive::BaseInterval<double> b = BaseIntervalOf(nodes_, drive_, k, j);
+  return {drive::HermiteValue(b.left, dt_, s), drive::HermiteValue(b.right, dt_, s),
+          drive::HermiteRate(b.left, dt_, s), drive::HermiteRate(b.right, dt_, s)};
+}
+
+WheelState DriveProfile::MeanWheels(double t0, double t1, int j) const {
+  if (!(t1 > t0)) return Wheels(t0, j);
+  // The integral of each wheel's speed from 0, by intervals.
+  auto turned = [&](double t) {
+    double s = 0;
+    const int k = Interval(t, &s);
+    double left = 0, right = 0;
+    for (int i = 0; i <= k; ++i) {
+      const drive::BaseInterval<double> b = BaseIntervalOf(nodes_, drive_, i, j);
+      const double f = i < k ? 1.0 : s;
+      left += drive::HermiteIntegral(b.left, dt_, f);
+      right += drive::HermiteIntegral(b.right, dt_, f);
+    }
+    return Eigen::Vector2d(left, right);
+  };
+  const Eigen::Vector2d mean = (turned(t1) - turned(t0)) / (t1 - t0);
+  WheelState w = Wheels(t0, j);
+  w.left = mean.x();
+  w.right = mean.y();
+  return w;
+}
+
+}  // namespace mcdpr
