@@ -46,6 +46,8 @@ std::vector<std::vector<std::string>> ComparisonTable(const Robot& robot,
   }
   row("bases' path, total (m)",
       [](const io::ComparedPlan& c) { return Number(c.metrics.base_total, 3); });
+  row("largest wheel accel. (rad/s^2)",
+      [](const io::ComparedPlan& c) { return Number(c.max_wheel_acceleration, 4); });
   row("repairs", [](const io::ComparedPlan& c) { return std::to_string(c.plan->repairs); });
   row("wall time (s)", [](const io::ComparedPlan& c) { return Number(c.wall_time_s, 3); });
   return table;
@@ -95,9 +97,9 @@ int RunCompare(const CompareOptions& o) {
     throw io::ScenarioError(o.scenario + ": " + refusal);
   }
   std::vector<PlanningRun> runs;
-  for (const std::string& name : kPlannerNames) {
-    const std::unique_ptr<Planner> planner = MakePlanner(name, o.planning.formulation);
-    runs.push_back(RunPlanning(*planner, scenario, options, o.planning, name));
+  for (const ComparedPlanner& c : kComparedPlanners) {
+    const std::unique_ptr<Planner> planner = MakePlanner(c.planner, c.formulation);
+    runs.push_back(RunPlanning(*planner, scenario, options, o.planning, c.name));
     if (runs.back().interrupted) {
       std::cerr << "interrupted: nothing written\n";
       return kExitInterrupted;
@@ -107,8 +109,9 @@ int RunCompare(const CompareOptions& o) {
   bool all_planned = true;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const Plan& plan = runs[k].motion.plan;
-    compared.push_back({kPlannerNames[k], &plan, MeasurePlan(plan, scenario.robot.num_bases()),
-                        runs[k].wall_time_s});
+    compared.push_back({kComparedPlanners[k].name, &plan,
+                        MeasurePlan(plan, scenario.robot.num_bases()), runs[k].wall_time_s,
+                        LargestWheelAcceleration(runs[k].motion.commands)});
     all_planned = all_planned && Planned(plan.status);
   }
   const std::filesystem::path dir(o.outdir);
@@ -117,7 +120,8 @@ int RunCompare(const CompareOptions& o) {
   earlier.insert(earlier.begin(), {"compare.csv", kReportFile});
   io::RemoveEarlierRun(o.outdir, earlier);
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    WritePlanFolder((dir / kPlannerNames[k]).string(), runs[k], o.scenario, !o.planning.no_plots);
+    WritePlanFolder((dir / kComparedPlanners[k].name).string(), runs[k], o.scenario,
+                    !o.planning.no_plots);
   }
   io::WriteFileAtomically((dir / "path_length.csv").string(),
                           io::PathLengthCsv(scenario.robot, scenario.task.dt, compared));
@@ -135,7 +139,8 @@ void AddCompareCommand(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<CompareOptions>();
   CLI::App* cmd = app.add_subcommand(
       "compare",
-      "Plan with the direct transcription and the greedy baseline; compare path lengths and mu");
+      "Plan with both formulations of the direct transcription and the greedy baseline; compare "
+      "mu, path lengths and wheel accelerations");
   cmd->add_option("scenario", o->scenario, "Scenario YAML file")->required();
   cmd->add_option("-o,--output", o->outdir,
                   "Output folder (compare.csv, path_length.csv, one plan folder per planner)")

@@ -14,6 +14,15 @@ namespace mcdpr::cli {
 
 inline const std::vector<std::string> kPlannerNames = {"transcription", "greedy"};
 
+// What `mcdpr compare` sets side by side: the transcription of each formulation and the greedy
+// planner, each under the name of its folder.
+struct ComparedPlanner {
+  std::string name, planner, formulation;
+};
+inline const std::vector<ComparedPlanner> kComparedPlanners = {{"drive", "transcription", "drive"},
+                                                               {"paper", "transcription", "paper"},
+                                                               {"greedy", "greedy", ""}};
+
 struct PlanningOptions {
   int steps = 0;
   double dt = 0;

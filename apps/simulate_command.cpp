@@ -120,9 +120,8 @@ int RunSimulate(const SimulateOptions& o) {
   plan.drive = file.drive;
   const MotionPlan motion = ProfilePlan(task, std::move(plan), o.rate);
   sim::SimulationOptions options = o.sim;
-  options.base_motion = motion.base_motion;
   options.keep_going = [] { return !Interrupted(); };
-  const sim::SimulationResult r = sim::Simulate(task, motion.samples, motion.commands, options);
+  const sim::SimulationResult r = sim::Simulate(motion, options);
   if (r.summary.interrupted) {
     std::cerr << "interrupted: nothing written\n";
     return kExitInterrupted;

@@ -37,6 +37,9 @@ endif()
 mcdpr_test(test_transcription test_transcription.cpp)
 target_link_libraries(test_transcription PRIVATE mcdpr::core mcdpr::io)
 
+mcdpr_test(test_drive test_drive.cpp)
+target_link_libraries(test_drive PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt)
+
 mcdpr_test(test_planner test_planner.cpp)
 target_link_libraries(test_planner PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt)
 

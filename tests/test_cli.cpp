@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -239,25 +240,142 @@ int Lines(const std::string& text) {
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
 
-TEST(CliCompare, WritesTheTableTheFigureDataAndBothPlans) {
+// A table of a CSV file with a header row: its columns by name.
+std::map<std::string, std::vector<double>> CsvColumns(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::istringstream header(line);
+  for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell);
+  std::map<std::string, std::vector<double>> out;
+  while (std::getline(in, line)) {
+    std::istringstream cells(line);
+    std::size_t c = 0;
+    for (std::string cell; std::getline(cells, cell, ','); ++c)
+      out[names[c]].push_back(std::stod(cell));
+  }
+  return out;
+}
+
+// The acceptance of the differential-drive plans, from the files a user gets: optimal with no
+// repair and a clean dense check at 100 Hz; every wheel speed and acceleration (finite differences
+// of wheels.csv) within its bound; the wheel speeds, held over each sample period, drive the
+// bases along the written paths within 1 cm; mu recomputed at the written headings (mcdpr
+// evaluate of the nodes) is the plan's; no cable passes through a table or an obstacle.
+class CliDrivePlan : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CliDrivePlan, IsWhatTheWheelsCanDrive) {
+  const std::string out = ::testing::TempDir() + "/drive_" + GetParam();
+  const std::string scenario = kExamples + "/" + GetParam();
+  const Result r = RunCli("plan " + scenario + " -o " + out + " --no-plots -q");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json plan = nlohmann::json::parse(Slurp(out + "/plan.json"));
+  EXPECT_EQ(plan["status"], "optimal");
+  EXPECT_EQ(plan["base_model"], "differential_drive");
+  EXPECT_EQ(plan["motion"]["repairs"], 0);
+  EXPECT_EQ(plan["motion"]["feasible"], true) << plan["motion"].dump();
+  for (const auto& w : plan["motion"]["warnings"]) EXPECT_NE(w["kind"], "cable_crossing") << w;
+  // Kobuki's wheels of the bundled scenarios.
+  const double radius = 0.035, separation = 0.23, max_speed = 20, max_acceleration = 25;
+  auto wheels = CsvColumns(Slurp(out + "/wheels.csv"));
+  auto paths = CsvColumns(Slurp(out + "/trajectory.csv"));
+  const std::vector<double>& t = wheels["t_s"];
+  ASSERT_GT(t.size(), 1000u);
+  for (const std::string base : {"M1", "M2", "M3", "M4"}) {
+    const std::vector<double>&left = wheels[base + "_left_rad_s"],
+          &right = wheels[base + "_right_rad_s"];
+    double x = paths[base + "_x_m"][0], y = paths[base + "_y_m"][0];
+    double heading = paths[base + "_heading_rad"][0], drift = 0, fastest = 0, hardest = 0;
+    for (std::size_t k = 0; k + 1 < t.size(); ++k) {
+      const double dt = t[k + 1] - t[k];
+      fastest = std::max({fastest, std::abs(left[k]), std::abs(right[k])});
+      hardest = std::max(
+          {hardest, std::abs(left[k + 1] - left[k]) / dt, std::abs(right[k + 1] - right[k]) / dt});
+      // The arc the held wheel speeds drive.
+      const double v = radius * (left[k] + right[k]) / 2;
+      const double w = radius * (right[k] - left[k]) / separation;
+      if (std::abs(w * dt) < 1e-9) {
+        x += v * dt * std::cos(heading);
+        y += v * dt * std::sin(heading);
+      } else {
+        x += v / w * (std::sin(heading + w * dt) - std::sin(heading));
+        y -= v / w * (std::cos(heading + w * dt) - std::cos(heading));
+      }
+      heading += w * dt;
+      drift = std::max(
+          drift, std::hypot(x - paths[base + "_x_m"][k + 1], y - paths[base + "_y_m"][k + 1]));
+    }
+    EXPECT_LE(fastest, max_speed) << base;
+    EXPECT_LE(hardest, max_acceleration) << base;
+    EXPECT_LE(drift, 0.01) << base;
+  }
+  // mu at the nodes' headings, recomputed by mcdpr evaluate from the written nodes.
+  std::string configs;
+  for (const auto& n : plan["nodes"]) {
+    char platform[96];
+    std::snprintf(platform, sizeof platform, "%.17g,%.17g,%.17g", n["platform"][0].get<double>(),
+                  n["platform"][1].get<double>(), n["platform"][2].get<double>());
+    configs += platform;
+    for (int j = 0; j < 4; ++j) {
+      char cell[96];
+      std::snprintf(cell, sizeof cell, ",%.17g,%.17g,%.17g", n["bases"][j][0].get<double>(),
+                    n["bases"][j][1].get<double>(), n["headings"][j].get<double>());
+      configs += cell;
+    }
+    configs += "\n";
+  }
+  const std::string file = out + "_nodes.csv";
+  WriteText(file, configs);
+  const Result e = RunCli("evaluate " + scenario + " --configs " + file + " --format csv");
+  ASSERT_EQ(e.code, 0) << e.out;
+  const std::vector<double> mu = CsvColumns(e.out)["mu_N"];
+  ASSERT_EQ(mu.size(), plan["nodes"].size());
+  for (std::size_t i = 1; i < mu.size(); ++i) {
+    EXPECT_NEAR(mu[i], plan["nodes"][i]["capacity_margin"].get<double>(), 1e-4) << i;
+    EXPECT_GE(mu[i], 0) << i;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Bundled, CliDrivePlan,
+                         ::testing::Values("mopick_scenario1.yaml", "mopick_scenario2.yaml"));
+
+TEST(CliCompare, WritesTheTableTheFigureDataAndEveryPlan) {
   const std::string out = ::testing::TempDir() + "/compare";
   const Result r = RunCli("compare " + kExamples + "/mopick_scenario2.yaml -o " + out + " -q");
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("bases' path, total (m)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("largest wheel accel. (rad/s^2)"), std::string::npos) << r.out;
   const std::string table = Slurp(out + "/compare.csv");
   EXPECT_EQ(table.rfind("planner,status,objective,sum_mu_N,min_mu_N,mean_mu_N,platform_path_m,"
                         "base_path_total_m,M1_path_m",
                         0),
             0u)
       << table;
-  EXPECT_NE(table.find("\ntranscription,optimal,"), std::string::npos) << table;
+  EXPECT_NE(table.find("\ndrive,optimal,"), std::string::npos) << table;
+  EXPECT_NE(table.find("\npaper,optimal,"), std::string::npos) << table;
   EXPECT_NE(table.find("\ngreedy,feasible,"), std::string::npos) << table;
-  EXPECT_EQ(Lines(table), 3);
+  EXPECT_EQ(Lines(table), 4);
+  // The drive formulation's wheels keep their 25 rad/s^2 between the samples (within the
+  // commands' feedback); the paper's points ask for far more of a differential drive.
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(table);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream cells(line);
+    rows.emplace_back();
+    for (std::string cell; std::getline(cells, cell, ',');) rows.back().push_back(cell);
+  }
+  const auto column = std::find(rows[0].begin(), rows[0].end(), "max_wheel_acceleration_rad_s2");
+  ASSERT_NE(column, rows[0].end()) << table;
+  const std::size_t c = column - rows[0].begin();
+  EXPECT_LT(std::stod(rows[1][c]), 25.0 * 1.05) << table;
+  EXPECT_GT(std::stod(rows[2][c]), 25.0 * 4) << table;
   const std::string figure = Slurp(out + "/path_length.csv");
-  EXPECT_EQ(figure.rfind("step,t_s,transcription_bases_m,transcription_platform_m", 0), 0u);
+  EXPECT_EQ(figure.rfind("step,t_s,drive_bases_m,drive_platform_m", 0), 0u);
   EXPECT_EQ(Lines(figure), 1 + 81);
-  EXPECT_NE(Slurp(out + "/transcription/plan.json").find("\"planner\": \"transcription\""),
+  EXPECT_NE(Slurp(out + "/drive/plan.json").find("\"base_model\": \"differential_drive\""),
             std::string::npos);
+  EXPECT_NE(Slurp(out + "/paper/plan.json").find("\"base_model\": \"points\""), std::string::npos);
   EXPECT_NE(Slurp(out + "/greedy/plan.json").find("\"planner\": \"greedy\""), std::string::npos);
 }
 
@@ -418,9 +536,11 @@ TEST(CliFigures, CompareDrawsTheComparisonAndLinksEachPlansPage) {
   EXPECT_EQ(r.code, 0) << r.out;
   ExpectFigures(out, {"comparison"});
   ExpectFigures(out + "/greedy", {"paths", "velocities", "margin"});
-  ExpectFigures(out + "/transcription", {"paths", "velocities", "margin"});
+  ExpectFigures(out + "/drive", {"paths", "velocities", "margin"});
+  ExpectFigures(out + "/paper", {"paths", "velocities", "margin"});
   const std::string page = Slurp(out + "/report.html");
-  EXPECT_NE(page.find("href=\"transcription/report.html\""), std::string::npos);
+  EXPECT_NE(page.find("href=\"drive/report.html\""), std::string::npos);
+  EXPECT_NE(page.find("href=\"paper/report.html\""), std::string::npos);
   EXPECT_NE(page.find("href=\"greedy/report.html\""), std::string::npos);
   EXPECT_NE(page.find("<th>bases' path, total (m)</th>"), std::string::npos);
   EXPECT_EQ(Count(page, "src=\"data:image/png;base64,"), 1u);

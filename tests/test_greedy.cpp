@@ -101,7 +101,7 @@ TEST_P(BundledGreedy, IsDeterministic) {
 // The paper's comparison (Section IV.A, Fig. 5) on the nodes as each planner returns them.
 TEST_P(BundledGreedy, DirectTranscriptionHasTheBetterObjectiveAndMargins) {
   const Scenario s = Load(GetParam());
-  const Plan dt = TranscriptionPlanner(SolveWithIpopt).Solve(s, {});
+  const Plan dt = TranscriptionPlanner(SolveWithIpopt, Formulation::kPaper).Solve(s, {});
   const Plan& greedy = GreedyPlanOf(GetParam());
   ASSERT_EQ(dt.status, PlanStatus::kOptimal);
   const PlanMetrics a = MeasurePlan(dt, s.robot.num_bases());
@@ -126,7 +126,7 @@ INSTANTIATE_TEST_SUITE_P(Examples, BundledGreedy,
 // The paper's claim holds on scenario 2; on scenario 1 it does not (see docs/planners.md).
 TEST(Comparison, DirectTranscriptionBasesTravelLessOnScenarioTwo) {
   const Scenario s = Load("mopick_scenario2.yaml");
-  const Plan dt = TranscriptionPlanner(SolveWithIpopt).Solve(s, {});
+  const Plan dt = TranscriptionPlanner(SolveWithIpopt, Formulation::kPaper).Solve(s, {});
   const double dt_total = MeasurePlan(dt, 4).base_total;
   const double greedy_total = MeasurePlan(GreedyPlanOf("mopick_scenario2.yaml"), 4).base_total;
   EXPECT_LT(dt_total, greedy_total);

@@ -124,6 +124,7 @@ TEST(Planner, WarmStartFromItsOwnPlanConvergesQuickly) {
   const Scenario s = Load("mopick_scenario2.yaml");
   PlannerOptions options;
   options.warm_start = PlanOf("mopick_scenario2.yaml").nodes;
+  options.warm_start_drive = PlanOf("mopick_scenario2.yaml").drive;
   const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, options);
   EXPECT_EQ(plan.status, PlanStatus::kOptimal);
   EXPECT_EQ(plan.initial_guess, "warm start");

@@ -211,21 +211,27 @@ TEST(Simulation, AStartWithoutHoldingTensionsReportsNoTraction) {
   EXPECT_EQ(r.summary.start_headings.size(), 4u);
 }
 
-// What the bundled plans do in the physics (docs/simulation.md): the platform follows its plan
-// and the winches stay within their limit. Their bases do not all stay down: reported there.
+// What the bundled plans of the differential-drive formulation do in the physics
+// (docs/simulation.md): no base tips, slides or touches anything, the winches stay within their
+// limit, the platform follows its plan within 1 cm and every base its path within 3 cm.
 class BundledSimulation : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(BundledSimulation, PlatformFollowsThePlanWithinFiveCentimetres) {
+TEST_P(BundledSimulation, ValidatesThePlan) {
   const Scenario s = Load(GetParam());
   const MotionPlan motion = PlanMotion(TranscriptionPlanner(SolveWithIpopt), s, {});
   ASSERT_EQ(motion.plan.status, PlanStatus::kOptimal);
-  const sim::SimulationResult r = sim::Simulate(motion.scenario, motion.samples, motion.commands);
+  ASSERT_EQ(motion.base_motion, BaseMotion::kDrive);
+  const sim::SimulationResult r = sim::Simulate(motion);
+  for (const std::string& f : sim::Failures(s, r.summary)) ADD_FAILURE() << f;
   const sim::SimulationSummary& sum = r.summary;
   RecordProperty("max_error_m", std::to_string(sum.max_error));
   RecordProperty("rms_error_m", std::to_string(sum.rms_error));
   RecordProperty("max_tension_N", std::to_string(sum.max_tension));
   RecordProperty("tipped_bases", std::to_string(sum.tipped.size()));
-  EXPECT_LT(sum.max_error, sim::kMaxPlatformError);
+  EXPECT_TRUE(sum.tipped.empty());
+  EXPECT_TRUE(sum.contacts.empty());
+  for (double e : sum.max_tracking_error) EXPECT_LE(e, 0.03);
+  EXPECT_LE(sum.max_error, 0.01);
   EXPECT_LE(sum.max_tension, (1 + sim::kTensionSlack) * s.robot.cables.tension_max);
   EXPECT_FALSE(sum.unstable);
   EXPECT_EQ(r.samples.size(), motion.samples.size());

@@ -11,14 +11,15 @@ std::string CompareCsv(const Robot& robot, const std::vector<ComparedPlan>& plan
   s << std::setprecision(10);
   s << "planner,status,objective,sum_mu_N,min_mu_N,mean_mu_N,platform_path_m,base_path_total_m";
   for (const BaseSpec& b : robot.bases) s << "," << b.name << "_path_m";
-  s << ",iterations,repairs,wall_time_s\n";
+  s << ",max_wheel_acceleration_rad_s2,iterations,repairs,wall_time_s\n";
   for (const ComparedPlan& c : plans) {
     const PlanMetrics& m = c.metrics;
     s << c.planner << "," << ToString(c.plan->status) << "," << c.plan->objective << ","
       << m.sum_margin << "," << m.min_margin << "," << m.mean_margin << "," << m.platform_length
       << "," << m.base_total;
     for (double l : m.base_length) s << "," << l;
-    s << "," << c.plan->solver.iterations << "," << c.plan->repairs << "," << c.wall_time_s << "\n";
+    s << "," << c.max_wheel_acceleration << "," << c.plan->solver.iterations << ","
+      << c.plan->repairs << "," << c.wall_time_s << "\n";
   }
   return s.str();
 }

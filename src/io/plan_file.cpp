@@ -10,7 +10,14 @@
 namespace mcdpr::io {
 namespace {
 
+// NaN and infinity as null (strict JSON).
 nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+nlohmann::json FiniteList(const std::vector<double>& values) {
+  nlohmann::json out = nlohmann::json::array();
+  for (double v : values) out.push_back(Finite(v));
+  return out;
+}
 
 }  // namespace
 
@@ -38,6 +45,7 @@ nlohmann::json PlanToJson(const Scenario& s, const Plan& plan) {
          {"platform", {x[0], x[1], x[2]}},
          {"bases", bases},
          {"headings", headings},
+         {"wheel_friction_needed", FiniteList(plan.traction[i])},
          {"capacity_margin", Finite(plan.margins[i])},
          {"tensions", t.size() ? nlohmann::json(std::vector<double>(t.data(), t.data() + t.size()))
                                : nlohmann::json()}});

@@ -185,6 +185,19 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
            (tight.clearance_margin.empty() ? 0.0 : tight.clearance_margin[NodeOfPoint(l, q)][j]);
   });
 
+  detail::CableClearanceElement<DriveLayout> cables;
+  cables.layout = l;
+  for (const BaseSpec& b : s.robot.bases) cables.exit_height.push_back(b.exit_height);
+  // The furniture's footprints inflated by the safety margin alone (a cable is thin), with their
+  // heights, in the order of MakeKeepOutRegions: tables, then obstacles.
+  const std::vector<KeepOutRegion> footprints = MakeKeepOutRegions(env, env.safety_margin);
+  for (std::size_t f = 0; f < footprints.size(); ++f) {
+    const bool table = f < env.tables.size();
+    cables.volumes.push_back({footprints[f], table ? env.tables[f].height
+                                                   : env.obstacles[f - env.tables.size()].height});
+  }
+  if (!cables.volumes.empty()) problem->AddConstraint(Block("cable_clearance", std::move(cables)));
+
   problem->AddCost(Block("margin",
                          detail::MarginCostElement<DriveLayout>{l, n - 1, spec.weight_margin},
                          nlp::Sum::kYes));
@@ -271,11 +284,24 @@ void FillDriveInitialPoint(const Scenario& s, const WrenchModel& model, const Dr
       x[l.WheelVar(i, j, DriveLayout::kRightAcceleration)] = w.right_acceleration;
     }
   }
-  // Interior points halfway along their interval.
+  // Interior points on the motion of the given rates, else on the straight line between nodes.
   for (int q = n - 1; q < l.num_points(); ++q) {
     const int k = l.IntervalOf(q);
     const double f = l.FractionOf(q);
-    const Eigen::VectorXd c = (1 - f) * config[k] + f * config[k + 1];
+    Eigen::VectorXd c = (1 - f) * config[k] + f * config[k + 1];
+    if (given) {
+      for (int a = 0; a < 3; ++a) {
+        c[Config::Platform(a)] =
+            drive::HermiteValue<double>({config[k][a], drive[k].platform_velocity[a],
+                                         config[k + 1][a], drive[k + 1].platform_velocity[a]},
+                                        h, f);
+      }
+      for (int j = 0; j < p; ++j) {
+        const drive::Pose2<double> pose = drive::PoseAt(BaseIntervalOf(config, drive, k, j),
+                                                        WheelGeometryOf(s.robot.bases[j]), h, f);
+        c.segment<3>(Config::Base(j)) << pose.x, pose.y, pose.theta;
+      }
+    }
     for (int i = 0; i < c.size(); ++i) x[l.InteriorConfig(q, i)] = c[i];
   }
   for (int q = 0; q < l.num_points(); ++q) {

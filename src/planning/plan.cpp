@@ -1,6 +1,11 @@
 #include "mcdpr/planning/plan.h"
 
+#include <cmath>
+#include <limits>
+
+#include "../common/format.h"
 #include "mcdpr/planning/plan_check.h"
+#include "mcdpr/wrench/traction.h"
 
 namespace mcdpr {
 
@@ -31,6 +36,25 @@ double Objective(const Scenario& s, const std::vector<Eigen::VectorXd>& nodes,
   return -s.planner.weight_capacity_margin * margin_sum + s.planner.weight_base_motion * motion;
 }
 
+std::vector<Violation> TractionWarnings(const Scenario& s, const Plan& plan) {
+  std::vector<Violation> out;
+  for (std::size_t i = 0; i < plan.traction.size(); ++i) {
+    for (int j = 0; j < s.robot.num_bases(); ++j) {
+      const double need = plan.traction[i][j], has = s.robot.bases[j].wheel_friction;
+      if (!(need > has)) continue;
+      out.push_back(
+          {static_cast<int>(i) + 1, "traction",
+           std::isfinite(need) ? need - has : std::numeric_limits<double>::infinity(),
+           "step " + std::to_string(i + 1) + ": base " + s.robot.bases[j].name +
+               (std::isfinite(need) ? " needs a wheel friction of " + detail::FormatNumber(need, 3)
+                                    : " tips whatever the wheel friction") +
+               " to hold still, above its wheel_friction " + detail::FormatNumber(has, 3),
+           -1, Config::Base(j)});
+    }
+  }
+  return out;
+}
+
 Plan MakePlan(const Scenario& s, const WrenchModel& model, std::vector<Eigen::VectorXd> nodes) {
   Plan plan;
   plan.scenario = s.name;
@@ -39,6 +63,15 @@ Plan MakePlan(const Scenario& s, const WrenchModel& model, std::vector<Eigen::Ve
     const PoseEvaluation e = model.Evaluate(x);
     plan.margins.push_back(e.margin.value);
     plan.tensions.push_back(e.tension.feasible ? e.tension.tensions : Eigen::VectorXd());
+    std::vector<double>& need =
+        plan.traction.emplace_back(s.robot.num_bases(), std::numeric_limits<double>::quiet_NaN());
+    if (!e.tension.feasible) continue;
+    for (int j = 0; j < s.robot.num_bases(); ++j) {
+      // The cable pulls its base toward the platform: along -u_j.
+      const Eigen::Vector3d force = -e.tension.tensions[j] * e.cables[j].direction;
+      need[j] = LeastWheelFriction(s.robot.bases[j], s.robot.gravity, x[Config::Heading(j)], force)
+                    .friction;
+    }
   }
   plan.nodes = std::move(nodes);
   plan.objective = Objective(s, plan.nodes, plan.margins);

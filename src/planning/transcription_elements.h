@@ -2,6 +2,7 @@
 // template on the scalar type, so ElementComponent derives its exact Jacobian and Hessian.
 #pragma once
 
+#include <algorithm>
 #include <concepts>
 #include <memory>
 #include <stdexcept>
@@ -189,6 +190,70 @@ struct ClearanceElement : PerPointBase<L> {
   }
   std::string Label(int e, int) const {
     return layout.PointName(Point(e)) + ": base " + std::to_string(Base(e) + 1) +
+           " clear of every table and obstacle";
+  }
+};
+
+// Cable j clear of every table and obstacle volume (beyond the paper, which only asks it of the
+// bases; CASPR and WireX check it), one row per point and cable. Along the cable from the
+// platform P to its exit point A, the part below a volume's top H is the first
+// lambda_H = (H - P_z) / (A_z - P_z) of it; kSamples + 1 points spread over that part (lambda_H
+// smoothed from above, so that they cover it) must each be outside the volume's footprint or
+// above its top:  g = smooth max(rho(S_xy) - 1, (S_z - H) / a) >= 0, a the footprint's smaller
+// semi-axis. The row is a soft minimum over volumes and samples, -log(sum exp(-k g)) / k, below
+// the true minimum by at most log(terms) / k.
+template <PointLayout L>
+struct CableClearanceElement : PerPointBase<L> {
+  using PerPointBase<L>::layout, PerPointBase<L>::Point, PerPointBase<L>::Base;
+  static constexpr int kVars = 5;
+  static constexpr int kSamples = 4;
+  static constexpr double kSharpness = 50;  // k
+  static constexpr double kSmoothing = 1e-3;
+  struct Volume {
+    KeepOutRegion footprint;
+    double height;
+  };
+  std::vector<Volume> volumes;
+  std::vector<double> exit_height;  // per base
+  int rows_per_element() const { return 1; }
+  void Variables(int e, int* index) const {
+    for (int a = 0; a < 3; ++a) index[a] = layout.PlatformVar(Point(e), a);
+    for (int a = 0; a < 2; ++a) index[3 + a] = layout.BaseVar(Point(e), Base(e), a);
+  }
+  void RowBounds(int, int, double* lo, double* hi) const { *lo = 0, *hi = nlp::kInfinity; }
+  template <class T>
+  void Evaluate(int e, const T* v, T* out) const {
+    using std::exp;
+    using std::log;
+    using std::sqrt;
+    const double az = exit_height[Base(e)];
+    const T dx = v[3] - v[0], dy = v[4] - v[1], dz = T(az) - v[2];
+    std::vector<T> g;
+    for (const Volume& f : volumes) {
+      // The smooth upper bound 0.5 (c + sqrt(c^2 + eps^2)) of max(c, 0).
+      const T c = (T(f.height) - v[2]) / dz;
+      const T lambda = 0.5 * (c + sqrt(c * c + kSmoothing * kSmoothing));
+      const double scale = f.footprint.semi_axes.minCoeff();
+      for (int m = 0; m <= kSamples; ++m) {
+        const T at = lambda * (static_cast<double>(m) / kSamples);
+        const T x = v[0] + at * dx, y = v[1] + at * dy, z = v[2] + at * dz;
+        // (rho^q - 1) / q: the sign of rho - 1 and its slope at the boundary, smooth everywhere.
+        const T outside = (f.footprint.RadiusPower(x, y) - 1.0) * (1.0 / f.footprint.exponent);
+        const T above = (z - f.height) * (1.0 / scale);
+        const T d = outside - above;
+        g.push_back(0.5 * (outside + above + sqrt(d * d + kSmoothing * kSmoothing) - kSmoothing));
+      }
+    }
+    // Shifted by the smallest term, which leaves the value and its derivatives as they are and
+    // keeps exp from underflowing to a zero sum.
+    const T low = *std::min_element(
+        g.begin(), g.end(), [](const T& a, const T& b) { return ad::Value(a) < ad::Value(b); });
+    T sum = T(0.0);
+    for (const T& t : g) sum = sum + exp((t - low) * (-kSharpness));
+    out[0] = low - log(sum) * (1.0 / kSharpness);
+  }
+  std::string Label(int e, int) const {
+    return layout.PointName(Point(e)) + ": cable " + std::to_string(Base(e) + 1) +
            " clear of every table and obstacle";
   }
 };

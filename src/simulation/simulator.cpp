@@ -330,6 +330,12 @@ std::vector<std::string> Failures(const Scenario& s, const SimulationSummary& su
     out.push_back("platform error " + num(sum.max_error) + " m at t = " + num(sum.max_error_time) +
                   " s >= " + num(max_error) + " m");
   }
+  for (std::size_t j = 0; j < sum.max_tracking_error.size(); ++j) {
+    if (sum.max_tracking_error[j] > kMaxBaseTrackingError) {
+      out.push_back("base " + s.robot.bases[j].name + " " + num(sum.max_tracking_error[j]) +
+                    " m from its planned path > " + num(kMaxBaseTrackingError) + " m");
+    }
+  }
   if (sum.unstable) out.push_back("MuJoCo reported an unstable simulation");
   if (sum.interrupted) out.push_back("interrupted");
   return out;
@@ -339,6 +345,11 @@ SimulationResult Simulate(const Scenario& s, const std::vector<MotionSample>& sa
                           const std::vector<CommandSample>& commands,
                           const SimulationOptions& options) {
   return Run(s, samples, commands, options).Execute();
+}
+
+SimulationResult Simulate(const MotionPlan& motion, SimulationOptions options) {
+  options.base_motion = motion.base_motion;
+  return Simulate(motion.scenario, motion.samples, motion.commands, options);
 }
 
 SimulationResult SimulateStatic(const Scenario& s, const Eigen::VectorXd& x,

@@ -90,6 +90,8 @@ MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate) 
   out.plan.motion_checked = true;
   out.plan.motion_violations = check.violations;
   out.plan.warnings = check.warnings;
+  const std::vector<Violation> traction = TractionWarnings(scenario, out.plan);
+  out.plan.warnings.insert(out.plan.warnings.end(), traction.begin(), traction.end());
   out.sample_violations = std::move(check.per_sample);
   return out;
 }

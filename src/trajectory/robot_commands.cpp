@@ -144,6 +144,20 @@ std::unique_ptr<WheelController> MakeWheelController(BaseMotion motion, const Ba
   return std::make_unique<BaseTracker>(base, samples, j);
 }
 
+double LargestWheelAcceleration(const std::vector<CommandSample>& commands) {
+  double largest = 0;
+  for (std::size_t k = 1; k < commands.size(); ++k) {
+    const double dt = commands[k].t - commands[k - 1].t;
+    if (!(dt > 0)) continue;
+    for (std::size_t j = 0; j < commands[k].bases.size(); ++j) {
+      const BaseCommand &a = commands[k - 1].bases[j], &b = commands[k].bases[j];
+      largest = std::max({largest, std::abs(b.wheel_left - a.wheel_left) / dt,
+                          std::abs(b.wheel_right - a.wheel_right) / dt});
+    }
+  }
+  return largest;
+}
+
 std::vector<CommandSample> MakeCommands(const Scenario& s, const WrenchModel& model,
                                         const std::vector<MotionSample>& samples,
                                         BaseMotion motion) {

@@ -158,6 +158,15 @@ template <int K>
 Jet1<K> cos(const Jet1<K>& x) {
   return x.Chain(std::cos(x.a), -std::sin(x.a));
 }
+template <int K>
+Jet1<K> exp(const Jet1<K>& x) {
+  const double v = std::exp(x.a);
+  return x.Chain(v, v);
+}
+template <int K>
+Jet1<K> log(const Jet1<K>& x) {
+  return x.Chain(std::log(x.a), 1.0 / x.a);
+}
 
 // ---- Jet2 arithmetic -------------------------------------------------------------------------
 template <int K>
@@ -248,6 +257,15 @@ template <int K>
 Jet2<K> cos(const Jet2<K>& x) {
   const double s = std::sin(x.a), c = std::cos(x.a);
   return x.Chain(c, -s, -c);
+}
+template <int K>
+Jet2<K> exp(const Jet2<K>& x) {
+  const double v = std::exp(x.a);
+  return x.Chain(v, v, v);
+}
+template <int K>
+Jet2<K> log(const Jet2<K>& x) {
+  return x.Chain(std::log(x.a), 1.0 / x.a, -1.0 / (x.a * x.a));
 }
 
 // ---- scalar-generic helpers ------------------------------------------------------------------

@@ -28,6 +28,11 @@ struct KeepOutRegion {
   template <class T>
   T Radius(const T& x, const T& y) const {
     using std::pow;
+    return pow(RadiusPower(x, y) + 1e-300, 1.0 / exponent);
+  }
+  // rho^q, a polynomial: smooth at the centre too.
+  template <class T>
+  T RadiusPower(const T& x, const T& y) const {
     const T dx = (x - center.x()) * (1.0 / semi_axes.x());
     const T dy = (y - center.y()) * (1.0 / semi_axes.y());
     const T sx = dx * dx, sy = dy * dy;
@@ -36,7 +41,7 @@ struct KeepOutRegion {
       px = px * sx;
       py = py * sy;
     }
-    return pow(px + py + 1e-300, 1.0 / exponent);
+    return px + py;
   }
 };
 

@@ -67,7 +67,10 @@ struct Plan {
   std::vector<DriveNode> drive;
   std::vector<double> margins;            // exact mu per node, N (-inf: AWS empty)
   std::vector<Eigen::VectorXd> tensions;  // one feasible tension vector per node (empty if none)
-  double objective = 0;                   // Eq. (13) over nodes 2..N with the exact margins
+  // Per node and base: the least drive-wheel friction that holds the base at its heading under
+  // those tensions (wrench/traction.h; NaN where the node has no tension vector).
+  std::vector<std::vector<double>> traction;
+  double objective = 0;  // Eq. (13) over nodes 2..N with the exact margins
   SolverSummary solver;
   std::vector<Violation> violations;  // at the nodes
   std::string initial_guess;          // how the solver was started
@@ -83,8 +86,12 @@ struct Plan {
 double Objective(const Scenario& scenario, const std::vector<Eigen::VectorXd>& nodes,
                  const std::vector<double>& margins);
 
-// Fills nodes, margins, tensions, objective and violations from node states.
+// Fills nodes, margins, tensions, traction, objective and violations from node states.
 Plan MakePlan(const Scenario& scenario, const WrenchModel& model,
               std::vector<Eigen::VectorXd> nodes);
+
+// One warning per node and base whose traction exceeds the base's wheel_friction: the base would
+// slide there (kind "traction", amount the excess).
+std::vector<Violation> TractionWarnings(const Scenario& scenario, const Plan& plan);
 
 }  // namespace mcdpr

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "mcdpr/simulation/mjcf_model.h"
+#include "mcdpr/trajectory/motion_planning.h"
 #include "mcdpr/trajectory/robot_commands.h"
 
 namespace mcdpr::sim {
@@ -91,10 +92,13 @@ struct SimulationResult {
 
 // The acceptance checks of a run against the scenario: no base tipped, no tension above
 // tension_max by more than `tension_slack` (fraction), no contact of a base with furniture or
-// another base, a stable simulation, and the platform error below `max_error` (m) at every sample.
-// Returns one line per failed check (empty: the run validates the plan).
+// another base, a stable simulation, the platform error below `max_error` (m) and every base
+// within kMaxBaseTrackingError of its planned path (a base that slides or cannot drive its path
+// falls behind) at every sample. Returns one line per failed check (empty: the run validates the
+// plan).
 inline constexpr double kTensionSlack = 0.05;
-inline constexpr double kMaxPlatformError = 0.05;  // m
+inline constexpr double kMaxPlatformError = 0.01;      // m
+inline constexpr double kMaxBaseTrackingError = 0.03;  // m
 std::vector<std::string> Failures(const Scenario& scenario, const SimulationSummary& summary,
                                   double tension_slack = kTensionSlack,
                                   double max_error = kMaxPlatformError);
@@ -105,6 +109,9 @@ std::vector<std::string> Failures(const Scenario& scenario, const SimulationSumm
 SimulationResult Simulate(const Scenario& scenario, const std::vector<MotionSample>& samples,
                           const std::vector<CommandSample>& commands,
                           const SimulationOptions& options = {});
+// The same for a planned motion, its bases following it as it was planned
+// (MotionPlan::base_motion).
+SimulationResult Simulate(const MotionPlan& motion, SimulationOptions options = {});
 
 // Holds configuration x (the bases at its headings) for `duration` seconds with the given tension
 // feedforward (one per cable, N): a static test.

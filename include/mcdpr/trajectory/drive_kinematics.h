@@ -11,7 +11,8 @@
 //   - theta(t) = theta_k + integral of omega, exact (omega is a cubic);
 //   - x(t) = x_k + integral of v cos(theta), y(t) = y_k + integral of v sin(theta), by composite
 //     three-point Gauss-Legendre quadrature over QuadraturePanels(h, s) panels of [t_k, t]
-//     (error below 1e-7 m per interval for |omega| <= 6 rad/s: docs/formulation.md).
+//     (error below 1e-5 m per interval for wheel speeds up to 20 rad/s and h <= 0.75 s, against a
+//     fine Runge-Kutta integration: test_drive.cpp).
 // Bezier control points bound a cubic (its convex hull property): the wheel speed, the wheel
 // acceleration and the base speed stay within their bounds at every instant when their control
 // points do (BezierSpeed, BezierAcceleration).

@@ -115,6 +115,10 @@ std::unique_ptr<WheelController> MakeWheelController(BaseMotion motion, const Ba
 // Pose of a unicycle after `dt` seconds at constant speed v (m/s) and yaw rate w (rad/s).
 void IntegrateUnicycle(Eigen::Vector2d& position, double& heading, double v, double w, double dt);
 
+// The largest wheel acceleration the commands ask for: finite differences of consecutive wheel
+// speeds over their sample period, as a motor controller sees them (rad/s^2).
+double LargestWheelAcceleration(const std::vector<CommandSample>& commands);
+
 std::vector<CommandSample> MakeCommands(const Scenario& scenario, const WrenchModel& model,
                                         const std::vector<MotionSample>& samples,
                                         BaseMotion motion = BaseMotion::kTrackPath);

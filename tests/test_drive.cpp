@@ -1,0 +1,219 @@
+// The differential-drive formulation: its kinematics against a fine integration, the Bezier
+// bounds, every block's exact derivatives against finite differences, and the plans it makes.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/model/resample.h"
+#include "mcdpr/planning/drive_transcription.h"
+#include "mcdpr/planning/initial_guess.h"
+#include "mcdpr/planning/transcription_planner.h"
+#include "mcdpr/solvers/ipopt_solver.h"
+#include "mcdpr/trajectory/drive_kinematics.h"
+#include "mcdpr/trajectory/drive_profile.h"
+#include "mcdpr/trajectory/motion_planning.h"
+#include "nlp_check.h"
+#include "test_robots.h"
+
+namespace mcdpr {
+namespace {
+
+Scenario Load(const std::string& file) {
+  return io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/" + file);
+}
+
+drive::BaseInterval<double> RandomInterval(std::mt19937& rng) {
+  std::uniform_real_distribution<double> speed(-20, 20), accel(-25, 25), where(-2, 2);
+  return {where(rng),
+          where(rng),
+          where(rng),
+          {speed(rng), accel(rng), speed(rng), accel(rng)},
+          {speed(rng), accel(rng), speed(rng), accel(rng)}};
+}
+
+// The quadrature of the pose against RK4 with 20 000 steps of the unicycle driven by the same
+// wheel splines, at wheel speeds up to 20 rad/s (turn rates up to 6 rad/s): within 10 um per
+// interval, a thousandth of the 1 cm the commands may drift from the written paths.
+TEST(DriveKinematics, PoseAtMatchesAFineIntegration) {
+  std::mt19937 rng(3);
+  const drive::WheelGeometry g{0.035, 0.23};
+  for (int trial = 0; trial < 20; ++trial) {
+    const drive::BaseInterval<double> b = RandomInterval(rng);
+    const double h = trial % 2 ? 0.75 : 0.1875;
+    const auto v = b.Speed(g), w = b.TurnRate(g);
+    auto rate = [&](double t, const Eigen::Vector3d& q) {
+      const double speed = drive::HermiteValue(v, h, t / h);
+      return Eigen::Vector3d(speed * std::cos(q.z()), speed * std::sin(q.z()),
+                             drive::HermiteValue(w, h, t / h));
+    };
+    for (double s : {0.3, 0.5, 1.0}) {
+      Eigen::Vector3d q(b.x, b.y, b.theta);
+      const int steps = 20000;
+      const double dt = s * h / steps;
+      for (int k = 0; k < steps; ++k) {
+        const double t = k * dt;
+        const Eigen::Vector3d k1 = rate(t, q), k2 = rate(t + dt / 2, q + dt / 2 * k1),
+                              k3 = rate(t + dt / 2, q + dt / 2 * k2),
+                              k4 = rate(t + dt, q + dt * k3);
+        q += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+      }
+      const drive::Pose2<double> p = drive::PoseAt(b, g, h, s);
+      EXPECT_NEAR(p.theta, q.z(), 1e-10) << trial;
+      EXPECT_LT(std::hypot(p.x - q.x(), p.y - q.y()), 1e-5) << trial << " s " << s;
+    }
+  }
+}
+
+// Convex hull: a cubic whose control points lie within a bound stays within it, and so does its
+// derivative with its Bernstein coefficients (randomised, 1000 samples per cubic).
+TEST(DriveKinematics, BezierControlPointsBoundTheCubicAndItsRate) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> d(-3, 3);
+  for (int trial = 0; trial < 200; ++trial) {
+    const drive::HermiteEnds<double> e{d(rng), d(rng), d(rng), d(rng)};
+    const double h = 0.2 + std::abs(d(rng));
+    const double value_bound =
+        std::max({std::abs(e.p0), std::abs(e.p1), std::abs(drive::BezierInner(e, h, 0)),
+                  std::abs(drive::BezierInner(e, h, 1))});
+    const double rate_bound =
+        std::max({std::abs(e.v0), std::abs(e.v1), std::abs(drive::BezierRateMiddle(e, h))});
+    double value = 0, rate = 0;
+    for (int k = 0; k <= 1000; ++k) {
+      value = std::max(value, std::abs(drive::HermiteValue(e, h, k / 1000.0)));
+      rate = std::max(rate, std::abs(drive::HermiteRate(e, h, k / 1000.0)));
+    }
+    EXPECT_LE(value, value_bound + 1e-12);
+    EXPECT_LE(rate, rate_bound + 1e-12);
+  }
+}
+
+// The Hermite pieces: the ends, the derivatives of the value, the integral.
+TEST(DriveKinematics, HermiteEndsDerivativesAndIntegral) {
+  const drive::HermiteEnds<double> e{0.3, -1.2, 1.1, 0.7};
+  const double h = 0.6;
+  EXPECT_DOUBLE_EQ(drive::HermiteValue(e, h, 0), 0.3);
+  EXPECT_NEAR(drive::HermiteValue(e, h, 1), 1.1, 1e-15);
+  EXPECT_NEAR(drive::HermiteRate(e, h, 0), -1.2, 1e-15);
+  EXPECT_NEAR(drive::HermiteRate(e, h, 1), 0.7, 1e-15);
+  const double step = 1e-5;
+  double integral = 0;
+  for (int k = 0; k < 100000; ++k)
+    integral += drive::HermiteValue(e, h, (k + 0.5) / 100000) * h / 100000;
+  EXPECT_NEAR(drive::HermiteIntegral(e, h, 1.0), integral, 1e-10);
+  for (double s : {0.2, 0.7}) {
+    const double fd = (drive::HermiteValue(e, h, s + step) - drive::HermiteValue(e, h, s - step)) /
+                      (2 * step * h);
+    EXPECT_NEAR(drive::HermiteRate(e, h, s), fd, 1e-8);
+    const double fd2 =
+        (drive::HermiteRate(e, h, s + step) - drive::HermiteRate(e, h, s - step)) / (2 * step * h);
+    EXPECT_NEAR(drive::HermiteAcceleration(e, h, s), fd2, 1e-6);
+  }
+}
+
+// Every block of the drive NLP (the paper's pose blocks at its points included): the exact
+// Jacobian and Hessian against central differences, inside the declared pattern.
+class EveryDriveBlock : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EveryDriveBlock, DerivativesMatchFiniteDifferencesAndPattern) {
+  for (const Eigen::Vector3d& disturbance :
+       {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.5, 0.3, 1)}) {
+    Scenario s = Resampled(Load(GetParam()), 5);
+    s.task.disturbance = disturbance;
+    const WrenchModel model = WrenchModelOf(s);
+    DriveLayout layout;
+    const auto problem = BuildDriveTranscription(s, model, TaskSpec(s), &layout);
+    std::vector<double> x = problem->initial_point();
+    FillDriveInitialPoint(s, model, layout, StraightFormationGuess(s).nodes, {}, x);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> jitter(-0.05, 0.05), weight(-1.0, 1.0);
+    for (double& v : x) v += jitter(rng);
+    int checked = 0;
+    for (const auto* list : {&problem->constraints(), &problem->costs()}) {
+      for (const auto& c : *list) {
+        std::vector<double> w(c->rows());
+        for (double& v : w) v = weight(rng);
+        const testing::DerivativeReport r = testing::CheckDerivatives(*c, x, w);
+        EXPECT_LT(r.jacobian_error, 1e-6) << c->name();
+        EXPECT_LT(r.hessian_error, 1e-5) << c->name();
+        EXPECT_EQ(r.outside_pattern, 0) << c->name();
+        ++checked;
+      }
+    }
+    // platform_c2, platform_end_acceleration, platform_speed, platform_interior, base_path,
+    // wheel_bounds, the 5 pose blocks, cable_clearance; margin, base_motion and wheel_effort.
+    EXPECT_EQ(checked, 15);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, EveryDriveBlock,
+                         ::testing::Values("mopick_scenario1.yaml", "mopick_scenario2.yaml"));
+
+// No row couples more than one interval: the sparsity stays local (no global spline solve).
+TEST(DriveTranscription, EveryRowTouchesOneIntervalAtMost) {
+  const Scenario s = Resampled(Load("mopick_scenario1.yaml"), 9);
+  const WrenchModel model = WrenchModelOf(s);
+  DriveLayout l;
+  const auto problem = BuildDriveTranscription(s, model, TaskSpec(s), &l);
+  // The nodes a variable belongs to (interior points: their interval's two ends).
+  std::vector<std::pair<int, int>> span(problem->num_variables(), {-1, -1});
+  for (int i = 0; i < l.num_nodes; ++i) {
+    for (int a = 0; a < 6; ++a) span[l.platform + i * 6 + a] = {i, i};
+    for (int j = 0; j < l.num_bases; ++j) {
+      for (int c = 0; c < DriveLayout::kBasePerNode; ++c)
+        span[l.base_sets[j] + i * DriveLayout::kBasePerNode + c] = {i, i};
+    }
+  }
+  for (int q = 0; q < l.num_points(); ++q) {
+    const int k = l.IsNode(q) ? q + 1 : l.IntervalOf(q);
+    const std::pair<int, int> at = l.IsNode(q) ? std::make_pair(k, k) : std::make_pair(k, k + 1);
+    if (!l.IsNode(q)) {
+      for (int c = 0; c < Config::Size(l.num_bases); ++c) span[l.InteriorConfig(q, c)] = at;
+    }
+    for (int j = 0; j < l.num_bases; ++j) span[l.CapacityVar(q, j)] = at;
+    span[l.MarginVar(q)] = at;
+  }
+  for (const auto& c : problem->constraints()) {
+    const int nnz = c->JacobianNonzeros();
+    std::vector<int> rows(nnz), cols(nnz);
+    c->JacobianStructure(rows.data(), cols.data());
+    std::vector<std::pair<int, int>> row_span(c->rows(), {1 << 20, -1});
+    for (int k = 0; k < nnz; ++k) {
+      row_span[rows[k]].first = std::min(row_span[rows[k]].first, span[cols[k]].first);
+      row_span[rows[k]].second = std::max(row_span[rows[k]].second, span[cols[k]].second);
+    }
+    for (int r = 0; r < c->rows(); ++r) {
+      // The platform's continuity joins the two intervals around a node: three nodes.
+      const int allowed = c->name() == "platform_c2" ? 2 : 1;
+      EXPECT_LE(row_span[r].second - row_span[r].first, allowed) << c->name() << " row " << r;
+    }
+  }
+}
+
+// The plan's motion is its NLP's: at every node the profile is the node, and the wheel speeds
+// and accelerations of the profile stay within their bounds at 1 kHz.
+TEST(DriveProfile, PassesThroughItsNodesWithinItsWheelBounds) {
+  const Scenario s = Load("mopick_scenario2.yaml");
+  const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, {});
+  ASSERT_EQ(plan.status, PlanStatus::kOptimal) << plan.solver.message;
+  ASSERT_EQ(plan.drive.size(), plan.nodes.size());
+  const DriveProfile profile(s.robot, plan.nodes, plan.drive, s.task.dt);
+  for (std::size_t i = 0; i < plan.nodes.size(); ++i) {
+    EXPECT_LT((profile.At(i * s.task.dt).x - plan.nodes[i]).norm(), 1e-6) << i;
+  }
+  for (double t = 0; t <= profile.duration(); t += 1e-3) {
+    for (int j = 0; j < s.robot.num_bases(); ++j) {
+      const BaseSpec& b = s.robot.bases[j];
+      const WheelState w = profile.Wheels(t, j);
+      EXPECT_LE(std::max(std::abs(w.left), std::abs(w.right)), b.max_wheel_speed + 1e-6) << t;
+      EXPECT_LE(std::max(std::abs(w.left_acceleration), std::abs(w.right_acceleration)),
+                b.max_wheel_acceleration + 1e-6)
+          << t;
+      const MotionSample m = profile.At(t);
+      EXPECT_LE(Config::BaseOf(m.v, j).norm(), s.planner.max_speed_base + 1e-6) << t;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mcdpr
