@@ -8,7 +8,7 @@
 #include "mcdpr/io/atomic_file.h"
 #include "mcdpr/io/compare_csv.h"
 #include "mcdpr/io/scenario_loader.h"
-#include "mcdpr/planning/transcription.h"
+#include "mcdpr/planning/transcription_planner.h"
 #include "planning_run.h"
 #include "report_run.h"
 #ifdef MCDPR_WITH_PLOTS

@@ -5,7 +5,7 @@
 #include "commands.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
-#include "mcdpr/planning/transcription.h"
+#include "mcdpr/planning/transcription_planner.h"
 #include "planning_run.h"
 
 namespace mcdpr::cli {
@@ -33,7 +33,9 @@ int RunPlan(const PlanOptions& o) {
     }
   }
   if (o.planner == "transcription") {
-    if (const std::string refusal = TranscriptionRefusal(scenario); !refusal.empty()) {
+    const Formulation formulation =
+        o.planning.formulation == "paper" ? Formulation::kPaper : Formulation::kDrive;
+    if (const std::string refusal = TranscriptionRefusal(scenario, formulation); !refusal.empty()) {
       throw io::ScenarioError(o.scenario + ": " + refusal);
     }
   }

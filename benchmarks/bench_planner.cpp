@@ -1,6 +1,8 @@
 // Whole plans: scenario 1, scenario 2, and scenario 1 on finer grids (N-1 times 2, 4, 8, dt
-// divided alike, waypoints at the same times), by the direct transcription and by the greedy
-// baseline. Reports wall time, solver iterations (greedy: coordinate sweeps), objective.
+// divided alike, waypoints at the same times), by the direct transcription of both formulations
+// (drive: differential-drive bases and the motion between the nodes; paper: Eqs. 9-19) and by
+// the greedy baseline. Reports wall time, solver iterations (greedy: coordinate sweeps),
+// objective.
 #include <benchmark/benchmark.h>
 
 #include "mcdpr/io/scenario_loader.h"
@@ -25,18 +27,31 @@ void Run(benchmark::State& state, const Planner& planner, const char* file, int 
   state.counters["planned"] = Planned(plan.status);
 }
 
-void PlanBenchmark(benchmark::State& state, const char* file, int refine) {
-  Run(state, TranscriptionPlanner(SolveWithIpopt), file, refine);
+void DriveBenchmark(benchmark::State& state, const char* file, int refine) {
+  Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kDrive), file, refine);
+}
+
+void PaperBenchmark(benchmark::State& state, const char* file, int refine) {
+  Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kPaper), file, refine);
 }
 
 void GreedyBenchmark(benchmark::State& state, const char* file) {
   Run(state, GreedyPlanner(), file, 1);
 }
 
-BENCHMARK_CAPTURE(PlanBenchmark, scenario1, "mopick_scenario1.yaml", 1)
+BENCHMARK_CAPTURE(DriveBenchmark, scenario1, "mopick_scenario1.yaml", 1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(DriveBenchmark, scenario2, "mopick_scenario2.yaml", 1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(DriveBenchmark, scenario1_Nx4, "mopick_scenario1.yaml", 4)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(PaperBenchmark, scenario1, "mopick_scenario1.yaml", 1)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
-BENCHMARK_CAPTURE(PlanBenchmark, scenario2, "mopick_scenario2.yaml", 1)
+BENCHMARK_CAPTURE(PaperBenchmark, scenario2, "mopick_scenario2.yaml", 1)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 BENCHMARK_CAPTURE(GreedyBenchmark, scenario1, "mopick_scenario1.yaml")
@@ -45,13 +60,13 @@ BENCHMARK_CAPTURE(GreedyBenchmark, scenario1, "mopick_scenario1.yaml")
 BENCHMARK_CAPTURE(GreedyBenchmark, scenario2, "mopick_scenario2.yaml")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
-BENCHMARK_CAPTURE(PlanBenchmark, scenario1_Nx2, "mopick_scenario1.yaml", 2)
+BENCHMARK_CAPTURE(PaperBenchmark, scenario1_Nx2, "mopick_scenario1.yaml", 2)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(PlanBenchmark, scenario1_Nx4, "mopick_scenario1.yaml", 4)
+BENCHMARK_CAPTURE(PaperBenchmark, scenario1_Nx4, "mopick_scenario1.yaml", 4)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(PlanBenchmark, scenario1_Nx8, "mopick_scenario1.yaml", 8)
+BENCHMARK_CAPTURE(PaperBenchmark, scenario1_Nx8, "mopick_scenario1.yaml", 8)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 

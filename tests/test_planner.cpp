@@ -9,6 +9,7 @@
 #include "mcdpr/planning/plan_check.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/solvers/ipopt_solver.h"
+#include "mcdpr/trajectory/motion_planning.h"
 #include "test_robots.h"
 
 namespace mcdpr {
@@ -97,7 +98,7 @@ TEST(Planner, StraightFormationIsBlockedInScenarioOneYetThePlanIsFeasible) {
   const std::vector<Violation> straight =
       CheckNodes(s, ModelOf(s), StraightFormationGuess(s).nodes);
   int clearance = 0;
-  for (const Violation& v : straight) clearance += v.kind == "clearance";
+  for (const Violation& v : straight) clearance += v.kind == ViolationKind::kClearance;
   EXPECT_GT(clearance, 0) << "the straight formation should run into the inflated obstacles";
   EXPECT_TRUE(PlanOf("mopick_scenario1.yaml").violations.empty());
 }
@@ -118,6 +119,11 @@ TEST(Planner, SixBases) {
   EXPECT_TRUE(plan.status == PlanStatus::kOptimal || plan.status == PlanStatus::kFeasible)
       << ToString(plan.status) << " " << plan.solver.message;
   EXPECT_EQ(plan.nodes.front().size(), Config::Size(6));
+  // The differential-drive motion of six bases keeps every constraint between the nodes, with
+  // no repair (the motion check at 100 Hz of the plan as solved).
+  ASSERT_EQ(plan.drive.size(), plan.nodes.size());
+  const MotionPlan motion = ProfilePlan(s, plan, kDefaultSampleRate);
+  for (const Violation& v : motion.plan.motion_violations) ADD_FAILURE() << v.message;
 }
 
 TEST(Planner, WarmStartFromItsOwnPlanConvergesQuickly) {

@@ -146,7 +146,7 @@ TEST(RobotCommands, DrivenPathsAreWithinOneCentimetreWhereNoTrackingErrorIsRepor
       worst = std::max(worst, (driven[k] - Config::BaseOf(m.samples[k].x, j)).norm());
     double reported = 0;
     for (const Violation& v : m.plan.motion_violations) {
-      if (v.kind == "tracking" && v.component == Config::Base(j))
+      if (v.kind == ViolationKind::kTracking && v.component == Config::Base(j))
         reported = std::max(reported, v.amount + kTrackingTolerance);
     }
     std::printf("base %s: driven path at most %.3g m from the plan, reported %.3g m\n",
@@ -235,7 +235,7 @@ TEST(MotionCheck, FindsACornerCutBetweenFeasibleNodes) {
   Config::BaseOf(x2, 0) << 3.3, 3.4;  // M1 north-east of box_a
   for (const Eigen::VectorXd* x : {&x1, &x2}) {
     for (const Violation& v : CheckPose(s, model, *x, "node", 0, -1)) {
-      EXPECT_NE(v.kind, "clearance") << v.message;
+      EXPECT_NE(v.kind, ViolationKind::kClearance) << v.message;
     }
   }
   Plan plan;
@@ -246,7 +246,7 @@ TEST(MotionCheck, FindsACornerCutBetweenFeasibleNodes) {
   const MotionPlan m = ProfilePlan(s, plan, 50.0);
   bool found = false;
   for (const Violation& v : m.plan.motion_violations) {
-    if (v.kind == "clearance" && v.message.find("base M1") != std::string::npos &&
+    if (v.kind == ViolationKind::kClearance && v.message.find("base M1") != std::string::npos &&
         v.message.find("box_a") != std::string::npos) {
       found = true;
       EXPECT_GT(v.time, 5.0);

@@ -8,8 +8,10 @@
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/resample.h"
 #include "mcdpr/model/validation.h"
+#include "mcdpr/planning/drive_transcription.h"
 #include "mcdpr/planning/initial_guess.h"
 #include "mcdpr/planning/transcription.h"
+#include "mcdpr/planning/transcription_planner.h"
 #include "nlp_check.h"
 #include "test_robots.h"
 
@@ -131,12 +133,20 @@ TEST(Transcription, SizeIsMeasuredExactlyAndAnOversizedTaskIsRefused) {
     const WrenchModel model = WrenchModelOf(s);
     TranscriptionLayout layout;
     const auto nlp = BuildTranscription(s, model, TaskSpec(s), &layout);
-    const TranscriptionSize size = MeasureTranscription(s, model);
+    const TranscriptionSize size = MeasureTranscription(s, model, Formulation::kPaper);
     EXPECT_EQ(size.variables, nlp->num_variables()) << file;
     EXPECT_EQ(size.constraints, nlp->num_constraints()) << file;
     EXPECT_EQ(size.jacobian_nonzeros, nlp->JacobianNonzeros()) << file;
     EXPECT_EQ(size.hessian_nonzeros, nlp->HessianNonzeros()) << file;
     EXPECT_EQ(TranscriptionRefusal(s), "") << file;
+    // The drive formulation's NLP, measured the same way.
+    DriveLayout drive;
+    const auto driven = BuildDriveTranscription(s, model, TaskSpec(s), &drive);
+    const TranscriptionSize drive_size = MeasureTranscription(s, model, Formulation::kDrive);
+    EXPECT_EQ(drive_size.variables, driven->num_variables()) << file;
+    EXPECT_EQ(drive_size.constraints, driven->num_constraints()) << file;
+    EXPECT_EQ(drive_size.jacobian_nonzeros, driven->JacobianNonzeros()) << file;
+    EXPECT_EQ(drive_size.hessian_nonzeros, driven->HessianNonzeros()) << file;
   }
   const Scenario s1 =
       io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml");

@@ -70,8 +70,10 @@ nlohmann::json PlanToJson(const Scenario& s, const Plan& plan) {
   auto list = [](const std::vector<Violation>& vs) {
     nlohmann::json out = nlohmann::json::array();
     for (const Violation& v : vs) {
-      nlohmann::json item = {
-          {"step", v.step}, {"kind", v.kind}, {"amount", v.amount}, {"message", v.message}};
+      nlohmann::json item = {{"step", v.step},
+                             {"kind", ToString(v.kind)},
+                             {"amount", v.amount},
+                             {"message", v.message}};
       if (v.time >= 0) item["t"] = v.time;
       out.push_back(item);
     }

@@ -23,6 +23,42 @@ std::string ToString(PlanStatus status) {
   return "failed";
 }
 
+std::string ToString(ViolationKind kind) {
+  switch (kind) {
+    case ViolationKind::kStart:
+      return "start";
+    case ViolationKind::kWaypoint:
+      return "waypoint";
+    case ViolationKind::kSteps:
+      return "steps";
+    case ViolationKind::kFloor:
+      return "floor";
+    case ViolationKind::kPlatformZ:
+      return "platform_z";
+    case ViolationKind::kCableLength:
+      return "cable_length";
+    case ViolationKind::kBaseDistance:
+      return "base_distance";
+    case ViolationKind::kClearance:
+      return "clearance";
+    case ViolationKind::kTipping:
+      return "tipping";
+    case ViolationKind::kCapacityMargin:
+      return "capacity_margin";
+    case ViolationKind::kTension:
+      return "tension";
+    case ViolationKind::kSpeed:
+      return "speed";
+    case ViolationKind::kTracking:
+      return "tracking";
+    case ViolationKind::kCableCrossing:
+      return "cable_crossing";
+    case ViolationKind::kTraction:
+      return "traction";
+  }
+  return "unknown";
+}
+
 double Objective(const Scenario& s, const std::vector<Eigen::VectorXd>& nodes,
                  const std::vector<double>& margins) {
   double margin_sum = 0, motion = 0;
@@ -43,7 +79,7 @@ std::vector<Violation> TractionWarnings(const Scenario& s, const Plan& plan) {
       const double need = plan.traction[i][j], has = s.robot.bases[j].wheel_friction;
       if (!(need > has)) continue;
       out.push_back(
-          {static_cast<int>(i) + 1, "traction",
+          {static_cast<int>(i) + 1, ViolationKind::kTraction,
            std::isfinite(need) ? need - has : std::numeric_limits<double>::infinity(),
            "step " + std::to_string(i + 1) + ": base " + s.robot.bases[j].name +
                (std::isfinite(need) ? " needs a wheel friction of " + detail::FormatNumber(need, 3)

@@ -18,7 +18,7 @@ class Collector {
       : where_(std::move(where)), step_(step), time_(time), tol_(tol), out_(out) {}
 
   // Adds a violation when value > bound + tol (Upper) or value < bound - tol (Lower).
-  void Upper(const std::string& kind, const std::string& what, double value,
+  void Upper(ViolationKind kind, const std::string& what, double value,
              const std::string& bound_name, double bound, const std::string& unit,
              int component = -1) {
     if (value > bound + tol_) {
@@ -26,7 +26,7 @@ class Collector {
           what + " " + Num(value) + unit + " > " + bound_name + " " + Num(bound) + unit, component);
     }
   }
-  void Lower(const std::string& kind, const std::string& what, double value,
+  void Lower(ViolationKind kind, const std::string& what, double value,
              const std::string& bound_name, double bound, const std::string& unit,
              int component = -1) {
     if (value < bound - tol_) {
@@ -34,7 +34,7 @@ class Collector {
           what + " " + Num(value) + unit + " < " + bound_name + " " + Num(bound) + unit, component);
     }
   }
-  void Add(const std::string& kind, double amount, const std::string& text, int component = -1) {
+  void Add(ViolationKind kind, double amount, const std::string& text, int component = -1) {
     out_.push_back(Violation{step_, kind, amount, where_ + ": " + text, time_, component});
   }
 
@@ -69,45 +69,50 @@ std::vector<Violation> CheckPose(const Scenario& s, const WrenchModel& model,
   const Eigen::Vector3d pos = x.head<3>();
   for (int a = 0; a < 2; ++a) {
     const std::string ax(1, kAxes[a]);
-    c.Lower("floor", "platform " + ax, pos[a], "floor min", env.floor_min[a], " m", a);
-    c.Upper("floor", "platform " + ax, pos[a], "floor max", env.floor_max[a], " m", a);
+    c.Lower(ViolationKind::kFloor, "platform " + ax, pos[a], "floor min", env.floor_min[a], " m",
+            a);
+    c.Upper(ViolationKind::kFloor, "platform " + ax, pos[a], "floor max", env.floor_max[a], " m",
+            a);
     for (int j = 0; j < p; ++j) {
       const std::string what = "base " + s.robot.bases[j].name + " " + ax;
       const int k = Config::Base(j, a);
-      c.Lower("floor", what, x[k], "floor min", env.floor_min[a], " m", k);
-      c.Upper("floor", what, x[k], "floor max", env.floor_max[a], " m", k);
+      c.Lower(ViolationKind::kFloor, what, x[k], "floor min", env.floor_min[a], " m", k);
+      c.Upper(ViolationKind::kFloor, what, x[k], "floor max", env.floor_max[a], " m", k);
     }
   }
-  c.Lower("platform_z", "platform z", pos.z(), "platform_z min", s.planner.platform_z_min, " m", 2);
-  c.Upper("platform_z", "platform z", pos.z(), "platform_z max", s.planner.platform_z_max, " m", 2);
+  c.Lower(ViolationKind::kPlatformZ, "platform z", pos.z(), "platform_z min",
+          s.planner.platform_z_min, " m", 2);
+  c.Upper(ViolationKind::kPlatformZ, "platform z", pos.z(), "platform_z max",
+          s.planner.platform_z_max, " m", 2);
   const PoseEvaluation e = model.Evaluate(x);
   for (int j = 0; j < p; ++j) {
     const std::string& name = s.robot.bases[j].name;
     const std::string cable = "cable " + std::to_string(j + 1) + " length";
-    c.Lower("cable_length", cable, e.cables[j].length, "length_min", s.robot.cables.length_min,
-            " m");
-    c.Upper("cable_length", cable, e.cables[j].length, "length_max", s.robot.cables.length_max,
-            " m");
+    c.Lower(ViolationKind::kCableLength, cable, e.cables[j].length, "length_min",
+            s.robot.cables.length_min, " m");
+    c.Upper(ViolationKind::kCableLength, cable, e.cables[j].length, "length_max",
+            s.robot.cables.length_max, " m");
     const Eigen::Vector2d b = Config::BaseOf(x, j);
     for (int h = 0; h < j; ++h) {
-      c.Lower("base_distance", "distance of bases " + s.robot.bases[h].name + " and " + name,
+      c.Lower(ViolationKind::kBaseDistance,
+              "distance of bases " + s.robot.bases[h].name + " and " + name,
               (b - Config::BaseOf(x, h)).norm(), "min_base_distance", s.robot.min_base_distance,
               " m");
     }
     int nearest = -1;
     const double clearance = InflatedClearance(b, Inflation(s.robot.bases[j], env), env, &nearest);
-    c.Lower("clearance",
+    c.Lower(ViolationKind::kClearance,
             "base " + name + " clearance to the inflated " + ObstacleName(env, nearest), clearance,
             "zero", 0.0, " m", Config::Base(j));
     if (e.cables[j].interval.empty()) {
-      c.Add("tipping", 1.0, "base " + name + " tips whatever its cable tension");
+      c.Add(ViolationKind::kTipping, 1.0, "base " + name + " tips whatever its cable tension");
     }
   }
   if (std::isfinite(e.margin.value)) {
-    c.Lower("capacity_margin", "capacity margin", e.margin.value, "zero", 0.0, " N");
+    c.Lower(ViolationKind::kCapacityMargin, "capacity margin", e.margin.value, "zero", 0.0, " N");
   }
   if (e.margin.value >= 0 && !e.tension.feasible) {
-    c.Add("tension", e.tension.residual, "no tension vector balances the platform");
+    c.Add(ViolationKind::kTension, e.tension.residual, "no tension vector balances the platform");
   }
   return out;
 }
@@ -123,7 +128,7 @@ std::vector<Violation> CheckSpeeds(const Scenario& s, const Eigen::VectorXd& v,
     const std::string what =
         platform ? std::string("platform speed along ") + kAxes[k]
                  : "base " + s.robot.bases[j].name + " speed along " + kAxes[k - Config::Base(j)];
-    c.Upper("speed", what, std::abs(v[k]), "max_speed",
+    c.Upper(ViolationKind::kSpeed, what, std::abs(v[k]), "max_speed",
             platform ? s.planner.max_speed_platform : s.planner.max_speed_base, " m/s", k);
   }
   return out;
@@ -136,7 +141,7 @@ std::vector<Violation> CheckNodes(const Scenario& s, const WrenchModel& model,
   const int n = static_cast<int>(nodes.size());
   if (n != s.task.steps) {
     Collector(NodeName(s, 0), 1, -1, tol, out)
-        .Add("steps", std::abs(n - s.task.steps),
+        .Add(ViolationKind::kSteps, std::abs(n - s.task.steps),
              "plan has " + std::to_string(n) + " nodes, the task has " +
                  std::to_string(s.task.steps));
   }
@@ -144,17 +149,17 @@ std::vector<Violation> CheckNodes(const Scenario& s, const WrenchModel& model,
     const Eigen::VectorXd& x = nodes[i];
     Collector c(NodeName(s, i), i + 1, -1, tol, out);
     if (i == 0) {
-      c.Upper("start", "platform distance to task.start", (x.head<3>() - s.task.start).norm(),
-              "tolerance", 0, " m");
+      c.Upper(ViolationKind::kStart, "platform distance to task.start",
+              (x.head<3>() - s.task.start).norm(), "tolerance", 0, " m");
       for (int j = 0; j < p; ++j) {
-        c.Upper("start", "base " + s.robot.bases[j].name + " distance to its start",
+        c.Upper(ViolationKind::kStart, "base " + s.robot.bases[j].name + " distance to its start",
                 (Config::BaseOf(x, j) - s.robot.bases[j].start).norm(), "tolerance", 0, " m");
       }
     }
     for (const Waypoint& w : s.task.waypoints) {
       if (w.step == i + 1) {
-        c.Upper("waypoint", "platform distance to " + w.name, (x.head<3>() - w.position).norm(),
-                "tolerance", 0, " m");
+        c.Upper(ViolationKind::kWaypoint, "platform distance to " + w.name,
+                (x.head<3>() - w.position).norm(), "tolerance", 0, " m");
       }
     }
     if (i == 0) {

@@ -65,7 +65,7 @@ std::vector<Eigen::Vector3d> PlatformPath(const Scenario& s,
     }
     if (!EvenFractions(cap, f) && blocked) {
       const double needed = d.cwiseAbs().maxCoeff() / (n1 - n0) / s.task.dt;
-      blocked->push_back({n1 + 1, "speed", 0,
+      blocked->push_back({n1 + 1, ViolationKind::kSpeed, 0,
                           "platform cannot reach its waypoint at step " + std::to_string(n1 + 1) +
                               " within the speed caps (mean speed " +
                               detail::FormatNumber(needed, 3) + " m/s along its fastest axis)"});

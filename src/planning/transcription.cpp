@@ -163,38 +163,4 @@ std::vector<Eigen::VectorXd> NodesOf(const TranscriptionLayout& layout, const do
   return nodes;
 }
 
-TranscriptionSize MeasureTranscription(const Scenario& s, const WrenchModel& model) {
-  const auto size = [&](int nodes) {
-    TranscriptionSpec spec = TaskSpec(s);
-    spec.num_nodes = nodes;
-    spec.platform_fixed.clear();
-    TranscriptionLayout layout;
-    const std::unique_ptr<nlp::Problem> nlp = BuildTranscription(s, model, spec, &layout);
-    return TranscriptionSize{nlp->num_variables(), nlp->num_constraints(), nlp->JacobianNonzeros(),
-                             nlp->HessianNonzeros()};
-  };
-  const TranscriptionSize two = size(2), three = size(3);
-  const long long extra = s.task.steps - 2;
-  return {two.variables + extra * (three.variables - two.variables),
-          two.constraints + extra * (three.constraints - two.constraints),
-          two.jacobian_nonzeros + extra * (three.jacobian_nonzeros - two.jacobian_nonzeros),
-          two.hessian_nonzeros + extra * (three.hessian_nonzeros - two.hessian_nonzeros)};
-}
-
-std::string TranscriptionRefusal(const Scenario& s) {
-  const int p = s.robot.num_bases();
-  if (p > kMaxPlannerBases) {
-    return "robot.bases: " + std::to_string(p) + " bases, the direct transcription plans at most " +
-           std::to_string(kMaxPlannerBases) + " (the greedy planner has no such limit)";
-  }
-  const TranscriptionSize size = MeasureTranscription(s, WrenchModelOf(s));
-  if (size.jacobian_nonzeros > kMaxJacobianNonzeros) {
-    return "task.steps: N = " + std::to_string(s.task.steps) + " with " + std::to_string(p) +
-           " bases makes an NLP of " + std::to_string(size.variables) + " variables and " +
-           std::to_string(size.jacobian_nonzeros) + " Jacobian nonzeros, above the limit of " +
-           std::to_string(kMaxJacobianNonzeros) + ": plan with fewer steps";
-  }
-  return "";
-}
-
 }  // namespace mcdpr

@@ -32,6 +32,42 @@ std::string ToString(Formulation formulation) {
   return formulation == Formulation::kDrive ? "drive" : "paper";
 }
 
+TranscriptionSize MeasureTranscription(const Scenario& s, const WrenchModel& model,
+                                       Formulation formulation) {
+  const auto size = [&](int nodes) {
+    TranscriptionSpec spec = TaskSpec(s);
+    spec.num_nodes = nodes;
+    spec.platform_fixed.clear();
+    const std::unique_ptr<nlp::Problem> nlp = formulation == Formulation::kDrive
+                                                  ? BuildDriveTranscription(s, model, spec, nullptr)
+                                                  : BuildTranscription(s, model, spec, nullptr);
+    return TranscriptionSize{nlp->num_variables(), nlp->num_constraints(), nlp->JacobianNonzeros(),
+                             nlp->HessianNonzeros()};
+  };
+  const TranscriptionSize two = size(2), three = size(3);
+  const long long extra = s.task.steps - 2;
+  return {two.variables + extra * (three.variables - two.variables),
+          two.constraints + extra * (three.constraints - two.constraints),
+          two.jacobian_nonzeros + extra * (three.jacobian_nonzeros - two.jacobian_nonzeros),
+          two.hessian_nonzeros + extra * (three.hessian_nonzeros - two.hessian_nonzeros)};
+}
+
+std::string TranscriptionRefusal(const Scenario& s, Formulation formulation) {
+  const int p = s.robot.num_bases();
+  if (p > kMaxPlannerBases) {
+    return "robot.bases: " + std::to_string(p) + " bases, the direct transcription plans at most " +
+           std::to_string(kMaxPlannerBases) + " (the greedy planner has no such limit)";
+  }
+  const TranscriptionSize size = MeasureTranscription(s, WrenchModelOf(s), formulation);
+  if (size.jacobian_nonzeros > kMaxJacobianNonzeros) {
+    return "task.steps: N = " + std::to_string(s.task.steps) + " with " + std::to_string(p) +
+           " bases makes an NLP of " + std::to_string(size.variables) + " variables and " +
+           std::to_string(size.jacobian_nonzeros) + " Jacobian nonzeros, above the limit of " +
+           std::to_string(kMaxJacobianNonzeros) + ": plan with fewer steps";
+  }
+  return "";
+}
+
 std::vector<Violation> UnreachableWaypoints(const Scenario& s) {
   std::vector<Violation> out;
   for (const Waypoint& w : s.task.waypoints) {
@@ -39,7 +75,7 @@ std::vector<Violation> UnreachableWaypoints(const Scenario& s) {
       // Every cable reaches down from its exit height: it is at least that much long.
       const double shortest = std::abs(s.robot.bases[j].exit_height - w.position.z());
       if (shortest > s.robot.cables.length_max) {
-        out.push_back({w.step, "cable_length", shortest - s.robot.cables.length_max,
+        out.push_back({w.step, ViolationKind::kCableLength, shortest - s.robot.cables.length_max,
                        "waypoint " + w.name + " (step " + std::to_string(w.step) + "): cable " +
                            std::to_string(j + 1) + " length >= " + Num(shortest) +
                            " m > length_max " + Num(s.robot.cables.length_max) + " m"});

@@ -99,12 +99,11 @@ class ProblemAdapter : public Ipopt::TNLP {
     return true;
   }
 
-  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
                          const Number*, Index, const Number*, const Number*, Number obj_value,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     if (x != nullptr) result_.x.assign(x, x + n);
     result_.objective = obj_value;
-    final_status_ = status;
   }
 
   bool timed_out() const { return timed_out_; }
@@ -124,7 +123,6 @@ class ProblemAdapter : public Ipopt::TNLP {
   Clock::time_point start_;
   bool timed_out_ = false;
   bool interrupted_ = false;
-  Ipopt::SolverReturn final_status_ = Ipopt::INTERNAL_ERROR;
 };
 
 std::string ReturnName(Ipopt::ApplicationReturnStatus s) {

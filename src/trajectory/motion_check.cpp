@@ -42,7 +42,7 @@ std::vector<Violation> Grouped(const std::vector<Violation>& all) {
   std::map<std::string, Group> groups;
   std::vector<std::string> order;
   for (const Violation& v : all) {
-    const std::string key = v.kind + "|" + Shape(v.message);
+    const std::string key = ToString(v.kind) + "|" + Shape(v.message);
     auto it = groups.find(key);
     if (it == groups.end()) {
       groups.emplace(key, Group{v, v.time, v.time});
@@ -82,7 +82,7 @@ MotionCheck CheckMotion(const Scenario& s, const WrenchModel& model,
       const std::vector<Violation> pose = CheckPose(s, model, m.x, where, step, m.t);
       all.insert(all.end(), pose.begin(), pose.end());
     }
-    auto add = [&](std::vector<Violation>& to, const std::string& kind, double amount,
+    auto add = [&](std::vector<Violation>& to, ViolationKind kind, double amount,
                    const std::string& text, int component = -1) {
       to.push_back(Violation{step, kind, amount, where + ": " + text, m.t, component});
     };
@@ -98,18 +98,18 @@ MotionCheck CheckMotion(const Scenario& s, const WrenchModel& model,
         char text[128];
         std::snprintf(text, sizeof text, "base %s tracking error %.3g m > %.3g m",
                       base.name.c_str(), error, kTrackingTolerance);
-        add(all, "tracking", error - kTrackingTolerance, text, Config::Base(j));
+        add(all, ViolationKind::kTracking, error - kTrackingTolerance, text, Config::Base(j));
       }
       const Eigen::Vector3d a = ExitPoint(s.robot, m.x, j);
       const Eigen::Vector3d pos = m.x.head<3>();
       for (const Table& t : s.environment.tables) {
         if (SegmentHitsTable(pos, a, t))
-          add(crossings, "cable_crossing", 0,
+          add(crossings, ViolationKind::kCableCrossing, 0,
               "cable " + std::to_string(j + 1) + " passes through table " + t.name);
       }
       for (const Obstacle& o : s.environment.obstacles) {
         if (SegmentHitsObstacle(pos, a, o))
-          add(crossings, "cable_crossing", 0,
+          add(crossings, ViolationKind::kCableCrossing, 0,
               "cable " + std::to_string(j + 1) + " passes through obstacle " + o.name);
       }
     }

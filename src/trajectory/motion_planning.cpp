@@ -52,14 +52,14 @@ bool TightenAround(const Scenario& task, const std::vector<Violation>& sample_vi
     // The spline between nodes i and i + 1 depends mostly on the nodes nearest to them.
     const int i = std::clamp(static_cast<int>(v.time / task.task.dt), 0, n - 2);
     for (int node = std::max(1, i - kReach + 1); node <= std::min(n - 1, i + kReach); ++node) {
-      if (v.kind == "speed") {
+      if (v.kind == ViolationKind::kSpeed) {
         const double bound = k < 3 ? task.planner.max_speed_platform : task.planner.max_speed_base;
         scale[node][k] = std::min(scale[node][k], kSpeedSlack * bound / (bound + v.amount));
-      } else if (v.kind == "floor" || v.kind == "platform_z") {
+      } else if (v.kind == ViolationKind::kFloor || v.kind == ViolationKind::kPlatformZ) {
         margin[node][k] = std::max(margin[node][k], v.amount + kBoundSlack);
-      } else if (v.kind == "clearance") {
+      } else if (v.kind == ViolationKind::kClearance) {
         clearance[node][j] = std::max(clearance[node][j], v.amount + kClearanceSlack);
-      } else if (v.kind == "tracking") {
+      } else if (v.kind == ViolationKind::kTracking) {
         Config::BaseOf(scale[node], j).setConstant(kTrackingSlowdown);
       } else {
         continue;

@@ -24,11 +24,31 @@ inline bool Planned(PlanStatus status) {
   return status == PlanStatus::kOptimal || status == PlanStatus::kFeasible;
 }
 
+// What a violation breaks; ToString gives the name plan files use ("cable_length", ...).
+enum class ViolationKind {
+  kStart,
+  kWaypoint,
+  kSteps,
+  kFloor,
+  kPlatformZ,
+  kCableLength,
+  kBaseDistance,
+  kClearance,
+  kTipping,
+  kCapacityMargin,
+  kTension,
+  kSpeed,
+  kTracking,
+  kCableCrossing,
+  kTraction,
+};
+std::string ToString(ViolationKind kind);
+
 // One broken constraint, with a message such as
 // "waypoint P2 (step 32): cable 3 length 2.71 m > length_max 2.5 m".
 struct Violation {
-  int step = 0;       // 1-based node (the nearest node for a sample of the motion)
-  std::string kind;   // cable_length, base_distance, clearance, waypoint, speed, floor, ...
+  int step = 0;  // 1-based node (the nearest node for a sample of the motion)
+  ViolationKind kind = ViolationKind::kStart;
   double amount = 0;  // how far past the bound, in the constraint's unit
   std::string message;
   double time = -1;  // s, for a sample of the continuous motion; -1 at a node

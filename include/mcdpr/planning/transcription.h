@@ -62,21 +62,6 @@ void FillInitialPoint(const Scenario& scenario, const WrenchModel& model,
 void FillWrenchGuess(const Scenario& scenario, const WrenchModel& model,
                      const Eigen::VectorXd& config, double* capacities, double* margin);
 
-// Size of the NLP of a task: every block is per node, so it is extrapolated exactly from the
-// transcriptions of 2 and 3 nodes (built without waypoints, in milliseconds).
-struct TranscriptionSize {
-  long long variables = 0, constraints = 0, jacobian_nonzeros = 0, hessian_nonzeros = 0;
-};
-TranscriptionSize MeasureTranscription(const Scenario& scenario, const WrenchModel& model);
-
-// The largest NLP mcdpr plans: with IPOPT's sparse factorisation this is several GiB and minutes
-// per iteration already, so a bigger task is refused up front instead of running out of memory.
-inline constexpr long long kMaxJacobianNonzeros = 5'000'000;
-
-// Why the transcription of the scenario is refused before planning (more bases than
-// kMaxPlannerBases, an NLP above kMaxJacobianNonzeros), or "" when it is not.
-std::string TranscriptionRefusal(const Scenario& scenario);
-
 // The node configurations held in a decision vector, with the headings of `start`.
 std::vector<Eigen::VectorXd> NodesOf(const TranscriptionLayout& layout, const double* x,
                                      const Eigen::VectorXd& start);

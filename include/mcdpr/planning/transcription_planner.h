@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mcdpr/planning/planner.h"
+#include "mcdpr/wrench/wrench_model.h"
 
 namespace mcdpr {
 
@@ -27,6 +28,23 @@ class TranscriptionPlanner : public Planner {
   NlpSolver solver_;
   Formulation formulation_;
 };
+
+// Size of the NLP of a task: every block is per node, so it is extrapolated exactly from the
+// transcriptions of 2 and 3 nodes (built without waypoints, in milliseconds).
+struct TranscriptionSize {
+  long long variables = 0, constraints = 0, jacobian_nonzeros = 0, hessian_nonzeros = 0;
+};
+TranscriptionSize MeasureTranscription(const Scenario& scenario, const WrenchModel& model,
+                                       Formulation formulation = Formulation::kDrive);
+
+// The largest NLP mcdpr plans: with IPOPT's sparse factorisation this is several GiB and minutes
+// per iteration already, so a bigger task is refused up front instead of running out of memory.
+inline constexpr long long kMaxJacobianNonzeros = 5'000'000;
+
+// Why the transcription of the scenario is refused before planning (more bases than
+// kMaxPlannerBases, an NLP above kMaxJacobianNonzeros), or "" when it is not.
+std::string TranscriptionRefusal(const Scenario& scenario,
+                                 Formulation formulation = Formulation::kDrive);
 
 // Violations that no plan can avoid, found before solving (e.g. a waypoint below the cables'
 // reach): "waypoint P2 (step 32): cable 3 length >= 0.7 m > length_max 0.6 m".
