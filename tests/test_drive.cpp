@@ -34,10 +34,12 @@ drive::BaseInterval<double> RandomInterval(std::mt19937& rng) {
 
 // The quadrature of the pose against RK4 with 20 000 steps of the unicycle driven by the same
 // wheel splines, at wheel speeds up to 20 rad/s (turn rates up to 6 rad/s): within 10 um per
-// interval, a thousandth of the 1 cm the commands may drift from the written paths.
+// interval (the worst case is recorded), a thousandth of the 1 cm the commands may drift from the
+// written paths.
 TEST(DriveKinematics, PoseAtMatchesAFineIntegration) {
   std::mt19937 rng(3);
   const drive::WheelGeometry g{0.035, 0.23};
+  double worst = 0;
   for (int trial = 0; trial < 20; ++trial) {
     const drive::BaseInterval<double> b = RandomInterval(rng);
     const double h = trial % 2 ? 0.75 : 0.1875;
@@ -60,9 +62,14 @@ TEST(DriveKinematics, PoseAtMatchesAFineIntegration) {
       }
       const drive::Pose2<double> p = drive::PoseAt(b, g, h, s);
       EXPECT_NEAR(p.theta, q.z(), 1e-10) << trial;
-      EXPECT_LT(std::hypot(p.x - q.x(), p.y - q.y()), 1e-5) << trial << " s " << s;
+      const double error = std::hypot(p.x - q.x(), p.y - q.y());
+      worst = std::max(worst, error);
+      EXPECT_LT(error, 1e-5) << trial << " s " << s;
     }
   }
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", worst);
+  RecordProperty("worst_error_m", text);
 }
 
 // Convex hull: a cubic whose control points lie within a bound stays within it, and so does its

@@ -11,8 +11,8 @@
 //   - theta(t) = theta_k + integral of omega, exact (omega is a cubic);
 //   - x(t) = x_k + integral of v cos(theta), y(t) = y_k + integral of v sin(theta), by composite
 //     three-point Gauss-Legendre quadrature over QuadraturePanels(h, s) panels of [t_k, t]
-//     (error below 1e-5 m per interval for wheel speeds up to 20 rad/s and h <= 0.75 s, against a
-//     fine Runge-Kutta integration: test_drive.cpp).
+//     (at most 0.43 um per interval for random wheel splines up to 20 rad/s and 25 rad/s^2 and
+//     h <= 0.75 s, against a fine Runge-Kutta integration: test_drive.cpp).
 // Bezier control points bound a cubic (its convex hull property): the wheel speed, the wheel
 // acceleration and the base speed stay within their bounds at every instant when their control
 // points do (BezierSpeed, BezierAcceleration).
@@ -93,10 +93,10 @@ struct BaseInterval {
   }
 };
 
-// Panels of the quadrature over [0, s h]: about one per 0.2 s, at least one, fixed by h and s
+// Panels of the quadrature over [0, s h]: about one per 0.1 s, at least one, fixed by h and s
 // alone so that the NLP and the motion profile integrate alike.
 inline int QuadraturePanels(double h, double s) {
-  return std::max(1, static_cast<int>(std::ceil(s * h / 0.2 - 1e-9)));
+  return std::max(1, static_cast<int>(std::ceil(s * h / 0.1 - 1e-9)));
 }
 
 template <class T>
