@@ -200,7 +200,7 @@ TEST(DriveTranscription, EveryRowTouchesOneIntervalAtMost) {
 // The plan's motion is its NLP's: at every node the profile is the node, and the wheel speeds
 // and accelerations of the profile stay within their bounds at 1 kHz.
 TEST(DriveProfile, PassesThroughItsNodesWithinItsWheelBounds) {
-  const Scenario s = Load("mopick_scenario2.yaml");
+  const Scenario s = Load("mopick_scenario1.yaml");
   const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, {});
   ASSERT_EQ(plan.status, PlanStatus::kOptimal) << plan.solver.message;
   ASSERT_EQ(plan.drive.size(), plan.nodes.size());

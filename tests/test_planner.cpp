@@ -71,16 +71,14 @@ TEST_P(BundledScenario, PlansToOptimalAndPassesTheIndependentCheck) {
   EXPECT_NEAR(j["objective"].get<double>(), Objective(s, nodes, plan.margins), 1e-9);
 }
 
-TEST_P(BundledScenario, OptimumIsBetterThanTheInitialGuess) {
+// Better than where it started, and the same plan when planned again (one test: each test runs
+// in its own process, and a plan of the drive formulation takes seconds).
+TEST_P(BundledScenario, BeatsItsInitialGuessAndIsDeterministic) {
   const Scenario s = Load(GetParam());
   const WrenchModel model = ModelOf(s);
   const InitialGuess guess = RoutedGuess(s, model, SolveWithIpopt, SolverOptions{});
   const Plan at_guess = MakePlan(s, model, guess.nodes);
   EXPECT_LT(PlanOf(GetParam()).objective, at_guess.objective);
-}
-
-TEST_P(BundledScenario, IsDeterministic) {
-  const Scenario s = Load(GetParam());
   const Plan again = TranscriptionPlanner(SolveWithIpopt).Solve(s, {});
   const Plan& first = PlanOf(GetParam());
   ASSERT_EQ(again.nodes.size(), first.nodes.size());
@@ -127,15 +125,15 @@ TEST(Planner, SixBases) {
 }
 
 TEST(Planner, WarmStartFromItsOwnPlanConvergesQuickly) {
-  const Scenario s = Load("mopick_scenario2.yaml");
+  const Scenario s = Load("mopick_scenario1.yaml");
   PlannerOptions options;
-  options.warm_start = PlanOf("mopick_scenario2.yaml").nodes;
-  options.warm_start_drive = PlanOf("mopick_scenario2.yaml").drive;
+  options.warm_start = PlanOf("mopick_scenario1.yaml").nodes;
+  options.warm_start_drive = PlanOf("mopick_scenario1.yaml").drive;
   const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, options);
   EXPECT_EQ(plan.status, PlanStatus::kOptimal);
   EXPECT_EQ(plan.initial_guess, "warm start");
   // The same optimum, to the solver's relative tolerance, in fewer iterations.
-  const Plan& cold = PlanOf("mopick_scenario2.yaml");
+  const Plan& cold = PlanOf("mopick_scenario1.yaml");
   EXPECT_LE(plan.objective, cold.objective + SolverOptions{}.tolerance * std::abs(cold.objective));
   EXPECT_LT(plan.solver.iterations, cold.solver.iterations);
 }
