@@ -36,15 +36,8 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
                                                  TranscriptionLayout* layout_out) {
   const int p = s.robot.num_bases();
   const int n = spec.num_nodes;
-  if (p < 3 || p > kMaxPlannerBases) {
-    throw std::invalid_argument("the planner supports 3 to " + std::to_string(kMaxPlannerBases) +
-                                " bases (the scenario has " + std::to_string(p) + ")");
-  }
+  detail::CheckTranscriptionInput(p, spec);
   const Tightening& tight = spec.tightening;
-  for (const auto* per_node : {&tight.speed_scale, &tight.bound_margin, &tight.clearance_margin}) {
-    if (!per_node->empty() && static_cast<int>(per_node->size()) != n)
-      throw std::invalid_argument("tightening: one entry per node expected");
-  }
   auto problem = std::make_unique<nlp::Problem>();
   TranscriptionLayout layout;
   layout.num_nodes = n;

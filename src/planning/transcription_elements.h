@@ -355,6 +355,23 @@ struct BaseMotionCostElement {
   std::string Label(int e, int) const { return Step(Node(e)) + ": base motion cost"; }
 };
 
+// The preconditions both transcriptions share: 3 to kMaxPlannerBases bases, and a tightening of
+// one entry per node where it has any. Throws std::invalid_argument naming the offending size.
+inline void CheckTranscriptionInput(int p, const TranscriptionSpec& spec) {
+  if (p < 3 || p > kMaxPlannerBases) {
+    throw std::invalid_argument("the planner supports 3 to " + std::to_string(kMaxPlannerBases) +
+                                " bases (the scenario has " + std::to_string(p) + ")");
+  }
+  const Tightening& tight = spec.tightening;
+  for (const auto* per_node : {&tight.speed_scale, &tight.bound_margin, &tight.clearance_margin}) {
+    if (!per_node->empty() && static_cast<int>(per_node->size()) != spec.num_nodes) {
+      throw std::invalid_argument("tightening: one entry per node expected, got " +
+                                  std::to_string(per_node->size()) + " for " +
+                                  std::to_string(spec.num_nodes) + " nodes");
+    }
+  }
+}
+
 template <class E>
 std::unique_ptr<nlp::Component> Block(const std::string& name, E element,
                                       nlp::Sum sum = nlp::Sum::kNo) {
