@@ -70,8 +70,10 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   auto position_bounds = [&](int q, int c, int v) {
     const int j = Config::BaseOfComponent(c);
     const int axis = j < 0 ? c : c - Config::Base(j);
-    double low = axis < 2 ? env.floor_min[axis] : s.planner.platform_z_min;
-    double high = axis < 2 ? env.floor_max[axis] : s.planner.platform_z_max;
+    // Bases keep kFloorMargin inside the floor at every point (their paths bulge between them).
+    const double inside = j >= 0 ? kFloorMargin : 0.0;
+    double low = (axis < 2 ? env.floor_min[axis] : s.planner.platform_z_min) + inside;
+    double high = (axis < 2 ? env.floor_max[axis] : s.planner.platform_z_max) - inside;
     if (!tight.bound_margin.empty()) {
       const double margin = std::min(tight.bound_margin[NodeOfPoint(l, q)][c], 0.5 * (high - low));
       low += margin;

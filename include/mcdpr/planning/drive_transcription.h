@@ -45,6 +45,10 @@ inline constexpr int kDriveInteriorPoints = 1;
 // between the points on the bundled scenarios and the stress tasks is below 1 mm
 // (docs/formulation.md); the dense check of the motion stays the judge.
 inline constexpr double kCableLengthMargin = 2e-3;
+// How far inside the floor every point keeps each base, m: a base's path bulges past the chord
+// between two points; the largest overshoot measured without it was 0.3 mm (six bases along the
+// floor's edges, docs/formulation.md).
+inline constexpr double kFloorMargin = 2e-3;
 // Weight of the wheel-acceleration effort, per (rad/s^2)^2 s.
 inline constexpr double kWheelEffortWeight = 1e-4;
 
