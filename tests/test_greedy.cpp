@@ -60,7 +60,7 @@ TEST(PlatformPath, CappedStepsStayWithinTheirCapsAndShareTheRestEvenly) {
 
 TEST(PlatformPath, ReportsAWaypointTheCapsCannotReachInTime) {
   const Scenario s = Load("mopick_scenario1.yaml");
-  std::vector<Eigen::VectorXd> scale(s.task.steps, Eigen::VectorXd::Constant(11, 0.5));
+  std::vector<Eigen::VectorXd> scale(s.task.steps, Eigen::VectorXd::Constant(Config::Size(4), 0.5));
   std::vector<Violation> blocked;
   const std::vector<Eigen::Vector3d> path = PlatformPath(s, scale, &blocked);
   ASSERT_EQ(blocked.size(), 1u);  // start to P1 needs 0.30 m/s along x, the caps allow 0.2
@@ -183,10 +183,10 @@ TEST(Greedy, HonoursTheTightenedSpeedAndClearanceBounds) {
 
 TEST(PlanMetrics, PathLengthsAndMarginsOfAKnownPlan) {
   Plan plan;
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(7);  // two bases
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(Config::Size(2));  // two bases
   plan.nodes = {x, x, x};
-  plan.nodes[1] << 0.3, 0.4, 0, 1, 0, 0, 0;
-  plan.nodes[2] << 0.3, 0.4, 1, 1, 2, 0, 0;
+  plan.nodes[1] << 0.3, 0.4, 0, 1, 0, 0, 0, 0, 0;  // per base: x, y, heading
+  plan.nodes[2] << 0.3, 0.4, 1, 1, 2, 0, 0, 0, 0;
   plan.margins = {-5, 2, 4};
   const PlanMetrics m = MeasurePlan(plan, 2);
   EXPECT_DOUBLE_EQ(m.platform_length, 1.5);

@@ -275,11 +275,11 @@ TEST(MotionCheck, TightenedBoundsReachTheNlp) {
       io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml");
   const WrenchModel model = WrenchModelOf(s);
   TranscriptionSpec spec = TaskSpec(s);
-  const int n = s.task.steps, size = 11;
+  const int n = s.task.steps, size = Config::Size(4);
   spec.tightening.speed_scale.assign(n, Eigen::VectorXd::Ones(size));
   spec.tightening.bound_margin.assign(n, Eigen::VectorXd::Zero(size));
-  spec.tightening.speed_scale[5][4] = 0.5;    // base M1 y at node 5
-  spec.tightening.bound_margin[6][2] = 0.01;  // platform z at node 6
+  spec.tightening.speed_scale[5][Config::Base(0, 1)] = 0.5;     // base M1 y at node 5
+  spec.tightening.bound_margin[6][Config::Platform(2)] = 0.01;  // platform z at node 6
   TranscriptionLayout layout;
   const auto tight = BuildTranscription(s, model, spec, &layout);
   const auto plain = BuildTranscription(s, model, TaskSpec(s), nullptr);

@@ -168,8 +168,9 @@ TEST(WorkspaceMap, GridKeepsItsEndsAndRefusesBadSpacing) {
   EXPECT_THROW(MapWorkspace(model, Eigen::VectorXd::Zero(6), 0.7, {-1, -1}, {1, 1}, 0.1),
                std::invalid_argument);
   // 20 001 points per axis are allowed one axis at a time, not 20 001 x 20 001 together.
-  EXPECT_THROW(MapWorkspace(model, Eigen::VectorXd::Zero(8), 0.7, {0, 0}, {20, 20}, 0.001),
-               std::invalid_argument);
+  EXPECT_THROW(
+      MapWorkspace(model, Eigen::VectorXd::Zero(Config::Size(4)), 0.7, {0, 0}, {20, 20}, 0.001),
+      std::invalid_argument);
 }
 
 TEST(CapacityMargin, LimitingFacetAndVertexAreReported) {

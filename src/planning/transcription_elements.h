@@ -122,8 +122,12 @@ struct TippingElement {
     const auto [j, o] = Which(e);
     const TippingModel& model = tipping[j];
     const ad::V3<T> u = MakeCable(ad::V3<T>(v[0], v[1], v[2]), v[3], v[4], model.exit_height).u;
-    HeadingDirection<T> facing{T(heading[j].c), T(heading[j].s)};
-    if constexpr (L::kHeadingVariables) facing = DirectionOf(v[6]);
+    HeadingDirection<T> facing;
+    if constexpr (L::kHeadingVariables) {
+      facing = DirectionOf(v[6]);
+    } else {
+      facing = {T(heading[j].c), T(heading[j].s)};
+    }
     out[0] = model.edges[o].gravity_moment +
              TippingCableCoefficient(model, model.edges[o], u, facing) * v[5];
   }
