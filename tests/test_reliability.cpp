@@ -30,9 +30,10 @@ void ExpectHonest(const Scenario& s, const Plan& plan) {
 
 // Plans `file` with a solve that `options` stop early: the plan is not optimal, its solver
 // message names `stop`, and it is honest about its constraints.
-Plan StoppedPlan(const std::string& file, const PlannerOptions& options, const std::string& stop) {
+Plan StoppedPlan(const std::string& file, const PlannerOptions& options, const std::string& stop,
+                 Formulation formulation = Formulation::kDrive) {
   const Scenario s = Load(file);
-  const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, options);
+  const Plan plan = TranscriptionPlanner(SolveWithIpopt, formulation).Solve(s, options);
   EXPECT_NE(plan.status, PlanStatus::kOptimal);
   EXPECT_NE(plan.solver.message.find(stop), std::string::npos) << plan.solver.message;
   ExpectHonest(s, plan);
@@ -45,11 +46,17 @@ TEST(SolverFailures, AnIterationLimitEndsFeasibleOrNamesTheViolations) {
   StoppedPlan("mopick_scenario1.yaml", options, "Maximum_Iterations_Exceeded");
 }
 
+// The limit is checked between iterations: the paper's formulation, whose iterations take
+// milliseconds (the drive formulation's take a second under the sanitizers), shows that the solve
+// ends within one of them.
 TEST(SolverFailures, ATimeLimitEndsFeasibleOrNamesTheViolations) {
   PlannerOptions options;
   options.solver.time_limit_s = 0.02;
-  const Plan plan = StoppedPlan("mopick_scenario2.yaml", options, "time limit reached");
+  const Plan plan =
+      StoppedPlan("mopick_scenario2.yaml", options, "time limit reached", Formulation::kPaper);
   EXPECT_LT(plan.solver.wall_time_s, 0.5);
+  // The drive formulation stops on its limit too.
+  StoppedPlan("mopick_scenario2.yaml", options, "time limit reached");
 }
 
 TEST(SolverFailures, AnInterruptionEndsTheSolveAtOnce) {
