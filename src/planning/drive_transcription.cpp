@@ -20,11 +20,6 @@ int NodeOfPoint(const DriveLayout& l, int q) {
   return l.IntervalOf(q) + (l.FractionOf(q) > 0.5 ? 1 : 0);
 }
 
-double Tightened(const std::vector<Eigen::VectorXd>& per_node, int node, int c, double value,
-                 double neutral) {
-  return per_node.empty() ? neutral : per_node[node][c] * value;
-}
-
 }  // namespace
 
 std::string DriveLayout::PointName(int q) const {
@@ -85,7 +80,7 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
     const bool end = i == 0 || i == n - 1;
     for (int a = 0; a < 3; ++a) {
       const double vmax =
-          Tightened(tight.speed_scale, i, a, spec.max_speed_platform, spec.max_speed_platform);
+          spec.max_speed_platform * (tight.speed_scale.empty() ? 1.0 : tight.speed_scale[i][a]);
       if (end) {
         fix(l.Velocity(i, a), 0.0);
       } else {

@@ -67,26 +67,4 @@ WheelState DriveProfile::Wheels(double t, int j) const {
           drive::HermiteRate(b.left, dt_, s), drive::HermiteRate(b.right, dt_, s)};
 }
 
-WheelState DriveProfile::MeanWheels(double t0, double t1, int j) const {
-  if (!(t1 > t0)) return Wheels(t0, j);
-  // The integral of each wheel's speed from 0, by intervals.
-  auto turned = [&](double t) {
-    double s = 0;
-    const int k = Interval(t, &s);
-    double left = 0, right = 0;
-    for (int i = 0; i <= k; ++i) {
-      const drive::BaseInterval<double> b = BaseIntervalOf(nodes_, drive_, i, j);
-      const double f = i < k ? 1.0 : s;
-      left += drive::HermiteIntegral(b.left, dt_, f);
-      right += drive::HermiteIntegral(b.right, dt_, f);
-    }
-    return Eigen::Vector2d(left, right);
-  };
-  const Eigen::Vector2d mean = (turned(t1) - turned(t0)) / (t1 - t0);
-  WheelState w = Wheels(t0, j);
-  w.left = mean.x();
-  w.right = mean.y();
-  return w;
-}
-
 }  // namespace mcdpr

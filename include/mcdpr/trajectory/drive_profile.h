@@ -26,9 +26,6 @@ class DriveProfile {
   std::vector<MotionSample> Sample(double rate) const;
   // Base j's wheel speeds at t (rad/s; accelerations in rad/s^2).
   WheelState Wheels(double t, int j) const;
-  // The mean wheel speeds of base j over [t0, t1] (rad/s): held over a sample period they turn
-  // the base exactly as the plan does.
-  WheelState MeanWheels(double t0, double t1, int j) const;
 
  private:
   // The interval holding t and the fraction of it.
