@@ -15,6 +15,14 @@ option(MCDPR_BUILD_SIMULATION "Build the MuJoCo simulation (mcdpr::sim, mcdpr si
 option(MCDPR_BUILD_PLOTS "Build the figures (mcdpr::plot with PLplot; --no-plots otherwise)" ON)
 option(MCDPR_BUILD_FUZZERS "Build the libFuzzer targets (clang only, fuzz/)" OFF)
 option(MCDPR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MCDPR_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
+if(MCDPR_SANITIZE_THREAD AND (MCDPR_SANITIZE OR MCDPR_BUILD_FUZZERS))
+  message(FATAL_ERROR "ThreadSanitizer cannot be combined with AddressSanitizer")
+endif()
+if(MCDPR_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread)
+  add_link_options(-fsanitize=thread)
+endif()
 
 if(MCDPR_SANITIZE OR MCDPR_BUILD_FUZZERS)
   # The fuzzers' libraries are instrumented too, so that a bug inside them is reported.

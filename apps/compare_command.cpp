@@ -93,8 +93,8 @@ io::Report CompareReport(const std::string& dir, const Scenario& scenario,
 int RunCompare(const CompareOptions& o) {
   const Scenario scenario = LoadTask(o.scenario, o.planning);
   const PlannerOptions options = MakePlannerOptions(o.planning);
-  if (const std::string refusal = TranscriptionRefusal(scenario); !refusal.empty()) {
-    throw io::ScenarioError(o.scenario + ": " + refusal);
+  if (const std::optional<Refusal> refusal = TranscriptionRefusal(scenario)) {
+    throw io::ScenarioError(o.scenario + ": " + refusal->message);
   }
   std::vector<PlanningRun> runs;
   for (const ComparedPlanner& c : kComparedPlanners) {

@@ -35,8 +35,8 @@ int RunPlan(const PlanOptions& o) {
   if (o.planner == "transcription") {
     const Formulation formulation =
         o.planning.formulation == "paper" ? Formulation::kPaper : Formulation::kDrive;
-    if (const std::string refusal = TranscriptionRefusal(scenario, formulation); !refusal.empty()) {
-      throw io::ScenarioError(o.scenario + ": " + refusal);
+    if (const std::optional<Refusal> refusal = TranscriptionRefusal(scenario, formulation)) {
+      throw io::ScenarioError(o.scenario + ": " + refusal->message);
     }
   }
   const std::unique_ptr<Planner> planner = MakePlanner(o.planner, o.planning.formulation);

@@ -8,8 +8,10 @@
 #include <iterator>
 #include <limits>
 
+#include "commands.h"
 #include "interrupt.h"
 #include "mcdpr/io/atomic_file.h"
+#include "mcdpr/io/file_error.h"
 #include "mcdpr/io/motion_csv.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
@@ -44,7 +46,10 @@ void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
       ->check(CLI::NonNegativeNumber);
   cmd.add_option("--time-limit", o.time_limit, "Wall-clock limit of the solve, s")
       ->check(CLI::NonNegativeNumber);
-  cmd.add_option("--hessian", o.hessian, "Exact Hessian or IPOPT's L-BFGS approximation")
+  cmd.add_option(
+         "--hessian", o.hessian,
+         "Exact Hessian or IPOPT's L-BFGS approximation (default: limited-memory for the drive "
+         "formulation, exact for the paper's and the key poses)")
       ->check(CLI::IsMember({"exact", "limited-memory"}));
   cmd.add_option("--ipopt-option", o.ipopt_options, "Any IPOPT option as NAME=VALUE (repeatable)");
   cmd.add_option("--rate", o.rate, "Sampling rate of the command files, Hz")
@@ -84,16 +89,18 @@ PlannerOptions MakePlannerOptions(const PlanningOptions& o) {
   options.solver.max_iterations = o.max_iterations;
   options.solver.time_limit_s = o.time_limit;
   options.solver.print_level = o.verbose ? 5 : 0;
-  options.solver.limited_memory = o.hessian == "limited-memory";
+  if (!o.hessian.empty()) {
+    options.solver.hessian = o.hessian == "exact" ? Hessian::kExact : Hessian::kLimitedMemory;
+  }
   for (const std::string& kv : o.ipopt_options) {
     const std::size_t eq = kv.find('=');
     if (eq == std::string::npos || eq == 0) {
-      throw io::ScenarioError("--ipopt-option: expected NAME=VALUE, got '" + kv + "'");
+      throw UsageError("--ipopt-option: expected NAME=VALUE, got '" + kv + "'");
     }
     options.solver.extra.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
   }
   if (const std::string bad = ValidateIpoptOptions(options.solver); !bad.empty()) {
-    throw io::ScenarioError("command line: " + bad);
+    throw UsageError("command line: " + bad);
   }
   return options;
 }
@@ -104,7 +111,7 @@ std::unique_ptr<Planner> MakePlanner(const std::string& name, const std::string&
     return std::make_unique<TranscriptionPlanner>(
         SolveWithIpopt, formulation == "paper" ? Formulation::kPaper : Formulation::kDrive);
   }
-  throw io::ScenarioError("--planner: unknown planner '" + name + "'");
+  throw UsageError("--planner: unknown planner '" + name + "'");
 }
 
 PlanningRun RunPlanning(const Planner& planner, const Scenario& task, PlannerOptions options,
@@ -130,7 +137,7 @@ void WritePlanFolder(const std::string& outdir, const PlanningRun& run,
                      const std::string& scenario_file, bool plots) {
   const MotionPlan& motion = run.motion;
   std::ifstream in(scenario_file, std::ios::binary);
-  if (!in) throw std::runtime_error(scenario_file + ": cannot read the scenario file again");
+  if (!in) throw io::FileError(scenario_file + ": cannot read the scenario file again");
   const std::string scenario((std::istreambuf_iterator<char>(in)),
                              std::istreambuf_iterator<char>());
   std::filesystem::create_directories(outdir);

@@ -34,7 +34,7 @@ struct PlanningOptions {
   double rate = kDefaultSampleRate;
   int refinements = kDefaultRefinements;
   int repairs = kDefaultRepairs;
-  std::string hessian = "exact";
+  std::string hessian;  // empty: the formulation's
   std::vector<std::string> ipopt_options;
   bool verbose = false;
   bool no_plots = false;

@@ -37,21 +37,21 @@ Eigen::VectorXd BasePositions(const Scenario& s, const std::string& spec) {
   const std::size_t colon = spec.rfind(':');
   int step = 0;
   if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size()) {
-    throw io::ScenarioError("--bases: expected 'start' or PLAN:STEP, got '" + spec + "'");
+    throw UsageError("--bases: expected 'start' or PLAN:STEP, got '" + spec + "'");
   }
   try {
     std::size_t used = 0;
     step = std::stoi(spec.substr(colon + 1), &used);
     if (used != spec.size() - colon - 1) throw std::invalid_argument("trailing characters");
   } catch (const std::exception&) {
-    throw io::ScenarioError("--bases: '" + spec.substr(colon + 1) + "' is not a step number");
+    throw UsageError("--bases: '" + spec.substr(colon + 1) + "' is not a step number");
   }
   std::filesystem::path plan(spec.substr(0, colon));
   if (std::filesystem::is_directory(plan)) plan /= "plan.json";
   const io::PlanFile file = io::ReadPlanFile(plan.string(), p);
   if (step < 1 || step > static_cast<int>(file.nodes.size())) {
-    throw io::ScenarioError("--bases: " + plan.string() + " has steps 1 to " +
-                            std::to_string(file.nodes.size()) + ", not " + std::to_string(step));
+    throw UsageError("--bases: " + plan.string() + " has steps 1 to " +
+                     std::to_string(file.nodes.size()) + ", not " + std::to_string(step));
   }
   return file.nodes[step - 1];
 }
@@ -66,7 +66,7 @@ int RunWorkspace(const WorkspaceOptions& o) {
     grid = MapWorkspace(WrenchModelOf(scenario), bases, z, scenario.environment.floor_min,
                         scenario.environment.floor_max, o.resolution);
   } catch (const std::invalid_argument& e) {
-    throw io::ScenarioError("--resolution " + Number(o.resolution, 4) + ": " + e.what());
+    throw UsageError("--resolution " + Number(o.resolution, 4) + ": " + e.what());
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();

@@ -1,6 +1,7 @@
 // Whole plans: scenario 1, scenario 2, and scenario 1 on finer grids (N-1 times 2, 4, 8, dt
 // divided alike, waypoints at the same times), by the direct transcription of both formulations
-// (drive: differential-drive bases and the motion between the nodes; paper: Eqs. 9-19) and by
+// (drive: differential-drive bases and the motion between the nodes, with L-BFGS and with the
+// exact Hessian; paper: Eqs. 9-19) and by
 // the greedy baseline. Reports wall time, solver iterations (greedy: coordinate sweeps),
 // objective.
 #include <benchmark/benchmark.h>
@@ -15,11 +16,12 @@
 namespace mcdpr {
 namespace {
 
-void Run(benchmark::State& state, const Planner& planner, const char* file, int refine) {
+void Run(benchmark::State& state, const Planner& planner, const char* file, int refine,
+         const PlannerOptions& options = {}) {
   Scenario s = io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/" + file);
   if (refine > 1) s = Resampled(s, (s.task.steps - 1) * refine + 1, s.task.dt / refine);
   Plan plan;
-  for (auto _ : state) plan = planner.Solve(s, {});
+  for (auto _ : state) plan = planner.Solve(s, options);
   state.counters["N"] = s.task.steps;
   state.counters["iterations"] = plan.solver.iterations;
   state.counters["solver_s"] = plan.solver.wall_time_s;
@@ -29,6 +31,13 @@ void Run(benchmark::State& state, const Planner& planner, const char* file, int 
 
 void DriveBenchmark(benchmark::State& state, const char* file, int refine) {
   Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kDrive), file, refine);
+}
+
+// The drive formulation with its exact Hessian instead of the default L-BFGS.
+void DriveExactBenchmark(benchmark::State& state, const char* file, int refine) {
+  PlannerOptions options;
+  options.solver.hessian = Hessian::kExact;
+  Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kDrive), file, refine, options);
 }
 
 void PaperBenchmark(benchmark::State& state, const char* file, int refine) {
@@ -46,6 +55,9 @@ BENCHMARK_CAPTURE(DriveBenchmark, scenario2, "mopick_scenario2.yaml", 1)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK_CAPTURE(DriveBenchmark, scenario1_Nx4, "mopick_scenario1.yaml", 4)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(DriveExactBenchmark, scenario1, "mopick_scenario1.yaml", 1)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK_CAPTURE(PaperBenchmark, scenario1, "mopick_scenario1.yaml", 1)

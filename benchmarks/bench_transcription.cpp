@@ -33,11 +33,12 @@ void BM_Block(benchmark::State& state) {
   const int what = static_cast<int>(state.range(1));
   std::vector<double> out(std::max({c.rows(), c.JacobianNonzeros(), c.HessianNonzeros()}));
   std::vector<double> weights(c.rows(), 1.0);
-  const double* x = f.problem->initial_point().data();
+  const std::span<const double> x = f.problem->initial_point();
+  const std::span<double> all(out);
   for (auto _ : state) {
-    if (what == 0) c.Values(x, out.data());
-    if (what == 1) c.JacobianValues(x, out.data());
-    if (what == 2) c.HessianValues(x, weights.data(), out.data());
+    if (what == 0) c.Values(x, all.first(c.rows()));
+    if (what == 1) c.JacobianValues(x, all.first(c.JacobianNonzeros()));
+    if (what == 2) c.HessianValues(x, weights, all.first(c.HessianNonzeros()));
     benchmark::DoNotOptimize(out.data());
   }
   state.SetLabel(c.name() + (what == 0 ? " values" : what == 1 ? " jacobian" : " hessian"));

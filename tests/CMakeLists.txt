@@ -72,6 +72,9 @@ endif()
 mcdpr_test(test_traction test_traction.cpp)
 target_link_libraries(test_traction PRIVATE mcdpr::core mcdpr::io)
 
+mcdpr_test(test_problem test_problem.cpp)
+target_link_libraries(test_problem PRIVATE mcdpr::core)
+
 mcdpr_test(test_solvers test_solvers.cpp)
 # The solver adapter's private headers, and IPOPT's MA27 entry points the test calls directly.
 target_include_directories(test_solvers PRIVATE ${PROJECT_SOURCE_DIR}/src/solvers)

@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "mcdpr/nlp/component.h"
@@ -17,13 +18,13 @@ struct DerivativeReport {
   int outside_pattern = 0;  // FD entries above 1e-7 that the pattern does not declare
 };
 
-inline Eigen::MatrixXd DenseJacobian(const nlp::Component& c, int n, const double* x,
+inline Eigen::MatrixXd DenseJacobian(const nlp::Component& c, int n, std::span<const double> x,
                                      Eigen::MatrixXi* pattern = nullptr) {
   const int nnz = c.JacobianNonzeros();
   std::vector<int> rows(nnz), cols(nnz);
   std::vector<double> values(nnz);
-  c.JacobianStructure(rows.data(), cols.data());
-  c.JacobianValues(x, values.data());
+  c.JacobianStructure(rows, cols);
+  c.JacobianValues(x, values);
   Eigen::MatrixXd j = Eigen::MatrixXd::Zero(c.rows(), n);
   if (pattern) *pattern = Eigen::MatrixXi::Zero(c.rows(), n);
   for (int k = 0; k < nnz; ++k) {
@@ -39,7 +40,7 @@ inline DerivativeReport CheckDerivatives(const nlp::Component& c, const std::vec
   const double base = std::cbrt(std::numeric_limits<double>::epsilon());
   DerivativeReport report;
   Eigen::MatrixXi pattern;
-  const Eigen::MatrixXd jac = DenseJacobian(c, n, x0.data(), &pattern);
+  const Eigen::MatrixXd jac = DenseJacobian(c, n, x0, &pattern);
   const Eigen::Map<const Eigen::VectorXd> w(weights.data(), c.rows());
   // Hessian of sum_r w_r g_r, declared lower triangle mirrored.
   Eigen::MatrixXd hess = Eigen::MatrixXd::Zero(n, n);
@@ -47,8 +48,8 @@ inline DerivativeReport CheckDerivatives(const nlp::Component& c, const std::vec
     const int nnz = c.HessianNonzeros();
     std::vector<int> rows(nnz), cols(nnz);
     std::vector<double> values(nnz);
-    c.HessianStructure(rows.data(), cols.data());
-    c.HessianValues(x0.data(), weights.data(), values.data());
+    c.HessianStructure(rows, cols);
+    c.HessianValues(x0, weights, values);
     for (int k = 0; k < nnz; ++k) {
       if (rows[k] < cols[k]) {
         report.hessian_error = std::numeric_limits<double>::infinity();  // not lower triangle
@@ -64,16 +65,16 @@ inline DerivativeReport CheckDerivatives(const nlp::Component& c, const std::vec
     std::vector<double> xp = x0, xm = x0;
     xp[i] += h;
     xm[i] -= h;
-    c.Values(xp.data(), gp.data());
-    c.Values(xm.data(), gm.data());
+    c.Values(xp, gp);
+    c.Values(xm, gm);
     for (int r = 0; r < c.rows(); ++r) {
       const double fd = (gp[r] - gm[r]) / (2 * h);
       report.jacobian_error =
           std::max(report.jacobian_error, std::abs(jac(r, i) - fd) / std::max(1.0, std::abs(fd)));
       if (std::abs(fd) > 1e-7 && !pattern(r, i)) ++report.outside_pattern;
     }
-    const Eigen::VectorXd dp = DenseJacobian(c, n, xp.data()).transpose() * w;
-    const Eigen::VectorXd dm = DenseJacobian(c, n, xm.data()).transpose() * w;
+    const Eigen::VectorXd dp = DenseJacobian(c, n, xp).transpose() * w;
+    const Eigen::VectorXd dm = DenseJacobian(c, n, xm).transpose() * w;
     const Eigen::VectorXd column = (dp - dm) / (2 * h);
     for (int k = 0; k < n; ++k) {
       report.hessian_error = std::max(report.hessian_error, std::abs(hess(k, i) - column[k]) /

@@ -28,8 +28,10 @@ struct Result {
   std::string out;
 };
 
-Result RunCli(const std::string& args) {
-  const std::string cmd = std::string(MCDPR_CLI) + " " + args + " 2>&1";
+// Runs mcdpr with `args`, under the environment assignments `env` ("NAME=VALUE ...") if any.
+Result RunCli(const std::string& args, const std::string& env = "") {
+  const std::string cmd =
+      (env.empty() ? "" : "env " + env + " ") + std::string(MCDPR_CLI) + " " + args + " 2>&1";
   Result r{-1, ""};
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -183,6 +185,35 @@ TEST(CliPlan, UnreachableWaypointExitsThreeWithTheReason) {
       << r.out;
   // The plan file records the verdict and the reason.
   EXPECT_NE(Slurp(dir + "/plan.json").find("\"status\": \"infeasible\""), std::string::npos);
+}
+
+// Bad input (2), an infeasible task (3, above) and a bug (4) are told apart by code and message.
+TEST(CliPlan, AnInternalErrorHasItsOwnCodeAndSaysSo) {
+  const std::string out = ::testing::TempDir() + "/plan_internal";
+  const Result r =
+      RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + out + " -q --planner greedy");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::filesystem::remove_all(out);
+  const Result bug =
+      RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + out + " -q --planner greedy",
+             "MCDPR_INJECT_FAULT=internal");
+  EXPECT_EQ(bug.code, 4) << bug.out;
+  EXPECT_EQ(bug.out.rfind("internal error: injected fault", 0), 0u) << bug.out;
+  EXPECT_NE(bug.out.find("a bug in mcdpr"), std::string::npos) << bug.out;
+  EXPECT_EQ(Slurp(out + "/plan.json"), "");
+  // A malformed flag value is bad input, not a bug.
+  const Result usage = RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + out +
+                              " --ipopt-option no_equals_sign");
+  EXPECT_EQ(usage.code, 2) << usage.out;
+  EXPECT_EQ(usage.out.rfind("error: --ipopt-option: expected NAME=VALUE", 0), 0u) << usage.out;
+  // An output folder that cannot be written is named, and is bad input.
+  const std::string blocker = ::testing::TempDir() + "/plan_blocker";
+  WriteText(blocker, "a file, not a folder");
+  const Result unwritable = RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + blocker +
+                                   "/sub -q --planner greedy --no-plots");
+  EXPECT_EQ(unwritable.code, 2) << unwritable.out;
+  EXPECT_NE(unwritable.out.find("plan_blocker"), std::string::npos) << unwritable.out;
+  EXPECT_EQ(unwritable.out.find("internal error"), std::string::npos) << unwritable.out;
 }
 
 TEST(CliPlan, RejectsAnUnknownIpoptOption) {

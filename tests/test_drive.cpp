@@ -130,7 +130,7 @@ TEST_P(EveryDriveBlock, DerivativesMatchFiniteDifferencesAndPattern) {
     const WrenchModel model = WrenchModelOf(s);
     DriveLayout layout;
     const auto problem = BuildDriveTranscription(s, model, TaskSpec(s), &layout);
-    std::vector<double> x = problem->initial_point();
+    std::vector<double> x(problem->initial_point().begin(), problem->initial_point().end());
     FillDriveInitialPoint(s, model, layout, StraightFormationGuess(s).nodes, {}, x);
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> jitter(-0.05, 0.05), weight(-1.0, 1.0);
@@ -183,7 +183,7 @@ TEST(DriveTranscription, EveryRowTouchesOneIntervalAtMost) {
   for (const auto& c : problem->constraints()) {
     const int nnz = c->JacobianNonzeros();
     std::vector<int> rows(nnz), cols(nnz);
-    c->JacobianStructure(rows.data(), cols.data());
+    c->JacobianStructure(rows, cols);
     std::vector<std::pair<int, int>> row_span(c->rows(), {1 << 20, -1});
     for (int k = 0; k < nnz; ++k) {
       row_span[rows[k]].first = std::min(row_span[rows[k]].first, span[cols[k]].first);

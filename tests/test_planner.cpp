@@ -2,9 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <span>
+#include <thread>
+#include <vector>
 
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/model/resample.h"
+#include "mcdpr/planning/drive_transcription.h"
 #include "mcdpr/planning/initial_guess.h"
 #include "mcdpr/planning/plan_check.h"
 #include "mcdpr/planning/transcription_planner.h"
@@ -136,6 +141,63 @@ TEST(Planner, WarmStartFromItsOwnPlanConvergesQuickly) {
   const Plan& cold = PlanOf("mopick_scenario1.yaml");
   EXPECT_LE(plan.objective, cold.objective + SolverOptions{}.tolerance * std::abs(cold.objective));
   EXPECT_LT(plan.solver.iterations, cold.solver.iterations);
+}
+
+}  // namespace
+}  // namespace mcdpr
+
+namespace mcdpr {
+namespace {
+
+// What the parallel starts rely on (problem.h, component.h): one Problem and one solve per
+// thread give the same plans, to the bit, as the same solves one after the other; one block is
+// evaluated from two threads at once. Run under ThreadSanitizer too (docs/reliability.md).
+TEST(Threads, ConcurrentSolvesGiveTheSerialPlans) {
+  // Few nodes keep the test short (the drive solve of 13 nodes: 2.7 s).
+  const Scenario s = Resampled(Load("mopick_scenario2.yaml"), 13);
+  const TranscriptionPlanner paper(SolveWithIpopt, Formulation::kPaper);
+  const TranscriptionPlanner drive(SolveWithIpopt, Formulation::kDrive);
+  const Plan serial_paper = paper.Solve(s, {}), serial_drive = drive.Solve(s, {});
+  ASSERT_TRUE(Planned(serial_paper.status)) << serial_paper.solver.message;
+  ASSERT_TRUE(Planned(serial_drive.status)) << serial_drive.solver.message;
+  Plan concurrent_paper, concurrent_drive;
+  std::thread a([&] { concurrent_paper = paper.Solve(s, {}); });
+  std::thread b([&] { concurrent_drive = drive.Solve(s, {}); });
+  a.join();
+  b.join();
+  EXPECT_EQ(concurrent_paper.objective, serial_paper.objective);
+  EXPECT_EQ(concurrent_drive.objective, serial_drive.objective);
+  EXPECT_EQ(concurrent_paper.solver.iterations, serial_paper.solver.iterations);
+  EXPECT_EQ(concurrent_drive.solver.iterations, serial_drive.solver.iterations);
+  for (std::size_t i = 0; i < serial_drive.nodes.size(); ++i) {
+    EXPECT_EQ(concurrent_drive.nodes[i], serial_drive.nodes[i]) << "node " << i;
+  }
+}
+
+TEST(Threads, OneBlockEvaluatedFromTwoThreadsAtOnce) {
+  const Scenario s = Resampled(Load("mopick_scenario1.yaml"), 6);
+  const WrenchModel model = WrenchModelOf(s);
+  DriveLayout layout;
+  const auto problem = BuildDriveTranscription(s, model, TaskSpec(s), &layout);
+  std::vector<double> x(problem->initial_point().begin(), problem->initial_point().end());
+  FillDriveInitialPoint(s, model, layout, StraightFormationGuess(s).nodes, {}, x);
+  for (const auto& c : problem->constraints()) {
+    std::vector<double> weights(c->rows(), 0.5);
+    auto evaluate = [&] {
+      std::vector<double> out(c->JacobianNonzeros() + c->HessianNonzeros());
+      for (int repeat = 0; repeat < 3; ++repeat) {
+        c->JacobianValues(x, std::span(out).first(c->JacobianNonzeros()));
+        c->HessianValues(x, weights, std::span(out).last(c->HessianNonzeros()));
+      }
+      return out;
+    };
+    std::vector<double> first, second;
+    std::thread t([&] { first = evaluate(); });
+    second = evaluate();
+    t.join();
+    EXPECT_EQ(first, second) << c->name();
+    EXPECT_EQ(first, evaluate()) << c->name();
+  }
 }
 
 }  // namespace

@@ -70,16 +70,23 @@ TEST(SolverFailures, AnInterruptionEndsTheSolveAtOnce) {
 class NanRow : public nlp::Component {
  public:
   NanRow() : Component("nan_row", 1) {}
-  void Bounds(double* lower, double* upper) const override { *lower = *upper = 0; }
-  void Values(const double* x, double* out) const override {
-    *out = std::numeric_limits<double>::quiet_NaN() * x[0];
+  void Bounds(std::span<double> lower, std::span<double> upper) const override {
+    lower[0] = upper[0] = 0;
+  }
+  void Values(std::span<const double> x, std::span<double> out) const override {
+    out[0] = std::numeric_limits<double>::quiet_NaN() * x[0];
   }
   int JacobianNonzeros() const override { return 1; }
-  void JacobianStructure(int* rows, int* cols) const override { *rows = *cols = 0; }
-  void JacobianValues(const double*, double* values) const override { *values = 1; }
+  void JacobianStructure(std::span<int> rows, std::span<int> cols) const override {
+    rows[0] = cols[0] = 0;
+  }
+  void JacobianValues(std::span<const double>, std::span<double> values) const override {
+    values[0] = 1;
+  }
   int HessianNonzeros() const override { return 0; }
-  void HessianStructure(int*, int*) const override {}
-  void HessianValues(const double*, const double*, double*) const override {}
+  void HessianStructure(std::span<int>, std::span<int>) const override {}
+  void HessianValues(std::span<const double>, std::span<const double>,
+                     std::span<double>) const override {}
 };
 
 TEST(SolverFailures, ANanInAnEvaluationIsAFailureWithItsName) {

@@ -220,8 +220,9 @@ nlp::Problem Hs71(double product_bound) {
                                                                    nlp::Sum::kYes));
   p.AddConstraint(std::make_unique<nlp::ElementComponent<Hs71Constraints>>(
       "constraints", Hs71Constraints{product_bound}));
-  for (int i = 0; i < 4; ++i) p.variable_lower()[i] = 1, p.variable_upper()[i] = 5;
-  p.initial_point() = {1, 5, 5, 1};
+  for (int i = 0; i < 4; ++i) p.SetBounds(i, 1, 5);
+  const std::vector<double> start = {1, 5, 5, 1};
+  std::copy(start.begin(), start.end(), p.initial_point().begin());
   return p;
 }
 

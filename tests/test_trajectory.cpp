@@ -284,9 +284,9 @@ TEST(MotionCheck, TightenedBoundsReachTheNlp) {
   const auto tight = BuildTranscription(s, model, spec, &layout);
   const auto plain = BuildTranscription(s, model, TaskSpec(s), nullptr);
   const int v = layout.Velocity(5, 4), z = layout.State(6, 2);
-  EXPECT_DOUBLE_EQ(tight->variable_upper()[v], 0.5 * plain->variable_upper()[v]);
-  EXPECT_DOUBLE_EQ(tight->variable_lower()[z], plain->variable_lower()[z] + 0.01);
-  EXPECT_DOUBLE_EQ(tight->variable_upper()[z], plain->variable_upper()[z] - 0.01);
+  EXPECT_DOUBLE_EQ(tight->upper(v), 0.5 * plain->upper(v));
+  EXPECT_DOUBLE_EQ(tight->lower(z), plain->lower(z) + 0.01);
+  EXPECT_DOUBLE_EQ(tight->upper(z), plain->upper(z) - 0.01);
   spec.tightening.speed_scale.resize(3);
   EXPECT_THROW(BuildTranscription(s, model, spec, nullptr), std::invalid_argument);
 }

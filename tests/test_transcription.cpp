@@ -41,7 +41,7 @@ Built Build(const Scenario& s) {
           nullptr,
           {}};
   b.problem = BuildTranscription(s, b.model, TaskSpec(s), &b.layout);
-  b.x = b.problem->initial_point();
+  b.x.assign(b.problem->initial_point().begin(), b.problem->initial_point().end());
   FillInitialPoint(s, b.model, b.layout, StraightFormationGuess(s).nodes, s.task.dt, b.x);
   // Move off the guess so no derivative is checked at a special point.
   std::mt19937 rng(5);
@@ -82,20 +82,27 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, EveryBlock,
 class BrokenBlock : public nlp::Component {
  public:
   explicit BrokenBlock(bool drop_entry) : Component("broken", 1), drop_(drop_entry) {}
-  void Bounds(double* lo, double* hi) const override { *lo = -1, *hi = 1; }
-  void Values(const double* x, double* out) const override { out[0] = x[0] * x[1]; }
+  void Bounds(std::span<double> lo, std::span<double> hi) const override { lo[0] = -1, hi[0] = 1; }
+  void Values(std::span<const double> x, std::span<double> out) const override {
+    out[0] = x[0] * x[1];
+  }
   int JacobianNonzeros() const override { return drop_ ? 1 : 2; }
-  void JacobianStructure(int* rows, int* cols) const override {
+  void JacobianStructure(std::span<int> rows, std::span<int> cols) const override {
     rows[0] = 0, cols[0] = 0;
     if (!drop_) rows[1] = 0, cols[1] = 1;
   }
-  void JacobianValues(const double* x, double* v) const override {
+  void JacobianValues(std::span<const double> x, std::span<double> v) const override {
     v[0] = drop_ ? x[1] : 2 * x[1];
     if (!drop_) v[1] = x[0];
   }
   int HessianNonzeros() const override { return 1; }
-  void HessianStructure(int* rows, int* cols) const override { rows[0] = 1, cols[0] = 0; }
-  void HessianValues(const double*, const double* w, double* v) const override { v[0] = w[0]; }
+  void HessianStructure(std::span<int> rows, std::span<int> cols) const override {
+    rows[0] = 1, cols[0] = 0;
+  }
+  void HessianValues(std::span<const double>, std::span<const double> w,
+                     std::span<double> v) const override {
+    v[0] = w[0];
+  }
 
  private:
   bool drop_;
@@ -117,7 +124,7 @@ TEST(Transcription, HessianEntriesAreMergedAndLowerTriangular) {
   const Built b = Build(Small("mopick_scenario1.yaml", Eigen::Vector3d::Zero()));
   const int nnz = b.problem->HessianNonzeros();
   std::vector<int> rows(nnz), cols(nnz);
-  b.problem->HessianStructure(rows.data(), cols.data());
+  b.problem->HessianStructure(rows, cols);
   std::set<std::pair<int, int>> unique;
   for (int k = 0; k < nnz; ++k) {
     EXPECT_GE(rows[k], cols[k]);
@@ -138,7 +145,7 @@ TEST(Transcription, SizeIsMeasuredExactlyAndAnOversizedTaskIsRefused) {
     EXPECT_EQ(size.constraints, nlp->num_constraints()) << file;
     EXPECT_EQ(size.jacobian_nonzeros, nlp->JacobianNonzeros()) << file;
     EXPECT_EQ(size.hessian_nonzeros, nlp->HessianNonzeros()) << file;
-    EXPECT_EQ(TranscriptionRefusal(s), "") << file;
+    EXPECT_FALSE(TranscriptionRefusal(s).has_value()) << file;
     // The drive formulation's NLP, measured the same way.
     DriveLayout drive;
     const auto driven = BuildDriveTranscription(s, model, TaskSpec(s), &drive);
@@ -151,11 +158,15 @@ TEST(Transcription, SizeIsMeasuredExactlyAndAnOversizedTaskIsRefused) {
   const Scenario s1 =
       io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml");
   const Scenario eight = Resampled(testing::WithRingOfBases(s1, 8, 1.0), kMaxSteps, 0);
-  EXPECT_NE(TranscriptionRefusal(eight).find("Jacobian nonzeros, above the limit of 5000000"),
-            std::string::npos)
-      << TranscriptionRefusal(eight);
-  EXPECT_NE(TranscriptionRefusal(testing::WithRingOfBases(s1, 9, 1.0)).find("at most 8"),
-            std::string::npos);
+  const std::optional<Refusal> large = TranscriptionRefusal(eight);
+  ASSERT_TRUE(large.has_value());
+  EXPECT_EQ(large->reason, RefusalReason::kTooLarge);
+  EXPECT_NE(large->message.find("Jacobian nonzeros, above the limit of 5000000"), std::string::npos)
+      << large->message;
+  const std::optional<Refusal> many = TranscriptionRefusal(testing::WithRingOfBases(s1, 9, 1.0));
+  ASSERT_TRUE(many.has_value());
+  EXPECT_EQ(many->reason, RefusalReason::kTooManyBases);
+  EXPECT_NE(many->message.find("at most 8"), std::string::npos) << many->message;
 }
 
 }  // namespace mcdpr

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "mcdpr/io/file_error.h"
+
 namespace mcdpr::io {
 
 void WriteFileAtomically(const std::string& path, const std::string& content) {
@@ -16,14 +18,14 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
                                                     std::to_string(::getpid())))
                                .string();
   FILE* f = std::fopen(temp.c_str(), "wb");
-  if (!f) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+  if (!f) throw FileError(path + ": cannot write: " + std::strerror(errno));
   const bool written = std::fwrite(content.data(), 1, content.size(), f) == content.size();
   const bool flushed = std::fflush(f) == 0 && ::fsync(fileno(f)) == 0;
   const bool closed = std::fclose(f) == 0;
   if (!written || !flushed || !closed || std::rename(temp.c_str(), path.c_str()) != 0) {
     const std::string reason = std::strerror(errno);
     std::remove(temp.c_str());
-    throw std::runtime_error(path + ": cannot write: " + reason);
+    throw FileError(path + ": cannot write: " + reason);
   }
 }
 
@@ -33,8 +35,7 @@ void RemoveEarlierRun(const std::string& dir, const std::vector<std::string>& na
     std::error_code ec;
     std::filesystem::remove(file, ec);
     if (ec)
-      throw std::runtime_error(file.string() +
-                               ": cannot remove an earlier run's file: " + ec.message());
+      throw FileError(file.string() + ": cannot remove an earlier run's file: " + ec.message());
   }
 }
 

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mcdpr/io/file_error.h"
+
 namespace mcdpr::io {
 namespace {
 
@@ -33,7 +35,7 @@ std::string Escape(const std::string& text) {
 
 std::string ReadBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot read the figure for report.html");
+  if (!in) throw FileError(path + ": cannot read the figure for report.html");
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 

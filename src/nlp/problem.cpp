@@ -1,64 +1,149 @@
 #include "mcdpr/nlp/problem.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
+#include "mcdpr/common/throw.h"
+
 namespace mcdpr::nlp {
 
+VariableSet::VariableSet(std::string name, int offset, int size)
+    : name_(std::move(name)),
+      offset_(offset),
+      size_(size),
+      lower_(size, -kInfinity),
+      upper_(size, kInfinity) {}
+
 int Problem::AddVariables(const std::string& name, int size) {
+  MCDPR_THROW_UNLESS(size >= 0, name, size);
   const int offset = num_variables();
-  sets_.push_back({name, offset, size});
-  lower_.resize(offset + size, -kInfinity);
-  upper_.resize(offset + size, kInfinity);
+  sets_.emplace_back(name, offset, size);
   initial_.resize(offset + size, 0.0);
   return offset;
 }
 
-void Problem::AddConstraint(std::unique_ptr<Component> constraint) {
-  row_offset_.push_back(num_rows_);
-  num_rows_ += constraint->rows();
-  constraints_.push_back(std::move(constraint));
-}
-
-void Problem::AddCost(std::unique_ptr<Component> cost) {
-  if (cost->rows() != 1) throw std::logic_error("cost term '" + cost->name() + "' must have 1 row");
-  const int nnz = cost->JacobianNonzeros();
-  std::vector<int> rows(nnz), cols(nnz);
-  cost->JacobianStructure(rows.data(), cols.data());
-  cost_cols_.push_back(std::move(cols));
-  cost_scratch_.resize(std::max<std::size_t>(cost_scratch_.size(), nnz));
-  costs_.push_back(std::move(cost));
-}
-
-void Problem::ConstraintBounds(double* lower, double* upper) const {
-  for (std::size_t c = 0; c < constraints_.size(); ++c) {
-    constraints_[c]->Bounds(lower + row_offset_[c], upper + row_offset_[c]);
+void Problem::CheckPattern(const Component& block, const char* kind) const {
+  const auto fail = [&](const std::string& what) {
+    throw std::invalid_argument(std::string(kind) + " '" + block.name() + "': " + what);
+  };
+  const int n = num_variables(), rows = block.rows();
+  if (rows < 0) fail("has " + std::to_string(rows) + " rows");
+  const int jnz = block.JacobianNonzeros(), hnz = block.HessianNonzeros();
+  if (jnz < 0 || hnz < 0) {
+    fail("declares " + std::to_string(jnz) + " Jacobian and " + std::to_string(hnz) +
+         " Hessian nonzeros");
+  }
+  std::vector<int> r(std::max(jnz, hnz)), c(std::max(jnz, hnz));
+  block.JacobianStructure(std::span(r).first(jnz), std::span(c).first(jnz));
+  for (int k = 0; k < jnz; ++k) {
+    if (r[k] < 0 || r[k] >= rows) {
+      fail("Jacobian entry " + std::to_string(k) + " is in row " + std::to_string(r[k]) +
+           ", outside its " + std::to_string(rows) + " rows");
+    }
+    if (c[k] < 0 || c[k] >= n) {
+      fail("Jacobian entry " + std::to_string(k) + " is in column " + std::to_string(c[k]) +
+           ", outside the " + std::to_string(n) + " variables");
+    }
+  }
+  block.HessianStructure(std::span(r).first(hnz), std::span(c).first(hnz));
+  for (int k = 0; k < hnz; ++k) {
+    if (r[k] < 0 || r[k] >= n || c[k] < 0 || c[k] >= n) {
+      fail("Hessian entry " + std::to_string(k) + " at (" + std::to_string(r[k]) + ", " +
+           std::to_string(c[k]) + ") is outside the " + std::to_string(n) + " variables");
+    }
+    if (r[k] < c[k]) {
+      fail("Hessian entry " + std::to_string(k) + " at (" + std::to_string(r[k]) + ", " +
+           std::to_string(c[k]) + ") is above the diagonal (the lower triangle is expected)");
+    }
   }
 }
 
-double Problem::Objective(const double* x) const {
+void Problem::AddConstraint(std::unique_ptr<Component> constraint) {
+  CheckPattern(*constraint, "constraint block");
+  row_offset_.push_back(num_rows_);
+  num_rows_ += constraint->rows();
+  constraints_.push_back(std::move(constraint));
+  hessian_ready_ = false;
+}
+
+void Problem::AddCost(std::unique_ptr<Component> cost) {
+  if (cost->rows() != 1) {
+    throw std::invalid_argument("cost term '" + cost->name() + "': has " +
+                                std::to_string(cost->rows()) + " rows, not 1");
+  }
+  CheckPattern(*cost, "cost term");
+  const int nnz = cost->JacobianNonzeros();
+  std::vector<int> rows(nnz), cols(nnz);
+  cost->JacobianStructure(rows, cols);
+  cost_cols_.push_back(std::move(cols));
+  cost_scratch_.resize(std::max<std::size_t>(cost_scratch_.size(), nnz));
+  costs_.push_back(std::move(cost));
+  hessian_ready_ = false;
+}
+
+std::size_t Problem::SetIndexOf(int v) const {
+  MCDPR_THROW_UNLESS(v >= 0 && v < num_variables(), v, num_variables());
+  const auto it = std::upper_bound(sets_.begin(), sets_.end(), v,
+                                   [](int i, const VariableSet& s) { return i < s.offset(); });
+  return static_cast<std::size_t>(it - sets_.begin()) - 1;
+}
+
+void Problem::SetBounds(int v, double lower, double upper) {
+  MCDPR_THROW_UNLESS(!std::isnan(lower) && !std::isnan(upper) && lower <= upper, v, lower, upper);
+  VariableSet& set = sets_[SetIndexOf(v)];
+  set.lower_[v - set.offset()] = lower;
+  set.upper_[v - set.offset()] = upper;
+}
+
+double Problem::lower(int v) const {
+  const VariableSet& set = sets_[SetIndexOf(v)];
+  return set.lower_[v - set.offset()];
+}
+
+double Problem::upper(int v) const {
+  const VariableSet& set = sets_[SetIndexOf(v)];
+  return set.upper_[v - set.offset()];
+}
+
+void Problem::VariableBounds(std::span<double> lower, std::span<double> upper) const {
+  for (const VariableSet& set : sets_) {
+    std::copy(set.lower_.begin(), set.lower_.end(), lower.begin() + set.offset());
+    std::copy(set.upper_.begin(), set.upper_.end(), upper.begin() + set.offset());
+  }
+}
+
+void Problem::ConstraintBounds(std::span<double> lower, std::span<double> upper) const {
+  for (std::size_t c = 0; c < constraints_.size(); ++c) {
+    const int rows = constraints_[c]->rows();
+    constraints_[c]->Bounds(lower.subspan(row_offset_[c], rows),
+                            upper.subspan(row_offset_[c], rows));
+  }
+}
+
+double Problem::Objective(std::span<const double> x) const {
   double total = 0;
   for (const auto& cost : costs_) {
     double value = 0;
-    cost->Values(x, &value);
+    cost->Values(x, std::span(&value, 1));
     total += value;
   }
   return total;
 }
 
-void Problem::ObjectiveGradient(const double* x, double* gradient) const {
-  std::fill(gradient, gradient + num_variables(), 0.0);
+void Problem::ObjectiveGradient(std::span<const double> x, std::span<double> gradient) const {
+  std::fill(gradient.begin(), gradient.end(), 0.0);
   for (std::size_t c = 0; c < costs_.size(); ++c) {
-    costs_[c]->JacobianValues(x, cost_scratch_.data());
     const std::vector<int>& cols = cost_cols_[c];
+    costs_[c]->JacobianValues(x, std::span(cost_scratch_).first(cols.size()));
     for (std::size_t k = 0; k < cols.size(); ++k) gradient[cols[k]] += cost_scratch_[k];
   }
 }
 
-void Problem::Constraints(const double* x, double* g) const {
+void Problem::Constraints(std::span<const double> x, std::span<double> g) const {
   for (std::size_t c = 0; c < constraints_.size(); ++c) {
-    constraints_[c]->Values(x, g + row_offset_[c]);
+    constraints_[c]->Values(x, g.subspan(row_offset_[c], constraints_[c]->rows()));
   }
 }
 
@@ -68,20 +153,23 @@ int Problem::JacobianNonzeros() const {
   return n;
 }
 
-void Problem::JacobianStructure(int* rows, int* cols) const {
+void Problem::JacobianStructure(std::span<int> rows, std::span<int> cols) const {
+  int at = 0;
   for (std::size_t c = 0; c < constraints_.size(); ++c) {
     const int nnz = constraints_[c]->JacobianNonzeros();
-    constraints_[c]->JacobianStructure(rows, cols);
-    for (int k = 0; k < nnz; ++k) rows[k] += row_offset_[c];
-    rows += nnz;
-    cols += nnz;
+    const std::span<int> r = rows.subspan(at, nnz);
+    constraints_[c]->JacobianStructure(r, cols.subspan(at, nnz));
+    for (int& row : r) row += row_offset_[c];
+    at += nnz;
   }
 }
 
-void Problem::JacobianValues(const double* x, double* values) const {
+void Problem::JacobianValues(std::span<const double> x, std::span<double> values) const {
+  int at = 0;
   for (const auto& c : constraints_) {
-    c->JacobianValues(x, values);
-    values += c->JacobianNonzeros();
+    const int nnz = c->JacobianNonzeros();
+    c->JacobianValues(x, values.subspan(at, nnz));
+    at += nnz;
   }
 }
 
@@ -95,12 +183,15 @@ void Problem::BuildHessianMap() const {
   int at = 0;
   for (const auto* list : {&costs_, &constraints_}) {
     for (const auto& c : *list) {
-      c->HessianStructure(rows.data() + at, cols.data() + at);
-      at += c->HessianNonzeros();
+      const int nnz = c->HessianNonzeros();
+      c->HessianStructure(std::span(rows).subspan(at, nnz), std::span(cols).subspan(at, nnz));
+      at += nnz;
     }
   }
   std::map<std::pair<int, int>, int> merged;
   hessian_slot_.resize(total);
+  hessian_rows_.clear();
+  hessian_cols_.clear();
   for (int k = 0; k < total; ++k) {
     const auto [it, inserted] =
         merged.try_emplace({rows[k], cols[k]}, static_cast<int>(merged.size()));
@@ -119,27 +210,30 @@ int Problem::HessianNonzeros() const {
   return static_cast<int>(hessian_rows_.size());
 }
 
-void Problem::HessianStructure(int* rows, int* cols) const {
+void Problem::HessianStructure(std::span<int> rows, std::span<int> cols) const {
   BuildHessianMap();
-  std::copy(hessian_rows_.begin(), hessian_rows_.end(), rows);
-  std::copy(hessian_cols_.begin(), hessian_cols_.end(), cols);
+  std::copy(hessian_rows_.begin(), hessian_rows_.end(), rows.begin());
+  std::copy(hessian_cols_.begin(), hessian_cols_.end(), cols.begin());
 }
 
-void Problem::HessianValues(const double* x, double objective_factor, const double* multipliers,
-                            double* values) const {
+void Problem::HessianValues(std::span<const double> x, double objective_factor,
+                            std::span<const double> multipliers, std::span<double> values) const {
   BuildHessianMap();
-  double* block = hessian_scratch_.data();
+  const std::span<double> scratch(hessian_scratch_);
+  int at = 0;
   for (const auto& c : costs_) {
-    c->HessianValues(x, &objective_factor, block);
-    block += c->HessianNonzeros();
+    const int nnz = c->HessianNonzeros();
+    c->HessianValues(x, std::span(&objective_factor, 1), scratch.subspan(at, nnz));
+    at += nnz;
   }
   for (std::size_t c = 0; c < constraints_.size(); ++c) {
-    constraints_[c]->HessianValues(x, multipliers + row_offset_[c], block);
-    block += constraints_[c]->HessianNonzeros();
+    const int nnz = constraints_[c]->HessianNonzeros();
+    constraints_[c]->HessianValues(x, multipliers.subspan(row_offset_[c], constraints_[c]->rows()),
+                                   scratch.subspan(at, nnz));
+    at += nnz;
   }
-  std::fill(values, values + hessian_rows_.size(), 0.0);
-  for (std::size_t k = 0; k < hessian_slot_.size(); ++k)
-    values[hessian_slot_[k]] += hessian_scratch_[k];
+  std::fill(values.begin(), values.end(), 0.0);
+  for (std::size_t k = 0; k < hessian_slot_.size(); ++k) values[hessian_slot_[k]] += scratch[k];
 }
 
 const Component& Problem::ConstraintOfRow(int row, int* local_row) const {

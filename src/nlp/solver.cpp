@@ -11,6 +11,10 @@ std::string SolverOptions::Validate() const {
   return "";
 }
 
+std::string ToString(Hessian hessian) {
+  return hessian == Hessian::kExact ? "exact" : "limited-memory";
+}
+
 std::string ToString(SolverStatus status) {
   switch (status) {
     case SolverStatus::kSolved:

@@ -53,13 +53,8 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   l.capacities = problem->AddVariables("capacities", l.num_points() * p);
   l.margins = problem->AddVariables("margins", l.num_points());
 
-  auto& lo = problem->variable_lower();
-  auto& hi = problem->variable_upper();
-  auto fix = [&](int v, double value) { lo[v] = hi[v] = value; };
-  auto bound = [&](int v, double low, double high) {
-    lo[v] = low;
-    hi[v] = high;
-  };
+  auto fix = [&](int v, double value) { problem->Fix(v, value); };
+  auto bound = [&](int v, double low, double high) { problem->SetBounds(v, low, high); };
   const Environment& env = s.environment;
   // The floor and platform_z bounds of configuration component c at point q, with the margin.
   auto position_bounds = [&](int q, int c, int v) {
@@ -121,7 +116,7 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
     }
   }
   for (int q = 0; q < l.num_points(); ++q) {
-    lo[l.MarginVar(q)] = 0.0;
+    bound(l.MarginVar(q), 0.0, nlp::kInfinity);
     for (int j = 0; j < p; ++j)
       bound(l.CapacityVar(q, j), s.robot.cables.tension_min, s.robot.cables.tension_max);
   }
@@ -230,7 +225,7 @@ std::vector<double> PathHeadings(const std::vector<Eigen::VectorXd>& nodes, int 
 
 void FillDriveInitialPoint(const Scenario& s, const WrenchModel& model, const DriveLayout& l,
                            const std::vector<Eigen::VectorXd>& nodes,
-                           const std::vector<DriveNode>& drive, std::vector<double>& x) {
+                           const std::vector<DriveNode>& drive, std::span<double> x) {
   const int n = l.num_nodes, p = l.num_bases;
   const double h = l.dt;
   const bool given = static_cast<int>(drive.size()) == n;

@@ -49,48 +49,40 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
   layout.capacities = problem->AddVariables("capacities", (n - 1) * p);
 
   // Bounds (Eq. 14, 19): the start is fixed, then floor, platform height, speeds, waypoints.
-  auto& lo = problem->variable_lower();
-  auto& hi = problem->variable_upper();
   const Environment& env = s.environment;
   for (int i = 0; i < n; ++i) {
     for (int c = 0; c < size; ++c) {
       const int v = layout.State(i, c);
       const int k = TranscriptionLayout::ConfigComponent(c);
       if (i == 0) {
-        lo[v] = hi[v] = spec.start[k];
+        problem->Fix(v, spec.start[k]);
         continue;
       }
       const int axis = c < 3 ? c : (c - 3) % 2;
-      if (axis < 2) {
-        lo[v] = env.floor_min[axis];
-        hi[v] = env.floor_max[axis];
-      } else {
-        lo[v] = s.planner.platform_z_min;
-        hi[v] = s.planner.platform_z_max;
-      }
+      double lo = axis < 2 ? env.floor_min[axis] : s.planner.platform_z_min;
+      double hi = axis < 2 ? env.floor_max[axis] : s.planner.platform_z_max;
       if (!tight.bound_margin.empty()) {
-        const double margin = std::min(tight.bound_margin[i][k], 0.5 * (hi[v] - lo[v]));
-        lo[v] += margin;
-        hi[v] -= margin;
+        const double margin = std::min(tight.bound_margin[i][k], 0.5 * (hi - lo));
+        lo += margin;
+        hi -= margin;
       }
+      problem->SetBounds(v, lo, hi);
     }
     if (i == 0) continue;
     for (int c = 0; c < size; ++c) {
       double vmax = c < 3 ? spec.max_speed_platform : spec.max_speed_base;
       if (!tight.speed_scale.empty())
         vmax *= tight.speed_scale[i][TranscriptionLayout::ConfigComponent(c)];
-      lo[layout.Velocity(i, c)] = -vmax;
-      hi[layout.Velocity(i, c)] = vmax;
+      problem->SetBounds(layout.Velocity(i, c), -vmax, vmax);
     }
-    lo[layout.Margin(i)] = 0.0;
+    problem->SetBounds(layout.Margin(i), 0.0, nlp::kInfinity);
     for (int j = 0; j < p; ++j) {
-      lo[layout.Capacity(i, j)] = s.robot.cables.tension_min;
-      hi[layout.Capacity(i, j)] = s.robot.cables.tension_max;
+      problem->SetBounds(layout.Capacity(i, j), s.robot.cables.tension_min,
+                         s.robot.cables.tension_max);
     }
   }
   for (const auto& [node, position] : spec.platform_fixed) {
-    for (int a = 0; a < 3; ++a)
-      lo[layout.Platform(node, a)] = hi[layout.Platform(node, a)] = position[a];
+    for (int a = 0; a < 3; ++a) problem->Fix(layout.Platform(node, a), position[a]);
   }
 
   problem->AddConstraint(Block("euler", EulerElement{layout, spec.dt}));
@@ -115,7 +107,7 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
 
 void FillInitialPoint(const Scenario& s, const WrenchModel& model,
                       const TranscriptionLayout& layout, const std::vector<Eigen::VectorXd>& nodes,
-                      double dt, std::vector<double>& x) {
+                      double dt, std::span<double> x) {
   const int size = layout.state_size();
   for (int i = 0; i < layout.num_nodes; ++i) {
     for (int c = 0; c < size; ++c)

@@ -52,20 +52,24 @@ TranscriptionSize MeasureTranscription(const Scenario& s, const WrenchModel& mod
           two.hessian_nonzeros + extra * (three.hessian_nonzeros - two.hessian_nonzeros)};
 }
 
-std::string TranscriptionRefusal(const Scenario& s, Formulation formulation) {
+std::optional<Refusal> TranscriptionRefusal(const Scenario& s, Formulation formulation) {
   const int p = s.robot.num_bases();
   if (p > kMaxPlannerBases) {
-    return "robot.bases: " + std::to_string(p) + " bases, the direct transcription plans at most " +
-           std::to_string(kMaxPlannerBases) + " (the greedy planner has no such limit)";
+    return Refusal{
+        RefusalReason::kTooManyBases,
+        "robot.bases: " + std::to_string(p) + " bases, the direct transcription plans at most " +
+            std::to_string(kMaxPlannerBases) + " (the greedy planner has no such limit)"};
   }
   const TranscriptionSize size = MeasureTranscription(s, WrenchModelOf(s), formulation);
   if (size.jacobian_nonzeros > kMaxJacobianNonzeros) {
-    return "task.steps: N = " + std::to_string(s.task.steps) + " with " + std::to_string(p) +
-           " bases makes an NLP of " + std::to_string(size.variables) + " variables and " +
-           std::to_string(size.jacobian_nonzeros) + " Jacobian nonzeros, above the limit of " +
-           std::to_string(kMaxJacobianNonzeros) + ": plan with fewer steps";
+    return Refusal{
+        RefusalReason::kTooLarge,
+        "task.steps: N = " + std::to_string(s.task.steps) + " with " + std::to_string(p) +
+            " bases makes an NLP of " + std::to_string(size.variables) + " variables and " +
+            std::to_string(size.jacobian_nonzeros) + " Jacobian nonzeros, above the limit of " +
+            std::to_string(kMaxJacobianNonzeros) + ": plan with fewer steps"};
   }
-  return "";
+  return std::nullopt;
 }
 
 std::vector<Violation> UnreachableWaypoints(const Scenario& s) {
@@ -127,6 +131,12 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
   }
 
   SolverOptions solve_options = options.solver;
+  // The drive NLP's Lagrangian is indefinite almost everywhere (the unicycle rows, the margins):
+  // with its exact Hessian IPOPT corrects the inertia at nearly every iteration and factors a
+  // denser system. L-BFGS takes fewer iterations at a third of the cost each (scenario 1: 151
+  // against 207, 3.6 s against 12.6 s; docs/benchmarks.md). The paper's NLP is the other way round.
+  if (!solve_options.hessian)
+    solve_options.hessian = drive ? Hessian::kLimitedMemory : Hessian::kExact;
   solve_options.on_iteration = [&options](const IterationInfo& it) {
     const bool go_on = !options.on_iteration || options.on_iteration(it);
     return go_on && !options.stopped();

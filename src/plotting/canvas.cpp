@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "mcdpr/io/file_error.h"
+
 namespace mcdpr::plot {
 namespace {
 
@@ -52,7 +54,7 @@ void MakeSvgDeterministic(const std::string& path) {
   text.replace(at, end - at, key + "1");
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << text;
-  if (!out) throw std::runtime_error(path + ": cannot write the figure");
+  if (!out) throw io::FileError(path + ": cannot write the figure");
 }
 
 }  // namespace
@@ -154,7 +156,7 @@ std::vector<std::string> RenderFigure(const std::string& stem, PageSize size,
     {
       // PLplot exits the process when it cannot open its file: find out first.
       std::ofstream probe(temporary, std::ios::binary | std::ios::trunc);
-      if (!probe) throw std::runtime_error(path + ": cannot write the figure");
+      if (!probe) throw io::FileError(path + ": cannot write the figure");
     }
     std::error_code ec;
     try {
@@ -170,7 +172,7 @@ std::vector<std::string> RenderFigure(const std::string& stem, PageSize size,
     std::filesystem::rename(temporary, path, ec);
     if (ec) {
       std::filesystem::remove(temporary, ec);
-      throw std::runtime_error(path + ": cannot write the figure: " + ec.message());
+      throw io::FileError(path + ": cannot write the figure: " + ec.message());
     }
     written.push_back(path);
   }

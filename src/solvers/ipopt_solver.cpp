@@ -34,52 +34,52 @@ class ProblemAdapter : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index, Number* g_l,
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
                        Number* g_u) override {
-    std::copy_n(problem_.variable_lower().data(), n, x_l);
-    std::copy_n(problem_.variable_upper().data(), n, x_u);
-    problem_.ConstraintBounds(g_l, g_u);
+    problem_.VariableBounds(std::span(x_l, n), std::span(x_u, n));
+    problem_.ConstraintBounds(std::span(g_l, m), std::span(g_u, m));
     return true;
   }
 
   bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool,
                           Number*) override {
-    if (init_x) std::copy_n(problem_.initial_point().data(), n, x);
+    if (init_x) std::copy_n(problem_.initial_point().begin(), n, x);
     return true;
   }
 
-  bool eval_f(Index, const Number* x, bool, Number& f) override {
-    f = problem_.Objective(x);
+  bool eval_f(Index n, const Number* x, bool, Number& f) override {
+    f = problem_.Objective(std::span(x, n));
     return std::isfinite(f);
   }
 
   bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
-    problem_.ObjectiveGradient(x, grad);
+    problem_.ObjectiveGradient(std::span(x, n), std::span(grad, n));
     return AllFinite(grad, n);
   }
 
-  bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
-    problem_.Constraints(x, g);
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    problem_.Constraints(std::span(x, n), std::span(g, m));
     return AllFinite(g, m);
   }
 
-  bool eval_jac_g(Index, const Number* x, bool, Index, Index nnz, Index* rows, Index* cols,
+  bool eval_jac_g(Index n, const Number* x, bool, Index, Index nnz, Index* rows, Index* cols,
                   Number* values) override {
     if (values == nullptr) {
-      problem_.JacobianStructure(rows, cols);
+      problem_.JacobianStructure(std::span(rows, nnz), std::span(cols, nnz));
       return true;
     }
-    problem_.JacobianValues(x, values);
+    problem_.JacobianValues(std::span(x, n), std::span(values, nnz));
     return AllFinite(values, nnz);
   }
 
-  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
-              Index nnz, Index* rows, Index* cols, Number* values) override {
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda,
+              bool, Index nnz, Index* rows, Index* cols, Number* values) override {
     if (values == nullptr) {
-      problem_.HessianStructure(rows, cols);
+      problem_.HessianStructure(std::span(rows, nnz), std::span(cols, nnz));
       return true;
     }
-    problem_.HessianValues(x, obj_factor, lambda, values);
+    problem_.HessianValues(std::span(x, n), obj_factor, std::span(lambda, m),
+                           std::span(values, nnz));
     return AllFinite(values, nnz);
   }
 
@@ -184,11 +184,11 @@ bool UsesLdl(const SolverOptions& options) {
 // fixed_variable_treatment=make_parameter), rows with equal bounds are equalities.
 detail::KktBlocks BlocksOf(const nlp::Problem& problem) {
   detail::KktBlocks blocks;
-  const std::vector<double>& lo = problem.variable_lower();
-  const std::vector<double>& hi = problem.variable_upper();
-  for (std::size_t i = 0; i < lo.size(); ++i) blocks.free_variables += lo[i] != hi[i];
+  for (const nlp::VariableSet& set : problem.variable_sets()) {
+    for (int i = 0; i < set.size(); ++i) blocks.free_variables += set.lower()[i] != set.upper()[i];
+  }
   std::vector<double> g_lo(problem.num_constraints()), g_hi(problem.num_constraints());
-  problem.ConstraintBounds(g_lo.data(), g_hi.data());
+  problem.ConstraintBounds(g_lo, g_hi);
   for (std::size_t r = 0; r < g_lo.size(); ++r) {
     (g_lo[r] == g_hi[r] ? blocks.equalities : blocks.inequalities) += 1;
   }
@@ -219,7 +219,8 @@ std::string Configure(Ipopt::IpoptApplication& app, const SolverOptions& options
   // the transcription's KKT systems (docs/benchmarks.md). A later `extra` entry overrides it.
   o.SetIntegerValue("mumps_pivot_order", 6);
   if (options.print_level >= 5) o.SetStringValue("print_timing_statistics", "yes");
-  if (options.limited_memory) o.SetStringValue("hessian_approximation", "limited-memory");
+  if (options.hessian == Hessian::kLimitedMemory)
+    o.SetStringValue("hessian_approximation", "limited-memory");
   for (const auto& [key, value] : options.extra) {
     // IPOPT's option types: an integer, a number, else a string (it rejects the wrong kind).
     char* end = nullptr;

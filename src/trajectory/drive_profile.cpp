@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mcdpr/common/throw.h"
 #include "mcdpr/model/configuration.h"
 #include "mcdpr/planning/drive_transcription.h"
 
@@ -12,9 +13,8 @@ namespace mcdpr {
 DriveProfile::DriveProfile(const Robot& robot, std::vector<Eigen::VectorXd> nodes,
                            std::vector<DriveNode> drive, double dt)
     : nodes_(std::move(nodes)), drive_(std::move(drive)), dt_(dt) {
-  if (nodes_.size() < 2 || nodes_.size() != drive_.size() || !(dt > 0)) {
-    throw std::invalid_argument("DriveProfile: needs N >= 2 nodes with their rates and dt > 0");
-  }
+  MCDPR_THROW_UNLESS(nodes_.size() >= 2 && nodes_.size() == drive_.size() && dt > 0, nodes_.size(),
+                     drive_.size(), dt);
   for (const BaseSpec& b : robot.bases) geometry_.push_back(WheelGeometryOf(b));
   duration_ = dt * static_cast<double>(nodes_.size() - 1);
 }

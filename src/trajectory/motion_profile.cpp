@@ -3,12 +3,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mcdpr/common/throw.h"
+
 namespace mcdpr {
 
 MotionProfile::MotionProfile(const std::vector<Eigen::VectorXd>& nodes, double dt) {
-  if (nodes.size() < 2 || !(dt > 0)) {
-    throw std::invalid_argument("MotionProfile: needs at least 2 nodes and dt > 0");
-  }
+  MCDPR_THROW_UNLESS(nodes.size() >= 2 && dt > 0, nodes.size(), dt);
   std::vector<double> times(nodes.size());
   for (std::size_t i = 0; i < nodes.size(); ++i) times[i] = static_cast<double>(i) * dt;
   duration_ = times.back();

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "facet_enumeration.h"
+#include "mcdpr/common/throw.h"
 #include "mcdpr/wrench/cable.h"
 
 namespace mcdpr {
@@ -24,10 +25,7 @@ WrenchWorkspace WrenchModel::MakeWorkspace() const {
 
 bool WrenchModel::ComputeIntervals(const Eigen::VectorXd& state, WrenchWorkspace& ws,
                                    std::vector<CableReport>* reports, double* gap) const {
-  if (state.size() != state_size()) {
-    throw std::invalid_argument("WrenchModel: state has " + std::to_string(state.size()) +
-                                " entries, expected 3 + 3 * " + std::to_string(num_cables()));
-  }
+  MCDPR_THROW_UNLESS(state.size() == state_size(), state.size(), num_cables());
   const ad::V3<double> p(state[0], state[1], state[2]);
   bool ok = true;
   *gap = 0;

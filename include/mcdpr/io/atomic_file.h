@@ -5,13 +5,15 @@
 #include <string>
 #include <vector>
 
+#include "mcdpr/io/file_error.h"
+
 namespace mcdpr::io {
 
-// Throws std::runtime_error naming the file when it cannot be written.
+// Throws io::FileError naming the file when it cannot be written.
 void WriteFileAtomically(const std::string& path, const std::string& content);
 
 // Removes the files of an earlier run from dir before a new run writes there, so that its files
-// are never mixed with the new ones (missing files are fine). Throws std::runtime_error naming
+// are never mixed with the new ones (missing files are fine). Throws io::FileError naming
 // the file when one cannot be removed.
 void RemoveEarlierRun(const std::string& dir, const std::vector<std::string>& names);
 

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "mcdpr/common/throw.h"
+
 namespace mcdpr {
 
 struct Config {
@@ -32,10 +34,8 @@ struct Config {
 
   // The number of bases of a configuration of `size` entries; throws when no count fits.
   static int NumBases(Eigen::Index size) {
-    if (size < kPlatformSize || (size - kPlatformSize) % kBaseSize != 0) {
-      throw std::invalid_argument("a configuration has 3 + 3 p entries, not " +
-                                  std::to_string(size));
-    }
+    // A configuration has 3 + 3 p entries.
+    MCDPR_THROW_UNLESS(size >= kPlatformSize && (size - kPlatformSize) % kBaseSize == 0, size);
     return static_cast<int>((size - kPlatformSize) / kBaseSize);
   }
 

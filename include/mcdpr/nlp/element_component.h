@@ -1,21 +1,12 @@
 // A Component assembled from small identical elements, each a function of K variables written
 // once as a template; values, exact Jacobians (ad::Jet1) and exact Hessians (ad::Jet2) follow.
-//
-// An Element type provides:
-//   static constexpr int kVars;                       // K, local variables per element
-//   int num_elements() const;
-//   int rows_per_element() const;                     // R, the same for every element
-//   void Variables(int e, int* index) const;          // the K global variable indices
-//   void RowBounds(int e, int r, double* lo, double* hi) const;
-//   template <class T> void Evaluate(int e, const T* v, T* out) const;  // R outputs
-//   std::string Label(int e, int r) const;
-// and, when its outputs are affine in its variables, `static constexpr bool kLinear = true;`
-// (no Hessian entries then).
 // As a constraint, element e fills rows e*R .. e*R+R-1. As a cost term (Sum::kYes) every output
 // of every element is added into the single cost row.
 #pragma once
 
 #include <array>
+#include <concepts>
+#include <string>
 #include <vector>
 
 #include "mcdpr/autodiff/jet.h"
@@ -23,9 +14,28 @@
 
 namespace mcdpr::nlp {
 
+// What ElementComponent needs of an element type. When its outputs are affine in its variables
+// it may also declare `static constexpr bool kLinear = true;` (no Hessian entries then).
+template <class E>
+concept ComponentElement = requires(const E& e, int i, int* index, double* bound, const double* v,
+                                    double* out, const ad::Jet1<E::kVars>* v1,
+                                    ad::Jet1<E::kVars>* out1, const ad::Jet2<E::kVars>* v2,
+                                    ad::Jet2<E::kVars>* out2) {
+  requires E::kVars >
+  0;                                                      // K, local variables per element
+  { e.num_elements() } -> std::convertible_to<int>;       // how many elements
+  { e.rows_per_element() } -> std::convertible_to<int>;   // R, the same for every element
+  e.Variables(i, index);                                  // the K global variable indices
+  e.RowBounds(i, i, bound, bound);                        // bounds of element e's row r
+  e.Evaluate(i, v, out);                                  // the R outputs, in double,
+  e.Evaluate(i, v1, out1);                                // with first derivatives,
+  e.Evaluate(i, v2, out2);                                // and with second derivatives
+  { e.Label(i, i) } -> std::convertible_to<std::string>;  // what element e's row r means
+};
+
 enum class Sum { kNo, kYes };
 
-template <class Element>
+template <ComponentElement Element>
 class ElementComponent : public Component {
  public:
   static constexpr int K = Element::kVars;
@@ -42,7 +52,7 @@ class ElementComponent : public Component {
 
   const Element& element() const { return element_; }
 
-  void Bounds(double* lower, double* upper) const override {
+  void Bounds(std::span<double> lower, std::span<double> upper) const override {
     if (sum_) {
       lower[0] = -kInfinity;
       upper[0] = kInfinity;
@@ -56,13 +66,13 @@ class ElementComponent : public Component {
     }
   }
 
-  void Values(const double* x, double* out) const override {
+  void Values(std::span<const double> x, std::span<double> out) const override {
     std::vector<double> buffer(rows_per_element_);
     if (sum_) out[0] = 0;
     for (int e = 0; e < element_.num_elements(); ++e) {
       std::array<double, K> v;
       for (int k = 0; k < K; ++k) v[k] = x[index_[e][k]];
-      double* target = sum_ ? buffer.data() : out + e * rows_per_element_;
+      double* target = sum_ ? buffer.data() : &out[e * rows_per_element_];
       element_.Evaluate(e, v.data(), target);
       if (sum_) {
         for (double b : buffer) out[0] += b;
@@ -74,7 +84,7 @@ class ElementComponent : public Component {
     return element_.num_elements() * (sum_ ? 1 : rows_per_element_) * K;
   }
 
-  void JacobianStructure(int* rows, int* cols) const override {
+  void JacobianStructure(std::span<int> rows, std::span<int> cols) const override {
     int n = 0;
     for (int e = 0; e < element_.num_elements(); ++e) {
       for (int r = 0; r < (sum_ ? 1 : rows_per_element_); ++r) {
@@ -86,7 +96,7 @@ class ElementComponent : public Component {
     }
   }
 
-  void JacobianValues(const double* x, double* values) const override {
+  void JacobianValues(std::span<const double> x, std::span<double> values) const override {
     using J = ad::Jet1<K>;
     std::vector<J> out(rows_per_element_);
     int n = 0;
@@ -110,7 +120,7 @@ class ElementComponent : public Component {
     return kLinear ? 0 : element_.num_elements() * K * (K + 1) / 2;
   }
 
-  void HessianStructure(int* rows, int* cols) const override {
+  void HessianStructure(std::span<int> rows, std::span<int> cols) const override {
     if constexpr (kLinear) return;
     int n = 0;
     for (int e = 0; e < element_.num_elements(); ++e) {
@@ -123,7 +133,8 @@ class ElementComponent : public Component {
     }
   }
 
-  void HessianValues(const double* x, const double* weights, double* values) const override {
+  void HessianValues(std::span<const double> x, std::span<const double> weights,
+                     std::span<double> values) const override {
     if constexpr (kLinear) return;
     using J = ad::Jet2<K>;
     std::vector<J> out(rows_per_element_);
@@ -148,7 +159,7 @@ class ElementComponent : public Component {
  private:
   // Element e at x, with its K local variables seeded as the independent variables of J.
   template <class J>
-  void EvaluateWithDerivatives(int e, const double* x, J* out) const {
+  void EvaluateWithDerivatives(int e, std::span<const double> x, J* out) const {
     std::array<J, K> v;
     for (int k = 0; k < K; ++k) v[k] = J::Variable(x[index_[e][k]], k);
     element_.Evaluate(e, v.data(), out);

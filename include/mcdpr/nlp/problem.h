@@ -1,9 +1,15 @@
 // A nonlinear program assembled from named variable sets, constraint blocks and cost terms:
 //     minimise  sum_c cost_c(x)   s.t.  g_lower <= g(x) <= g_upper,  x_lower <= x <= x_upper.
 // The decision vector is the concatenation of the variable sets in the order they were added.
+//
+// Thread safety: building (AddVariables, AddConstraint, AddCost, SetBounds, initial_point) is
+// not thread-safe. Once built, a Problem is not safe to evaluate from several threads at once:
+// the evaluations share scratch buffers. Build one Problem per thread instead (the blocks
+// themselves are stateless).
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -11,57 +17,86 @@
 
 namespace mcdpr::nlp {
 
-struct VariableSet {
-  std::string name;
-  int offset = 0;
-  int size = 0;
+// A named block of decision variables that owns its bounds and initial values (as ifopt's
+// VariableSet). Unbounded and zero until the problem builder sets them.
+class VariableSet {
+ public:
+  VariableSet(std::string name, int offset, int size);
+
+  const std::string& name() const { return name_; }
+  int offset() const { return offset_; }
+  int size() const { return size_; }
+  bool Contains(int v) const { return v >= offset_ && v < offset_ + size_; }
+
+  std::span<const double> lower() const { return lower_; }
+  std::span<const double> upper() const { return upper_; }
+
+ private:
+  friend class Problem;
+  std::string name_;
+  int offset_, size_;
+  std::vector<double> lower_, upper_;
 };
 
 class Problem {
  public:
-  // Appends a variable set; returns its offset in the decision vector.
+  // Appends a variable set of `size` >= 0 variables; returns its offset in the decision vector.
   int AddVariables(const std::string& name, int size);
+  // Adds a block after checking its pattern against the variables added so far: every Jacobian
+  // entry in the block's rows and the variables' columns, every Hessian entry in the lower
+  // triangle. Throws std::invalid_argument naming the block and the entry otherwise.
   void AddConstraint(std::unique_ptr<Component> constraint);
+  // A cost term: a block of one row, checked as above.
   void AddCost(std::unique_ptr<Component> cost);
 
-  int num_variables() const { return static_cast<int>(lower_.size()); }
+  int num_variables() const { return static_cast<int>(initial_.size()); }
   int num_constraints() const { return num_rows_; }
   const std::vector<VariableSet>& variable_sets() const { return sets_; }
   const std::vector<std::unique_ptr<Component>>& constraints() const { return constraints_; }
   const std::vector<std::unique_ptr<Component>>& costs() const { return costs_; }
 
-  // Variable bounds and the initial point, set by the problem builder.
-  std::vector<double>& variable_lower() { return lower_; }
-  std::vector<double>& variable_upper() { return upper_; }
-  std::vector<double>& initial_point() { return initial_; }
-  const std::vector<double>& variable_lower() const { return lower_; }
-  const std::vector<double>& variable_upper() const { return upper_; }
-  const std::vector<double>& initial_point() const { return initial_; }
+  // Bounds of variable v (a global index), kept by its set. Throws std::invalid_argument for an
+  // index out of range, a NaN bound or lower > upper.
+  void SetBounds(int v, double lower, double upper);
+  void Fix(int v, double value) { SetBounds(v, value, value); }
+  double lower(int v) const;
+  double upper(int v) const;
+  // Every variable's bounds, in decision-vector order (n entries each).
+  void VariableBounds(std::span<double> lower, std::span<double> upper) const;
 
-  // ---- evaluation, in the solver's terms ----
-  void ConstraintBounds(double* lower, double* upper) const;
-  double Objective(const double* x) const;
-  void ObjectiveGradient(const double* x, double* gradient) const;
-  void Constraints(const double* x, double* g) const;
+  // The initial point: a view of fixed size num_variables().
+  std::span<double> initial_point() { return initial_; }
+  std::span<const double> initial_point() const { return initial_; }
+
+  // ---- evaluation, in the solver's terms (x: num_variables(), g and multipliers:
+  // num_constraints(), Jacobian and Hessian spans: their nonzero counts) ----
+  void ConstraintBounds(std::span<double> lower, std::span<double> upper) const;
+  double Objective(std::span<const double> x) const;
+  void ObjectiveGradient(std::span<const double> x, std::span<double> gradient) const;
+  void Constraints(std::span<const double> x, std::span<double> g) const;
   int JacobianNonzeros() const;
-  void JacobianStructure(int* rows, int* cols) const;
-  void JacobianValues(const double* x, double* values) const;
+  void JacobianStructure(std::span<int> rows, std::span<int> cols) const;
+  void JacobianValues(std::span<const double> x, std::span<double> values) const;
   // The Hessian is reported with duplicate entries of the blocks merged, which keeps the KKT
   // matrix of the solver small.
   int HessianNonzeros() const;
-  void HessianStructure(int* rows, int* cols) const;
-  void HessianValues(const double* x, double objective_factor, const double* multipliers,
-                     double* values) const;
+  void HessianStructure(std::span<int> rows, std::span<int> cols) const;
+  void HessianValues(std::span<const double> x, double objective_factor,
+                     std::span<const double> multipliers, std::span<double> values) const;
 
   // The constraint block holding global row `row`, and the row inside it.
   const Component& ConstraintOfRow(int row, int* local_row) const;
 
  private:
+  std::size_t SetIndexOf(int v) const;  // the set holding variable v
+  // Throws unless the block's pattern fits (see AddConstraint).
+  void CheckPattern(const Component& block, const char* kind) const;
+
   std::vector<VariableSet> sets_;
-  std::vector<double> lower_, upper_, initial_;
+  std::vector<double> initial_;
   std::vector<std::unique_ptr<Component>> constraints_;
   std::vector<std::unique_ptr<Component>> costs_;
-  // Merging of the blocks' Hessian entries, built on first use (evaluation is single-threaded).
+  // Merging of the blocks' Hessian entries, built on first use.
   void BuildHessianMap() const;
   mutable bool hessian_ready_ = false;
   mutable std::vector<int> hessian_slot_;  // block entry k -> merged entry

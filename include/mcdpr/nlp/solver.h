@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,13 +20,23 @@ struct IterationInfo {
   double elapsed_s = 0;
 };
 
+// How the solver obtains the Lagrangian's Hessian.
+enum class Hessian {
+  kExact,          // the problem's own second derivatives
+  kLimitedMemory,  // IPOPT's L-BFGS approximation from the gradients
+};
+
+std::string ToString(Hessian hessian);  // "exact", "limited-memory"
+
 struct SolverOptions {
   double tolerance = 1e-8;             // IPOPT tol
   double constraint_tolerance = 1e-8;  // IPOPT constr_viol_tol
   int max_iterations = 3000;
-  double time_limit_s = 0;      // wall-clock limit, 0: none
-  int print_level = 0;          // IPOPT's own output, 0: silent
-  bool limited_memory = false;  // L-BFGS instead of the exact Hessian
+  double time_limit_s = 0;  // wall-clock limit, 0: none
+  int print_level = 0;      // IPOPT's own output, 0: silent
+  // Empty: the caller's choice for its problem (a planner picks per formulation); a bare solve
+  // takes the exact Hessian.
+  std::optional<Hessian> hessian;
   // Further solver options by name (for IPOPT: any of its options, e.g. mumps_pivot_order=6).
   std::vector<std::pair<std::string, std::string>> extra;
   // Called after every iteration; returning false stops the solve (status kInterrupted).

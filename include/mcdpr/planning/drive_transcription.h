@@ -24,6 +24,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -112,7 +113,7 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& scenario,
 // the paper's transcription.
 void FillDriveInitialPoint(const Scenario& scenario, const WrenchModel& model,
                            const DriveLayout& layout, const std::vector<Eigen::VectorXd>& nodes,
-                           const std::vector<DriveNode>& drive, std::vector<double>& x);
+                           const std::vector<DriveNode>& drive, std::span<double> x);
 
 // The node configurations and rates held in a decision vector.
 std::vector<Eigen::VectorXd> DriveNodesOf(const DriveLayout& layout, const double* x);

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -55,7 +56,7 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& scenario, const
 // capacities at their tipping limits, margins at the smoothed facet minimum, kept >= 0).
 void FillInitialPoint(const Scenario& scenario, const WrenchModel& model,
                       const TranscriptionLayout& layout, const std::vector<Eigen::VectorXd>& nodes,
-                      double dt, std::vector<double>& x);
+                      double dt, std::span<double> x);
 
 // A point's capacities (p of them, contiguous: at their tipping limits) and margin (the smoothed
 // facet minimum, kept >= 0) for configuration `config`.

@@ -2,6 +2,7 @@
 // guess (or a warm start) and solves it with the given NLP solver.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "mcdpr/planning/planner.h"
@@ -41,10 +42,20 @@ TranscriptionSize MeasureTranscription(const Scenario& scenario, const WrenchMod
 // per iteration already, so a bigger task is refused up front instead of running out of memory.
 inline constexpr long long kMaxJacobianNonzeros = 5'000'000;
 
-// Why the transcription of the scenario is refused before planning (more bases than
-// kMaxPlannerBases, an NLP above kMaxJacobianNonzeros), or "" when it is not.
-std::string TranscriptionRefusal(const Scenario& scenario,
-                                 Formulation formulation = Formulation::kDrive);
+// Why a transcription is refused before planning, and the scenario key that decides it.
+enum class RefusalReason {
+  kTooManyBases,  // more than kMaxPlannerBases (robot.bases)
+  kTooLarge,      // an NLP above kMaxJacobianNonzeros (task.steps)
+};
+
+struct Refusal {
+  RefusalReason reason;
+  std::string message;  // "task.steps: N = 5000 with 4 bases makes an NLP of ..."
+};
+
+// The refusal of the scenario's transcription, or none when it can be planned.
+std::optional<Refusal> TranscriptionRefusal(const Scenario& scenario,
+                                            Formulation formulation = Formulation::kDrive);
 
 // Violations that no plan can avoid, found before solving (e.g. a waypoint below the cables'
 // reach): "waypoint P2 (step 32): cable 3 length >= 0.7 m > length_max 0.6 m".

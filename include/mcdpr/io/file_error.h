@@ -1,0 +1,14 @@
+// A file that cannot be read or written (a missing folder, no permission, a full disk): the
+// command names the file and exits as for bad input, unlike a bug.
+#pragma once
+
+#include <stdexcept>
+
+namespace mcdpr::io {
+
+class FileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace mcdpr::io

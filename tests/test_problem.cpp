@@ -1,0 +1,186 @@
+// The NLP assembly refuses malformed blocks and bounds with a message naming them; the Element
+// concept rejects a type that lacks a member; MCDPR_THROW_UNLESS shows the offending values.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mcdpr/common/throw.h"
+#include "mcdpr/nlp/element_component.h"
+#include "mcdpr/nlp/problem.h"
+
+namespace mcdpr {
+namespace {
+
+// One row whose Jacobian and Hessian patterns are given, to break them one way at a time.
+using Pattern = std::vector<std::pair<int, int>>;
+
+// Writes a pattern's (row, column) pairs into the two spans.
+void Write(const Pattern& pattern, std::span<int> rows, std::span<int> cols) {
+  for (std::size_t k = 0; k < pattern.size(); ++k) {
+    rows[k] = pattern[k].first;
+    cols[k] = pattern[k].second;
+  }
+}
+
+// Rows whose Jacobian and Hessian patterns are given, to break them one way at a time; every
+// value is zero.
+class PatternBlock : public nlp::Component {
+ public:
+  PatternBlock(int rows, Pattern jacobian, Pattern hessian)
+      : Component("pattern", rows), jacobian_(std::move(jacobian)), hessian_(std::move(hessian)) {}
+  void Bounds(std::span<double> lo, std::span<double> hi) const override {
+    std::fill(lo.begin(), lo.end(), 0.0);
+    std::fill(hi.begin(), hi.end(), 0.0);
+  }
+  void Values(std::span<const double>, std::span<double> out) const override {
+    std::fill(out.begin(), out.end(), 0.0);
+  }
+  int JacobianNonzeros() const override { return static_cast<int>(jacobian_.size()); }
+  void JacobianStructure(std::span<int> rows, std::span<int> cols) const override {
+    Write(jacobian_, rows, cols);
+  }
+  void JacobianValues(std::span<const double> x, std::span<double> values) const override {
+    Values(x, values);
+  }
+  int HessianNonzeros() const override { return static_cast<int>(hessian_.size()); }
+  void HessianStructure(std::span<int> rows, std::span<int> cols) const override {
+    Write(hessian_, rows, cols);
+  }
+  void HessianValues(std::span<const double> x, std::span<const double>,
+                     std::span<double> values) const override {
+    Values(x, values);
+  }
+
+ private:
+  Pattern jacobian_, hessian_;
+};
+
+std::string RefusalOf(int rows, Pattern jacobian, Pattern hessian, bool as_cost = false) {
+  nlp::Problem problem;
+  problem.AddVariables("x", 3);
+  auto block = std::make_unique<PatternBlock>(rows, std::move(jacobian), std::move(hessian));
+  try {
+    if (as_cost) {
+      problem.AddCost(std::move(block));
+    } else {
+      problem.AddConstraint(std::move(block));
+    }
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Problem, AcceptsAWellFormedBlock) {
+  EXPECT_EQ(RefusalOf(2, {{0, 0}, {1, 2}}, {{2, 0}, {1, 1}}), "");
+}
+
+TEST(Problem, RefusesAJacobianColumnOutOfRangeNamingTheBlock) {
+  EXPECT_EQ(RefusalOf(1, {{0, 0}, {0, 3}}, {}),
+            "constraint block 'pattern': Jacobian entry 1 is in column 3, outside the 3 "
+            "variables");
+  EXPECT_NE(RefusalOf(1, {{0, -1}}, {}).find("column -1"), std::string::npos);
+}
+
+TEST(Problem, RefusesAnUpperTriangleHessianEntry) {
+  EXPECT_EQ(RefusalOf(1, {{0, 0}}, {{0, 2}}),
+            "constraint block 'pattern': Hessian entry 0 at (0, 2) is above the diagonal (the "
+            "lower triangle is expected)");
+  EXPECT_NE(RefusalOf(1, {{0, 0}}, {{5, 0}}).find("outside the 3 variables"), std::string::npos);
+}
+
+TEST(Problem, RefusesASizeMismatch) {
+  // A block of one row that fills a second one.
+  EXPECT_EQ(RefusalOf(1, {{1, 0}}, {}),
+            "constraint block 'pattern': Jacobian entry 0 is in row 1, outside its 1 rows");
+  // A cost term is one row.
+  EXPECT_EQ(RefusalOf(2, {{0, 0}}, {}, true), "cost term 'pattern': has 2 rows, not 1");
+  nlp::Problem problem;
+  EXPECT_THROW(problem.AddVariables("negative", -1), std::invalid_argument);
+}
+
+TEST(Problem, VariableSetsOwnTheirBounds) {
+  nlp::Problem problem;
+  const int a = problem.AddVariables("a", 2), b = problem.AddVariables("b", 3);
+  problem.SetBounds(b + 1, -1, 2);
+  problem.Fix(a, 0.5);
+  EXPECT_EQ(problem.variable_sets()[1].lower()[1], -1);
+  EXPECT_EQ(problem.variable_sets()[1].upper()[1], 2);
+  EXPECT_EQ(problem.lower(a), 0.5);
+  EXPECT_EQ(problem.upper(a + 1), nlp::kInfinity);
+  std::vector<double> lo(5), hi(5);
+  problem.VariableBounds(lo, hi);
+  EXPECT_EQ(lo, (std::vector<double>{0.5, -nlp::kInfinity, -nlp::kInfinity, -1, -nlp::kInfinity}));
+  EXPECT_EQ(problem.initial_point().size(), 5u);
+  // Out of range, NaN, inverted: refused with the values.
+  try {
+    problem.SetBounds(5, 0, 1);
+    ADD_FAILURE() << "index 5 of 5 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("v = 5, num_variables() = 5"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(problem.SetBounds(0, std::numeric_limits<double>::quiet_NaN(), 1),
+               std::invalid_argument);
+  EXPECT_THROW(problem.SetBounds(0, 2, 1), std::invalid_argument);
+}
+
+int Checked(int size, int limit) {
+  MCDPR_THROW_UNLESS(size <= limit, size, limit);
+  return size;
+}
+
+TEST(ThrowUnless, NamesTheFunctionTheConditionAndTheValues) {
+  EXPECT_EQ(Checked(3, 4), 3);
+  try {
+    Checked(7, 4);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "Checked: size <= limit failed (size = 7, limit = 4)");
+  }
+}
+
+// What every element below shares: one variable, one row.
+struct OneVariable {
+  static constexpr int kVars = 1;
+  int num_elements() const { return 1; }
+  int rows_per_element() const { return 1; }
+  void Variables(int, int* index) const { index[0] = 0; }
+  void RowBounds(int, int, double* lo, double* hi) const { *lo = *hi = 0; }
+};
+
+struct GoodElement : OneVariable {
+  template <class T>
+  void Evaluate(int, const T* v, T* out) const {
+    out[0] = v[0] * v[0];
+  }
+  std::string Label(int, int) const { return "good"; }
+};
+
+struct NoLabel : OneVariable {
+  template <class T>
+  void Evaluate(int, const T* v, T* out) const {
+    out[0] = v[0];
+  }
+};
+
+struct DoubleOnly : OneVariable {  // evaluates in double only: no derivatives could follow
+  void Evaluate(int, const double* v, double* out) const { out[0] = v[0]; }
+  std::string Label(int, int) const { return "double"; }
+};
+
+TEST(ElementConcept, AcceptsAnElementAndRejectsIncompleteOnes) {
+  static_assert(nlp::ComponentElement<GoodElement>);
+  static_assert(!nlp::ComponentElement<NoLabel>);
+  static_assert(!nlp::ComponentElement<DoubleOnly>);
+  static_assert(!nlp::ComponentElement<int>);
+  nlp::ElementComponent<GoodElement> block("good", GoodElement{});
+  EXPECT_EQ(block.HessianNonzeros(), 1);
+}
+
+}  // namespace
+}  // namespace mcdpr
