@@ -103,6 +103,7 @@ add_library(mcdpr_io
   src/io/configurations_csv.cpp
   src/io/evaluation_report.cpp
   src/io/atomic_file.cpp
+  src/io/input_file.cpp
   src/io/plan_file.cpp
   src/io/motion_csv.cpp
   src/io/compare_csv.cpp
@@ -146,6 +147,7 @@ add_executable(mcdpr
   apps/compare_command.cpp
   apps/workspace_command.cpp
   apps/report_run.cpp
+  apps/output_folder.cpp
 )
 target_link_libraries(mcdpr PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt CLI11::CLI11)
 target_compile_options(mcdpr PRIVATE ${MCDPR_WARNINGS})

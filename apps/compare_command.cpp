@@ -9,6 +9,7 @@
 #include "mcdpr/io/compare_csv.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/planning/transcription_planner.h"
+#include "output_folder.h"
 #include "planning_run.h"
 #include "report_run.h"
 #ifdef MCDPR_WITH_PLOTS
@@ -92,6 +93,7 @@ io::Report CompareReport(const std::string& dir, const Scenario& scenario,
 
 int RunCompare(const CompareOptions& o) {
   const Scenario scenario = LoadTask(o.scenario, o.planning);
+  CheckOutputFolder(o.outdir, "-o");
   const PlannerOptions options = MakePlannerOptions(o.planning);
   if (const std::optional<Refusal> refusal = TranscriptionRefusal(scenario)) {
     throw io::ScenarioError(o.scenario + ": " + refusal->message);
@@ -106,13 +108,11 @@ int RunCompare(const CompareOptions& o) {
     }
   }
   std::vector<io::ComparedPlan> compared;
-  bool all_planned = true;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const Plan& plan = runs[k].motion.plan;
     compared.push_back({kComparedPlanners[k].name, &plan,
                         MeasurePlan(plan, scenario.robot.num_bases()), runs[k].wall_time_s,
                         LargestWheelAcceleration(runs[k].motion.commands)});
-    all_planned = all_planned && Planned(plan.status);
   }
   const std::filesystem::path dir(o.outdir);
   std::filesystem::create_directories(dir);
@@ -130,7 +130,9 @@ int RunCompare(const CompareOptions& o) {
   io::WriteFileAtomically((dir / "compare.csv").string(), io::CompareCsv(scenario.robot, compared));
   for (const PlanningRun& run : runs) PrintPlanSummary(run.motion, run.motion.plan.planner);
   PrintTable(ComparisonTable(scenario.robot, compared));
-  return all_planned ? kExitOk : kExitNotPlanned;
+  // The comparison is the result: each plan's status, violations included, is in the table and
+  // in its folder.
+  return kExitOk;
 }
 
 }  // namespace

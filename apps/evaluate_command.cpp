@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "mcdpr/io/configurations_csv.h"
 #include "mcdpr/io/evaluation_report.h"
 #include "mcdpr/io/scenario_loader.h"
@@ -23,6 +24,10 @@ int RunEvaluate(const EvaluateOptions& o) {
   const WrenchModel model = WrenchModelOf(scenario);
   std::vector<io::EvaluatedConfiguration> items;
   for (const Eigen::VectorXd& x : states) {
+    if (Interrupted()) {
+      std::cerr << "interrupted: nothing written\n";
+      return kExitInterrupted;
+    }
     PoseEvaluation e = model.Evaluate(x);
     // The traction search costs about 1 ms per base: only the JSON report carries it.
     std::vector<BaseTraction> traction;

@@ -6,6 +6,7 @@
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/planning/transcription_planner.h"
+#include "output_folder.h"
 #include "planning_run.h"
 
 namespace mcdpr::cli {
@@ -21,9 +22,14 @@ struct PlanOptions {
 
 int RunPlan(const PlanOptions& o) {
   const Scenario scenario = LoadTask(o.scenario, o.planning);
+  CheckOutputFolder(o.outdir, "-o");
   PlannerOptions options = MakePlannerOptions(o.planning);
   if (!o.init.empty()) {
     io::PlanFile init = io::ReadPlanFile(o.init, scenario.robot.num_bases());
+    if (!init.scenario.empty() && init.scenario != scenario.name) {
+      throw io::ScenarioError(o.init + ": scenario: the plan is of '" + init.scenario + "', " +
+                              o.scenario + " is '" + scenario.name + "'");
+    }
     options.warm_start = std::move(init.nodes);
     options.warm_start_drive = std::move(init.drive);
     if (static_cast<int>(options.warm_start->size()) != scenario.task.steps) {

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "commands.h"
+#include "flag_checks.h"
 #include "interrupt.h"
 #include "mcdpr/io/atomic_file.h"
 #include "mcdpr/io/file_error.h"
@@ -29,7 +30,8 @@ void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
   cmd.add_option("--steps", o.steps, "Number of nodes N (waypoints kept at their times)")
       ->check(CLI::Range(2, kMaxSteps));
   cmd.add_option("--dt", o.dt, "Euler step, s (default: keep the task's duration)")
-      ->check(CLI::PositiveNumber);
+      ->check(kFiniteNumber)
+      ->check(CLI::Range(kMinStep, kMaxDuration));
   cmd.add_option("--tipping-heading", o.tipping_heading,
                  "Tipping conditions for the bases parallel to F0 (fixed) or for every heading "
                  "(worst_case, what a differential drive needs); default: the scenario's")
@@ -39,12 +41,19 @@ void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
                  "(default); paper: the paper's Eqs. 9-19, bases as points, constraints at the "
                  "nodes, spline and repairs afterwards")
       ->check(CLI::IsMember({"drive", "paper"}));
-  cmd.add_option("--k1", o.k1, "Weight of the capacity margin term")->check(CLI::NonNegativeNumber);
-  cmd.add_option("--k2", o.k2, "Weight of the base motion term")->check(CLI::NonNegativeNumber);
-  cmd.add_option("--tol", o.tolerance, "IPOPT tolerance")->check(CLI::PositiveNumber);
+  cmd.add_option("--k1", o.k1, "Weight of the capacity margin term")
+      ->check(kFiniteNumber)
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--k2", o.k2, "Weight of the base motion term")
+      ->check(kFiniteNumber)
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--tol", o.tolerance, "IPOPT tolerance")
+      ->check(kFiniteNumber)
+      ->check(CLI::PositiveNumber);
   cmd.add_option("--max-iter", o.max_iterations, "IPOPT iteration limit")
       ->check(CLI::NonNegativeNumber);
   cmd.add_option("--time-limit", o.time_limit, "Wall-clock limit of the solve, s")
+      ->check(kFiniteNumber)
       ->check(CLI::NonNegativeNumber);
   cmd.add_option(
          "--hessian", o.hessian,
@@ -53,6 +62,7 @@ void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
       ->check(CLI::IsMember({"exact", "limited-memory"}));
   cmd.add_option("--ipopt-option", o.ipopt_options, "Any IPOPT option as NAME=VALUE (repeatable)");
   cmd.add_option("--rate", o.rate, "Sampling rate of the command files, Hz")
+      ->check(kFiniteNumber)
       ->check(CLI::Range(1.0, 10000.0));
   cmd.add_option("--refinements", o.refinements,
                  "Times N may be doubled to make the motion feasible between the nodes")
@@ -80,6 +90,7 @@ Scenario LoadTask(const std::string& path, const PlanningOptions& o) {
     throw io::ScenarioError(path + ": with the command-line overrides: " + issues[0].path + ": " +
                             issues[0].message);
   }
+  CheckSampleCount((s.task.steps - 1) * s.task.dt, o.rate, path + ": task.dt and task.steps");
   return s;
 }
 

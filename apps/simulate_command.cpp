@@ -6,13 +6,16 @@
 #include <memory>
 
 #include "commands.h"
+#include "flag_checks.h"
 #include "interrupt.h"
 #include "mcdpr/io/atomic_file.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/resample.h"
+#include "mcdpr/model/validation.h"
 #include "mcdpr/simulation/report.h"
 #include "mcdpr/trajectory/motion_planning.h"
+#include "output_folder.h"
 #include "report_run.h"
 #ifdef MCDPR_WITH_PLOTS
 #include "mcdpr/plotting/figures.h"
@@ -113,9 +116,20 @@ int RunSimulate(const SimulateOptions& o) {
   }
   // The plan's own grid (a refined plan has more nodes than its scenario), with the waypoints at
   // their times as the planner put them; one past the plan's last node is not part of the motion.
+  if (!file.scenario.empty() && file.scenario != task.name) {
+    throw io::ScenarioError((plandir / "plan.json").string() + ": scenario: the plan is of '" +
+                            file.scenario + "', " + scenario_file + " is '" + task.name + "'");
+  }
+  CheckSampleCount((file.nodes.size() - 1) * file.dt, o.rate,
+                   (plandir / "plan.json").string() + ": nodes and dt");
   task = Resampled(task, static_cast<int>(file.nodes.size()), file.dt);
   std::erase_if(task.task.waypoints,
                 [&task](const Waypoint& w) { return w.step > task.task.steps; });
+  if (o.outdir.empty()) {
+    CheckOutputFolder(o.plandir, "PLANDIR");
+  } else {
+    CheckOutputFolder(o.outdir, "-o");
+  }
   Plan plan = MakePlan(task, WrenchModelOf(task), file.nodes);
   plan.drive = file.drive;
   const MotionPlan motion = ProfilePlan(task, std::move(plan), o.rate);
@@ -161,10 +175,13 @@ void AddSimulateCommand(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("-o,--output", o->outdir, "Output folder (default: the plan folder)");
   cmd->add_option("--scenario", o->scenario, "Scenario file (default: PLANDIR/scenario.yaml)");
   cmd->add_option("--rate", o->rate, "Command rate of the controllers, Hz")
+      ->check(kFiniteNumber)
       ->check(CLI::Range(10.0, 1000.0));
   cmd->add_option("--timestep", o->sim.model.timestep, "Physics step, s")
+      ->check(kFiniteNumber)
       ->check(CLI::Range(1e-4, 0.01));
   cmd->add_option("--settle", o->sim.settle_time, "Time held at the start before t = 0, s")
+      ->check(kFiniteNumber)
       ->check(CLI::Range(0.0, 10.0));
   cmd->add_flag("-q,--quiet", o->quiet, "No verdict line on stderr when the run passes");
   AddNoPlotsFlag(*cmd, o->no_plots);

@@ -7,11 +7,14 @@
 #include <memory>
 
 #include "commands.h"
+#include "flag_checks.h"
 #include "mcdpr/io/atomic_file.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/io/workspace_csv.h"
+#include "mcdpr/model/validation.h"
 #include "mcdpr/wrench/workspace_map.h"
+#include "output_folder.h"
 #include "report_run.h"
 #ifdef MCDPR_WITH_PLOTS
 #include "mcdpr/plotting/figures.h"
@@ -58,6 +61,7 @@ Eigen::VectorXd BasePositions(const Scenario& s, const std::string& spec) {
 
 int RunWorkspace(const WorkspaceOptions& o) {
   const Scenario scenario = io::LoadScenarioFile(o.scenario);
+  CheckOutputFolder(o.outdir, "-o");
   const Eigen::VectorXd bases = BasePositions(scenario, o.bases);
   const double z = std::isnan(o.z) ? scenario.task.start.z() : o.z;
   const auto begin = std::chrono::steady_clock::now();
@@ -127,8 +131,12 @@ void AddWorkspaceCommand(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--bases", o->bases,
                   "Base positions: 'start' (the scenario's) or PLAN:STEP (a plan.json or plan "
                   "folder and a 1-based node)");
-  cmd->add_option("--z", o->z, "Platform height, m (default: the task's start height)");
-  cmd->add_option("--resolution", o->resolution, "Grid spacing, m")->check(CLI::PositiveNumber);
+  cmd->add_option("--z", o->z, "Platform height, m (default: the task's start height)")
+      ->check(kFiniteNumber)
+      ->check(CLI::Range(-kMaxLength, kMaxLength));
+  cmd->add_option("--resolution", o->resolution, "Grid spacing, m")
+      ->check(kFiniteNumber)
+      ->check(CLI::PositiveNumber);
   AddNoPlotsFlag(*cmd, o->no_plots);
   cmd->callback([o, &run] { run = [o] { return RunWorkspace(*o); }; });
 }

@@ -45,6 +45,9 @@ Result RunCli(const std::string& args, const std::string& env = "") {
 const std::string kExamples = MCDPR_EXAMPLES_DIR;
 
 // A quick plan of scenario 2 into `out`: the greedy planner's nodes, no repairs, plus `extra`.
+// Its motion breaks limits between the nodes (a base's tracking error, a speed): the plan is
+// written, `infeasible`, and the command exits with this code.
+constexpr int kGreedyExit = 3;
 Result PlanGreedyScenarioTwo(const std::string& out, const std::string& extra = "") {
   return RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + out +
                 " --planner greedy --repairs 0 -q" + extra);
@@ -187,16 +190,75 @@ TEST(CliPlan, UnreachableWaypointExitsThreeWithTheReason) {
   EXPECT_NE(Slurp(dir + "/plan.json").find("\"status\": \"infeasible\""), std::string::npos);
 }
 
+// A header is a first line with no number; any other bad field is an error with its line and
+// column, never a row silently taken for a header; a directory is not a file.
+TEST(CliEvaluate, ConfigurationRowsAreNumbersOrAnError) {
+  const std::string scenario = kExamples + "/mopick_scenario1.yaml";
+  const std::string good = "1.2,2.0,1.0,0.4,1.2,2.0,1.2,2.0,2.8,0.4,2.8\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"1.2abc,2.0,1.0,0.4,1.2,2.0,1.2,2.0,2.8,0.4,2.8\n" + good,
+       ":1: column 1: '1.2abc' is not a number"},
+      {"\"1.2\",2.0,1.0,0.4,1.2,2.0,1.2,2.0,2.8,0.4,2.8\n",
+       ":1: column 1: '\"1.2\"' is not a number"},
+      {good + "px,py,pz,b1x,b1y,b2x,b2y,b3x,b3y,b4x,b4y\n", ":2: column 1: 'px' is not a number"},
+      {good + "1.2,2.0,nan,0.4,1.2,2.0,1.2,2.0,2.8,0.4,2.8\n",
+       ":2: column 3: 'nan' is not a finite number"},
+      {good + "1.2,2.0,1.0,0.4,1.2,2.0,1.2,2.0,2.8,0.4,\n", ":2: column 11: '' is not a number"}};
+  for (const auto& [text, expected] : cases) {
+    const std::string csv = ::testing::TempDir() + "/bad_configs.csv";
+    WriteText(csv, text);
+    const Result r = RunCli("evaluate " + scenario + " --configs " + csv);
+    EXPECT_EQ(r.code, 2) << text << r.out;
+    EXPECT_NE(r.out.find(csv + expected), std::string::npos) << text << r.out;
+  }
+  const Result dir = RunCli("evaluate " + scenario + " --configs " + ::testing::TempDir());
+  EXPECT_EQ(dir.code, 2) << dir.out;
+  EXPECT_NE(dir.out.find("is a directory, not a configurations file"), std::string::npos)
+      << dir.out;
+}
+
+// NaN and infinity in numeric flags, a sample count above the limit, a tiny dt and output
+// folders that cannot be written: each refused at once with its flag, exit 2, nothing written.
+TEST(CliPlan, BadFlagValuesAndOutputFoldersExitTwoBeforePlanning) {
+  const std::string s1 = kExamples + "/mopick_scenario1.yaml";
+  const std::string out = ::testing::TempDir() + "/plan_bad_flags";
+  std::filesystem::remove_all(out);
+  const std::string blocker = ::testing::TempDir() + "/plan_bad_flags_file";
+  WriteText(blocker, "a file");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"plan " + s1 + " -o " + out + " --dt nan", "--dt: must be a finite number, got 'nan'"},
+      {"plan " + s1 + " -o " + out + " --k1 nan", "--k1: must be a finite number"},
+      {"plan " + s1 + " -o " + out + " --rate inf", "--rate: must be a finite number"},
+      {"plan " + s1 + " -o " + out + " --dt 1e-9", "--dt: Value 1e-9 not in range"},
+      {"plan " + s1 + " -o " + out + " --rate 10000", "above the limit of 200000"},
+      {"workspace " + s1 + " -o " + out + " --z inf", "--z: must be a finite number"},
+      {"plan " + s1 + " -o " + blocker, "is a file, not a folder"},
+      {"plan " + s1 + " -o " + blocker + "/sub", "is a file: no folder can be made under it"},
+      {"plan " + s1 + " -o /proc/mcdpr", "-o /proc/mcdpr: cannot write in /proc"},
+      {"plan " + s1 + " -o ''", "-o: the output folder is empty"},
+      {"plan " + s1 + " -o " + out + " --init " + ::testing::TempDir(),
+       "is a directory, not a plan file"}};
+  for (const auto& [args, expected] : cases) {
+    const auto begin = std::chrono::steady_clock::now();
+    const Result r = RunCli(args);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    EXPECT_EQ(r.code, 2) << args << ": " << r.out;
+    EXPECT_NE(r.out.find(expected), std::string::npos) << args << ": " << r.out;
+    EXPECT_LT(seconds, 10) << args;  // refused before any planning
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+  }
+}
+
 // Bad input (2), an infeasible task (3, above) and a bug (4) are told apart by code and message.
 TEST(CliPlan, AnInternalErrorHasItsOwnCodeAndSaysSo) {
   const std::string out = ::testing::TempDir() + "/plan_internal";
-  const Result r =
-      RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + out + " -q --planner greedy");
-  ASSERT_EQ(r.code, 0) << r.out;
   std::filesystem::remove_all(out);
-  const Result bug =
-      RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " + out + " -q --planner greedy",
-             "MCDPR_INJECT_FAULT=internal");
+  const Result r = RunCli("evaluate " + kExamples + "/mopick_scenario2.yaml");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const Result bug = RunCli(
+      "plan " + kExamples + "/mopick_scenario2.yaml -o " + out + " -q --planner greedy --no-plots",
+      "MCDPR_INJECT_FAULT=internal");
   EXPECT_EQ(bug.code, 4) << bug.out;
   EXPECT_EQ(bug.out.rfind("internal error: injected fault", 0), 0u) << bug.out;
   EXPECT_NE(bug.out.find("a bug in mcdpr"), std::string::npos) << bug.out;
@@ -226,8 +288,9 @@ TEST(CliPlan, RejectsAnUnknownIpoptOption) {
 TEST(CliPlan, GreedyPlannerWritesTheSamePlanFiles) {
   const std::string out = ::testing::TempDir() + "/plan_greedy";
   const Result r = PlanGreedyScenarioTwo(out);
-  EXPECT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("mopick_scenario2: feasible"), std::string::npos) << r.out;
+  EXPECT_EQ(r.code, kGreedyExit) << r.out;
+  EXPECT_NE(r.out.find("mopick_scenario2: infeasible"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("between nodes: "), std::string::npos) << r.out;
   const std::string plan = Slurp(out + "/plan.json");
   EXPECT_NE(plan.find("\"format\": \"mcdpr-plan/1\""), std::string::npos);
   EXPECT_NE(plan.find("\"planner\": \"greedy\""), std::string::npos);
@@ -244,8 +307,8 @@ TEST(CliPlan, TippingHeadingOverrideChecksEveryHeading) {
   const std::string any_dir = ::testing::TempDir() + "/heading_any";
   const Result fixed = PlanGreedyScenarioTwo(fixed_dir, " --no-plots");
   const Result any = PlanGreedyScenarioTwo(any_dir, " --no-plots --tipping-heading worst_case");
-  EXPECT_EQ(fixed.code, 0) << fixed.out;
-  EXPECT_EQ(any.code, 0) << any.out;
+  EXPECT_EQ(fixed.code, kGreedyExit) << fixed.out;
+  EXPECT_EQ(any.code, kGreedyExit) << any.out;
   const auto start_margin = [](const std::string& dir) {
     return nlohmann::json::parse(Slurp(dir + "/plan.json"))["nodes"][0]["capacity_margin"]
         .get<double>();
@@ -384,8 +447,10 @@ TEST(CliCompare, WritesTheTableTheFigureDataAndEveryPlan) {
             0u)
       << table;
   EXPECT_NE(table.find("\ndrive,optimal,"), std::string::npos) << table;
-  EXPECT_NE(table.find("\npaper,optimal,"), std::string::npos) << table;
-  EXPECT_NE(table.find("\ngreedy,feasible,"), std::string::npos) << table;
+  // With no repairs (compare's default) the paper's and the greedy planner's motions break limits
+  // between their nodes.
+  EXPECT_NE(table.find("\npaper,infeasible,"), std::string::npos) << table;
+  EXPECT_NE(table.find("\ngreedy,infeasible,"), std::string::npos) << table;
   EXPECT_EQ(Lines(table), 4);
   // The drive formulation's wheels keep their 25 rad/s^2 between the samples (within the
   // commands' feedback); the paper's points ask for far more of a differential drive.
@@ -474,7 +539,7 @@ TEST(CliPlan, ReplacesAnEarlierRunsFilesInItsFolder) {
   }
   WriteText(out + "/notes.txt", "the user's");
   const Result r = PlanGreedyScenarioTwo(out);
-  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.code, kGreedyExit) << r.out;
   EXPECT_NE(Slurp(out + "/plan.json").find("mcdpr-plan/1"), std::string::npos);
   for (const char* name : {"sim.json", "sim.csv", "model.xml"}) {
     EXPECT_FALSE(std::filesystem::exists(out + "/" + name)) << name;
@@ -534,7 +599,7 @@ void ExpectFigures(const std::string& dir, const std::vector<std::string>& stems
 TEST(CliFigures, PlanDrawsItsFiguresAndAReportWithThemInside) {
   const std::string out = ::testing::TempDir() + "/figures_plan";
   const Result r = PlanGreedyScenarioTwo(out);
-  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.code, kGreedyExit) << r.out;
   ExpectFigures(out, {"paths", "velocities", "margin"});
   const std::string page = Slurp(out + "/report.html");
   EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
@@ -552,7 +617,7 @@ TEST(CliFigures, NoPlotsWritesTheReportWithoutFiguresAndRemovesEarlierOnes) {
   WriteText(out + "/paths.png", "from an earlier run");
   WriteText(out + "/tracking.svg", "from an earlier run");
   const Result r = PlanGreedyScenarioTwo(out, " --no-plots");
-  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.code, kGreedyExit) << r.out;
   for (const char* f : {"paths.png", "paths.svg", "velocities.png", "margin.svg", "tracking.svg"}) {
     EXPECT_FALSE(std::filesystem::exists(out + "/" + f)) << f;
   }
@@ -581,7 +646,7 @@ TEST(CliFigures, CompareDrawsTheComparisonAndLinksEachPlansPage) {
 // The simulation's paths and velocities are the plan's, waypoints included: the same files.
 TEST(CliFigures, SimulateDrawsTheTrackingFigureAndThePlansOwn) {
   const std::string plan = ::testing::TempDir() + "/figures_sim_plan";
-  ASSERT_EQ(PlanGreedyScenarioTwo(plan, "").code, 0);
+  ASSERT_EQ(PlanGreedyScenarioTwo(plan, "").code, kGreedyExit);
   const std::string out = ::testing::TempDir() + "/figures_sim";
   const Result r = RunCli("simulate " + plan + " -o " + out + " -q");
   EXPECT_TRUE(r.code == 0 || r.code == 3) << r.out;
@@ -654,7 +719,7 @@ TEST(CliWorkspace, TheGridAgreesWithEvaluateAtSampledPoints) {
 
 TEST(CliWorkspace, BasesFromAPlanStep) {
   const std::string plan = ::testing::TempDir() + "/workspace_plan";
-  ASSERT_EQ(PlanGreedyScenarioTwo(plan, " --no-plots").code, 0);
+  ASSERT_EQ(PlanGreedyScenarioTwo(plan, " --no-plots").code, kGreedyExit);
   const std::string scenario = kExamples + "/mopick_scenario2.yaml";
   const auto map = [&](const std::string& bases, const std::string& name) {
     const std::string out = ::testing::TempDir() + "/" + name;

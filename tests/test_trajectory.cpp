@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -289,6 +290,22 @@ TEST(MotionCheck, TightenedBoundsReachTheNlp) {
   EXPECT_DOUBLE_EQ(tight->upper(z), plain->upper(z) - 0.01);
   spec.tightening.speed_scale.resize(3);
   EXPECT_THROW(BuildTranscription(s, model, spec, nullptr), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mcdpr
+
+namespace mcdpr {
+namespace {
+
+// A duration or rate that would make more than kMaxSamples samples (or none that can be counted)
+// is refused with its values instead of overflowing the count.
+TEST(SampleTimes, RefusesCountsAboveTheLimitAndNonFiniteDurations) {
+  EXPECT_EQ(SampleTimes(1.0, 10).size(), 11u);
+  EXPECT_THROW(SampleTimes(1e6, 100), std::invalid_argument);
+  EXPECT_THROW(SampleTimes(1e300, 100), std::invalid_argument);
+  EXPECT_THROW(SampleTimes(std::numeric_limits<double>::quiet_NaN(), 100), std::invalid_argument);
+  EXPECT_THROW(SampleTimes(1.0, 0), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,17 +1,36 @@
 #include "mcdpr/io/configurations_csv.h"
 
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstdlib>
+#include <optional>
 #include <sstream>
 
+#include "mcdpr/io/input_file.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/configuration.h"
 
 namespace mcdpr::io {
 
+namespace {
+
+// The number a CSV field holds, or none when the field is not a number (spaces around allowed).
+std::optional<double> NumberIn(const std::string& cell) {
+  const std::size_t first = cell.find_first_not_of(" \t");
+  if (first == std::string::npos) return std::nullopt;
+  const char* begin = cell.c_str() + first;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  if (end == begin) return std::nullopt;
+  if (std::string(end).find_first_not_of(" \t") != std::string::npos) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
 std::vector<Eigen::VectorXd> ReadConfigurationsCsv(const std::string& path, int num_bases) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot read configurations: no such file");
+  std::istringstream in(ReadInputFile(path, "configurations", kMaxConfigurationBytes));
   // Rows without headings (px,py,pz then x,y per base) have the bases parallel to F0.
   const int plain = 3 + 2 * num_bases, full = Config::Size(num_bases);
   std::vector<Eigen::VectorXd> rows;
@@ -22,6 +41,7 @@ std::vector<Eigen::VectorXd> ReadConfigurationsCsv(const std::string& path, int 
     std::vector<std::string> cells;
     std::stringstream ss(line);
     for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
     const std::string where = path + ":" + std::to_string(number) + ": ";
     const int columns = static_cast<int>(cells.size());
     if (columns != plain && columns != full) {
@@ -30,25 +50,24 @@ std::vector<Eigen::VectorXd> ReadConfigurationsCsv(const std::string& path, int 
                           " bases) or " + std::to_string(full) +
                           " (x,y,heading of each base), got " + std::to_string(cells.size()));
     }
+    std::vector<std::optional<double>> values(columns);
+    int numbers = 0;
+    for (int c = 0; c < columns; ++c) numbers += (values[c] = NumberIn(cells[c])).has_value();
+    // A header names every column: a first line with no number in it. Any other line is data,
+    // and each of its fields must be a finite number.
+    if (numbers == 0 && rows.empty() && number == 1) continue;
     Eigen::VectorXd row(columns);
-    bool header = false;
     for (int c = 0; c < columns; ++c) {
-      try {
-        std::size_t used = 0;
-        row[c] = std::stod(cells[c], &used);
-        if (cells[c].find_first_not_of(" \t", used) != std::string::npos) {
-          throw std::invalid_argument(cells[c]);
-        }
-      } catch (const std::exception&) {
-        header = true;
+      const std::string column = "column " + std::to_string(c + 1) + ": ";
+      if (!values[c]) throw ScenarioError(where + column + "'" + cells[c] + "' is not a number");
+      if (!std::isfinite(*values[c])) {
+        throw ScenarioError(where + column + "'" + cells[c] + "' is not a finite number");
       }
-      if (!header && !std::isfinite(row[c])) {
-        throw ScenarioError(where + "column " + std::to_string(c + 1) + ": not a finite number");
-      }
+      row[c] = *values[c];
     }
-    if (header) {
-      if (rows.empty() && number == 1) continue;  // a header row is allowed first
-      throw ScenarioError(where + "not a row of numbers");
+    if (rows.size() >= kMaxConfigurations) {
+      throw ScenarioError(where + "more than " + std::to_string(kMaxConfigurations) +
+                          " configurations: split the file");
     }
     if (columns == full) {
       rows.push_back(row);

@@ -4,11 +4,16 @@
 #include <fstream>
 #include <limits>
 
+#include "mcdpr/io/input_file.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/configuration.h"
+#include "mcdpr/model/validation.h"
 
 namespace mcdpr::io {
 namespace {
+
+// A plan of kMaxSteps nodes of 64 bases with their rates is below 64 MiB.
+constexpr std::size_t kMaxPlanFileBytes = 64u << 20;
 
 // NaN and infinity as null (strict JSON).
 nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
@@ -91,11 +96,10 @@ nlohmann::json PlanToJson(const Scenario& s, const Plan& plan) {
 }
 
 PlanFile ReadPlanFile(const std::string& path, int num_bases) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot read plan: no such file");
+  const std::string text = ReadInputFile(path, "plan", kMaxPlanFileBytes);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw ScenarioError(path + ": not a JSON plan file: " + e.what());
   }
@@ -134,6 +138,16 @@ PlanFile ReadPlanFile(const std::string& path, int num_bases) {
       fail(key, std::string("malformed node: ") + e.what());
     }
     if (!x.allFinite()) fail(key, "non-finite coordinate");
+    if (x.cwiseAbs().maxCoeff() > kMaxLength) {
+      fail(key, "a coordinate of magnitude " + std::to_string(x.cwiseAbs().maxCoeff()) +
+                    " is above the limit of " + std::to_string(kMaxLength));
+    }
+    // The nodes are the steps 1..N in order: none missing, renumbered or repeated.
+    if (n.contains("step") && (!n["step"].is_number_integer() ||
+                               n["step"].get<long long>() != static_cast<long long>(i + 1))) {
+      fail(key + ".step",
+           "must be " + std::to_string(i + 1) + " (the nodes are steps 1..N in order)");
+    }
     nodes.push_back(x);
     // A differential-drive plan's rates: at every node or at none.
     if (n.contains("wheels") != j["nodes"][0].contains("wheels")) {
@@ -168,8 +182,10 @@ PlanFile ReadPlanFile(const std::string& path, int num_bases) {
   out.drive = std::move(drive);
   out.status = j.value("status", "");
   out.scenario = j.value("scenario", "");
-  if (!j.contains("dt") || !j["dt"].is_number() || !(j["dt"].get<double>() > 0)) {
-    fail("dt", "missing or not a positive number");
+  if (!j.contains("dt") || !j["dt"].is_number() || !(j["dt"].get<double>() >= kMinStep) ||
+      !(j["dt"].get<double>() <= kMaxDuration)) {
+    fail("dt", "missing or not a number in " + std::to_string(kMinStep) + " .. " +
+                   std::to_string(kMaxDuration) + " s");
   }
   out.dt = j["dt"].get<double>();
   const auto number = [](const nlohmann::json& o, const char* key) {

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <vector>
 
+#include "mcdpr/io/input_file.h"
 #include "mcdpr/model/validation.h"
 
 namespace mcdpr::io {
@@ -435,20 +436,7 @@ Scenario LoadScenarioText(const std::string& text, const std::string& source) {
 }
 
 Scenario LoadScenarioFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw ScenarioError(path + ": cannot read: no such file");
-  }
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxFileBytes) {
-    throw ScenarioError(path + ": file is " + std::to_string(size) + " bytes, above the limit of " +
-                        std::to_string(kMaxFileBytes) + " for a scenario");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path + ": cannot read: permission denied or unreadable");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return LoadScenarioText(text.str(), path);
+  return LoadScenarioText(ReadInputFile(path, "scenario", kMaxFileBytes), path);
 }
 
 }  // namespace mcdpr::io

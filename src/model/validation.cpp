@@ -1,5 +1,6 @@
 #include "mcdpr/model/validation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -25,8 +26,34 @@ class Checker {
   void Finite(double v, const std::string& path) {
     Require(std::isfinite(v), path, "must be finite (got " + Fmt(v) + ")");
   }
+  // |v| <= limit: beyond it the number is no physical value of an MCDPR.
+  void AtMost(double v, double limit, const std::string& path) {
+    Require(std::abs(v) <= limit, path,
+            "magnitude " + Fmt(std::abs(v)) + " is above the limit of " + Fmt(limit));
+  }
+  void AtMost(const Eigen::Ref<const Eigen::VectorXd>& v, double limit, const std::string& path) {
+    AtMost(v.size() == 0 ? 0.0 : v.cwiseAbs().maxCoeff(), limit, path);
+  }
+  void InRange(double v, double lo, double hi, const std::string& path) {
+    Require(v >= lo && v <= hi, path,
+            "must be in " + Fmt(lo) + " .. " + Fmt(hi) + " (got " + Fmt(v) + ")");
+  }
   std::vector<ValidationIssue> issues;
 };
+
+// Names go into CSV headers, MJCF attributes, HTML and messages: letters, digits and _ . - only,
+// so that no writer has to quote them.
+void CheckName(Checker& c, const std::string& name, const std::string& path) {
+  const bool plain = !name.empty() && name.size() <= kMaxNameLength &&
+                     std::all_of(name.begin(), name.end(), [](char ch) {
+                       return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
+                              (ch >= '0' && ch <= '9') || ch == '_' || ch == '.' || ch == '-';
+                     });
+  c.Require(plain, path,
+            "'" + (name.size() > kMaxNameLength ? name.substr(0, kMaxNameLength) + "..." : name) +
+                "' is not a name: 1 to " + std::to_string(kMaxNameLength) +
+                " letters, digits, '_', '.' or '-'");
+}
 
 double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
@@ -35,9 +62,16 @@ double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 void CheckFootprint(Checker& c, const BaseSpec& base, const std::string& path) {
   const auto& f = base.footprint;
   const int n = static_cast<int>(f.size());
-  if (n < 3) {
+  if (n < 3 || n > kMaxFootprintPoints) {
     c.Require(false, path + ".footprint",
-              "needs at least 3 contact points (got " + std::to_string(n) + ")");
+              "needs 3 to " + std::to_string(kMaxFootprintPoints) + " contact points (got " +
+                  std::to_string(n) + ")");
+    return;
+  }
+  double extent = 0;
+  for (const Eigen::Vector2d& q : f) extent = std::max(extent, q.cwiseAbs().maxCoeff());
+  if (!(extent <= kMaxLength)) {
+    c.AtMost(extent, kMaxLength, path + ".footprint");
     return;
   }
   // Two edges that are not neighbours must not meet: a bow-tie has no inside to stand on.
@@ -93,9 +127,12 @@ void CheckFootprint(Checker& c, const BaseSpec& base, const std::string& path) {
 std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
   Checker c;
   const Robot& r = s.robot;
-  c.Positive(r.gravity, "robot.gravity");
-  c.Positive(r.platform_mass, "robot.platform.mass");
+  c.InRange(r.gravity, kMinGravity, kMaxGravity, "robot.gravity");
+  c.InRange(r.platform_mass, kMinMass, kMaxMass, "robot.platform.mass");
   c.NonNegative(r.cables.tension_min, "robot.cables.tension_min");
+  c.AtMost(r.cables.tension_max, kMaxTension, "robot.cables.tension_max");
+  c.AtMost(r.cables.length_max, kMaxLength, "robot.cables.length_max");
+  c.AtMost(r.min_base_distance, kMaxLength, "robot.min_base_distance");
   c.Require(r.cables.tension_max > r.cables.tension_min, "robot.cables.tension_max",
             "must be > tension_min (" + Fmt(r.cables.tension_max) +
                 " <= " + Fmt(r.cables.tension_min) + ")");
@@ -116,10 +153,11 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
   for (int j = 0; j < p; ++j) {
     const BaseSpec& b = r.bases[j];
     const std::string path = "robot.bases[" + std::to_string(j) + "]";
+    CheckName(c, b.name, path + ".name");
     c.Require(names.insert(b.name).second, path + ".name", "duplicate base name '" + b.name + "'");
     c.Positive(b.exit_height, path + ".exit_height");
     c.NonNegative(b.radius, path + ".radius");
-    c.Positive(b.mass, path + ".mass");
+    c.InRange(b.mass, kMinMass, kMaxMass, path + ".mass");
     c.Positive(b.wheel_radius, path + ".wheel_radius");
     c.Positive(b.wheel_separation, path + ".wheel_separation");
     c.Positive(b.max_wheel_speed, path + ".max_wheel_speed");
@@ -127,6 +165,16 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
     c.Positive(b.wheel_friction, path + ".wheel_friction");
     c.Finite(b.start_heading, path + ".start_heading");
     c.Positive(b.drum_radius, path + ".drum_radius");
+    c.AtMost(b.start, kMaxLength, path + ".start");
+    c.AtMost(Eigen::Vector3d(b.exit_height, b.radius, b.wheel_radius).cwiseAbs().maxCoeff(),
+             kMaxLength, path + ".exit_height, radius, wheel_radius");
+    c.AtMost(b.wheel_separation, kMaxLength, path + ".wheel_separation");
+    c.AtMost(b.drum_radius, kMaxLength, path + ".drum_radius");
+    c.AtMost(b.cog, kMaxLength, path + ".cog");
+    c.AtMost(b.max_wheel_speed, kMaxWheelSpeed, path + ".max_wheel_speed");
+    c.AtMost(b.max_wheel_acceleration, kMaxWheelAcceleration, path + ".max_wheel_acceleration");
+    c.AtMost(b.wheel_friction, kMaxFriction, path + ".wheel_friction");
+    c.AtMost(b.start_heading, kMaxAngle, path + ".start_heading");
     CheckFootprint(c, b, path);
     const bool on_floor = (b.start.array() >= env.floor_min.array()).all() &&
                           (b.start.array() <= env.floor_max.array()).all();
@@ -146,33 +194,63 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
 
   c.Require((env.floor_max.array() > env.floor_min.array()).all(), "environment.floor",
             "each axis needs min < max");
+  c.AtMost(env.floor_min, kMaxLength, "environment.floor.min");
+  c.AtMost(env.floor_max, kMaxLength, "environment.floor.max");
   c.NonNegative(env.safety_margin, "environment.safety_margin");
+  c.AtMost(env.safety_margin, kMaxLength, "environment.safety_margin");
+  const std::size_t furniture = env.tables.size() + env.obstacles.size();
+  c.Require(furniture <= kMaxFurniture, "environment",
+            std::to_string(furniture) + " tables and obstacles, above the limit of " +
+                std::to_string(kMaxFurniture));
+  std::set<std::string> furniture_names;
+  auto unique_name = [&](const std::string& name, const std::string& path) {
+    CheckName(c, name, path + ".name");
+    c.Require(furniture_names.insert(name).second, path + ".name",
+              "duplicate table or obstacle name '" + name + "'");
+  };
   for (int i = 0; i < static_cast<int>(env.tables.size()); ++i) {
     const std::string path = "environment.tables[" + std::to_string(i) + "]";
     c.Require((env.tables[i].size.array() > 0).all(), path + ".size", "must be > 0 on both axes");
     c.Positive(env.tables[i].height, path + ".height");
+    c.AtMost(env.tables[i].center, kMaxLength, path + ".center");
+    c.AtMost(env.tables[i].size, kMaxLength, path + ".size");
+    c.AtMost(env.tables[i].height, kMaxLength, path + ".height");
+    unique_name(env.tables[i].name, path);
   }
   for (int i = 0; i < static_cast<int>(env.obstacles.size()); ++i) {
     const std::string path = "environment.obstacles[" + std::to_string(i) + "]";
     c.Positive(env.obstacles[i].radius, path + ".radius");
     c.Positive(env.obstacles[i].height, path + ".height");
+    c.AtMost(env.obstacles[i].center, kMaxLength, path + ".center");
+    c.AtMost(env.obstacles[i].radius, kMaxLength, path + ".radius");
+    c.AtMost(env.obstacles[i].height, kMaxLength, path + ".height");
+    unique_name(env.obstacles[i].name, path);
   }
 
   const Task& t = s.task;
   const PlannerSettings& pl = s.planner;
-  c.Positive(t.dt, "task.dt");
+  c.InRange(t.dt, kMinStep, kMaxDuration, "task.dt");
   c.Require(
       t.steps >= 2 && t.steps <= kMaxSteps, "task.steps",
       "must be in 2.." + std::to_string(kMaxSteps) + " (got " + std::to_string(t.steps) + ")");
+  c.Require((t.steps - 1) * t.dt <= kMaxDuration, "task.dt",
+            "N - 1 = " + std::to_string(t.steps - 1) + " steps of " + Fmt(t.dt) + " s make " +
+                Fmt((t.steps - 1) * t.dt) + " s, above the limit of " + Fmt(kMaxDuration) + " s");
+  c.AtMost(t.start, kMaxLength, "task.start");
+  c.AtMost(t.disturbance, kMaxTension, "task.required_wrench.disturbance");
   auto in_floor = [&](const Eigen::Vector3d& q) {
     return (q.head<2>().array() >= env.floor_min.array()).all() &&
            (q.head<2>().array() <= env.floor_max.array()).all();
   };
   c.Require(in_floor(t.start), "task.start", "platform (x, y) is outside environment.floor");
   int previous = 1;
+  std::set<std::string> waypoint_names;
   for (int i = 0; i < static_cast<int>(t.waypoints.size()); ++i) {
     const Waypoint& w = t.waypoints[i];
     const std::string path = "task.waypoints[" + std::to_string(i) + "]";
+    CheckName(c, w.name, path + ".name");
+    c.Require(waypoint_names.insert(w.name).second, path + ".name",
+              "duplicate waypoint name '" + w.name + "'");
     c.Require(
         w.step >= 2 && w.step <= t.steps, path + ".step",
         "must be in 2..N = " + std::to_string(t.steps) + " (got " + std::to_string(w.step) + ")");
@@ -189,8 +267,14 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
 
   c.NonNegative(pl.weight_capacity_margin, "planner.weights.capacity_margin");
   c.NonNegative(pl.weight_base_motion, "planner.weights.base_motion");
+  c.AtMost(pl.weight_capacity_margin, kMaxWeight, "planner.weights.capacity_margin");
+  c.AtMost(pl.weight_base_motion, kMaxWeight, "planner.weights.base_motion");
   c.Positive(pl.max_speed_platform, "planner.max_speed.platform");
   c.Positive(pl.max_speed_base, "planner.max_speed.base");
+  c.AtMost(pl.max_speed_platform, kMaxSpeed, "planner.max_speed.platform");
+  c.AtMost(pl.max_speed_base, kMaxSpeed, "planner.max_speed.base");
+  c.AtMost(pl.platform_z_min, kMaxLength, "planner.platform_z.min");
+  c.AtMost(pl.platform_z_max, kMaxLength, "planner.platform_z.max");
   c.Require(pl.platform_z_max > pl.platform_z_min, "planner.platform_z", "needs min < max");
   c.Require(t.start.z() >= pl.platform_z_min && t.start.z() <= pl.platform_z_max, "task.start",
             "z = " + Fmt(t.start.z()) + " is outside planner.platform_z");

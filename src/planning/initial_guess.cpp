@@ -1,6 +1,7 @@
 #include "mcdpr/planning/initial_guess.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -14,6 +15,14 @@ namespace {
 
 // Grid resolution of the routing, m: fine enough for the gaps between inflated obstacles.
 constexpr double kRouteResolution = 0.05;
+// At most this many cells a grid (one per base): a floor above 25 m x 25 m is routed on coarser
+// cells, so that the grid's size and the time to build it stay bounded (a 10 km floor included).
+constexpr double kMaxRouteCells = 250'000;
+
+double RouteResolution(const Environment& env) {
+  const Eigen::Vector2d extent = env.floor_max - env.floor_min;
+  return std::max(kRouteResolution, std::sqrt(extent.x() * extent.y() / kMaxRouteCells));
+}
 
 // Bases of `from` turned by `angle` about its platform and carried to `platform`.
 Eigen::VectorXd CarriedFormation(const Eigen::VectorXd& from, const Eigen::Vector3d& platform,
@@ -75,7 +84,7 @@ InitialGuess RoutedGuess(const Scenario& s, const WrenchModel& model, const NlpS
     grids.emplace_back(
         s.environment.floor_min, s.environment.floor_max,
         MakeKeepOutRegions(s.environment, Inflation(s.robot.bases[j], s.environment)),
-        kRouteResolution);
+        RouteResolution(s.environment));
   }
   const auto keys = KeyNodes(s);
   Eigen::VectorXd previous = StartState(s);

@@ -103,6 +103,12 @@ class Run {
     for (std::size_t k = 0; k < samples_.size(); ++k) {
       out.samples.push_back(Record(k, d->time - t0));
       const SimulationSample& r = out.samples.back();
+      // max() drops NaN: a figure that is not finite is flagged instead of lost.
+      sum.non_finite = sum.non_finite || !std::isfinite(r.error);
+      for (int j = 0; j < p_; ++j) {
+        sum.non_finite = sum.non_finite || !std::isfinite(r.tensions[j]) ||
+                         !std::isfinite(r.bases[j].tracking_error);
+      }
       squared += r.error * r.error;
       if (r.error > sum.max_error) {
         sum.max_error = r.error;
@@ -319,6 +325,13 @@ std::vector<std::string> Failures(const Scenario& s, const SimulationSummary& su
   for (std::size_t i = 0; i < sum.tipped.size(); ++i) {
     out.push_back("base " + s.robot.bases[sum.tipped[i]].name +
                   " tipped at t = " + num(sum.tip_time[i]) + " s");
+  }
+  // A NaN passes every comparison below: a figure that is not finite fails the run by itself.
+  if (sum.non_finite || !std::isfinite(sum.max_error) || !std::isfinite(sum.rms_error) ||
+      !std::isfinite(sum.max_tension) || !std::isfinite(sum.max_tilt)) {
+    out.push_back(
+        "the platform error, a tension or a tracking error is not finite: the plan or "
+        "the simulation diverged");
   }
   const double limit = (1 + tension_slack) * s.robot.cables.tension_max;
   if (sum.max_tension > limit) {

@@ -96,9 +96,11 @@ MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate) 
   return out;
 }
 
-MotionPlan PlanMotion(const Planner& planner, const Scenario& scenario,
-                      const PlannerOptions& options, double sample_rate, int max_refinements,
-                      int max_repairs) {
+namespace {
+
+MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
+                              const PlannerOptions& options, double sample_rate,
+                              int max_refinements, int max_repairs) {
   Scenario task = scenario;
   PlannerOptions opts = options;
   if (max_repairs > 0 && opts.tightening.empty() && !planner.PlansTheMotion())
@@ -155,6 +157,19 @@ MotionPlan PlanMotion(const Planner& planner, const Scenario& scenario,
     opts.warm_start = start;
     opts.tightening = {};
   }
+}
+
+}  // namespace
+
+MotionPlan PlanMotion(const Planner& planner, const Scenario& scenario,
+                      const PlannerOptions& options, double sample_rate, int max_refinements,
+                      int max_repairs) {
+  MotionPlan out =
+      PlanNodesAndMotion(planner, scenario, options, sample_rate, max_refinements, max_repairs);
+  // Nodes that hold every constraint are no plan when the motion between them breaks one.
+  if (Planned(out.plan.status) && !out.plan.motion_violations.empty())
+    out.plan.status = PlanStatus::kInfeasible;
+  return out;
 }
 
 }  // namespace mcdpr

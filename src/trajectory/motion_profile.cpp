@@ -30,8 +30,13 @@ MotionSample MotionProfile::At(double t) const {
   return s;
 }
 
+double SampleCount(double duration, double rate) {
+  return std::floor(duration * rate + 1e-9) + 2;  // the end may add one past the floor
+}
+
 std::vector<double> SampleTimes(double duration, double rate) {
-  if (!(rate > 0)) throw std::invalid_argument("SampleTimes: rate must be > 0");
+  MCDPR_THROW_UNLESS(rate > 0 && duration >= 0 && SampleCount(duration, rate) <= kMaxSamples,
+                     duration, rate, kMaxSamples);
   const int count = static_cast<int>(std::floor(duration * rate + 1e-9));
   std::vector<double> out;
   for (int k = 0; k <= count; ++k) out.push_back(k / rate);

@@ -2,6 +2,7 @@
 // syntax and types; this catches what is well-formed but wrong, for scenarios built in code too.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,22 @@ struct ValidationIssue {
 // Limits that keep a scenario inside what the tool can handle on a 24 GiB machine.
 inline constexpr int kMaxSteps = 5000;
 inline constexpr int kMaxBases = 64;
+inline constexpr int kMaxFootprintPoints = 64;
+inline constexpr int kMaxFurniture = 1000;         // tables and obstacles together
+inline constexpr std::size_t kMaxNameLength = 64;  // names of bases, tables, obstacles, waypoints
+// Magnitudes beyond any MCDPR, refused so that no computation overflows or loses every digit:
+// lengths and coordinates (m), masses (kg), gravity (m/s^2), tensions (N), speeds (m/s, rad/s),
+// accelerations (rad/s^2), the time step (s), the task's duration (s), the objective weights.
+inline constexpr double kMaxLength = 1e4;
+inline constexpr double kMinMass = 1e-3, kMaxMass = 1e6;
+inline constexpr double kMinGravity = 1e-2, kMaxGravity = 1e3;
+inline constexpr double kMaxTension = 1e9;
+inline constexpr double kMaxSpeed = 1e3;
+inline constexpr double kMaxWheelSpeed = 1e4, kMaxWheelAcceleration = 1e6;
+inline constexpr double kMinStep = 1e-3, kMaxDuration = 1e5;
+inline constexpr double kMaxWeight = 1e9;
+inline constexpr double kMaxFriction = 10;  // a Coulomb coefficient
+inline constexpr double kMaxAngle = 1e3;    // rad
 
 // All issues found, in key order; empty when the scenario is valid.
 std::vector<ValidationIssue> ValidateScenario(const Scenario& scenario);

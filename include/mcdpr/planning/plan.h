@@ -13,7 +13,8 @@ namespace mcdpr {
 enum class PlanStatus {
   kOptimal,     // every constraint holds and the solver converged
   kFeasible,    // every constraint holds, the solver did not converge (limit reached)
-  kInfeasible,  // some constraint stays violated: see Plan::violations
+  kInfeasible,  // some constraint stays violated: see Plan::violations (at the nodes) and, after
+                // the motion check, Plan::motion_violations (between them)
   kFailed,      // the solver failed before a verdict
 };
 

@@ -77,7 +77,8 @@ struct SimulationSummary {
   // vector.
   std::vector<double> start_headings;  // rad
   std::vector<double> start_wheel_friction;
-  bool unstable = false;  // MuJoCo reported an unstable simulation
+  bool unstable = false;    // MuJoCo reported an unstable simulation
+  bool non_finite = false;  // a recorded error, tension or tracking figure was NaN or infinite
   bool interrupted = false;
   double duration = 0;  // simulated s after settling
   double wall_time_s = 0;

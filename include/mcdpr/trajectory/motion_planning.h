@@ -11,7 +11,8 @@
 // A repair is kept when its nodes meet every constraint and it is no worse a verdict than the
 // first plan (optimal, if the first one was). When options.keep_going stops the planner, the
 // plan is returned as it stands, with no motion. What stays violated between the nodes is in the
-// plan's motion_violations (with its time); the plan's status speaks of the nodes.
+// plan's motion_violations (with its time), and the plan is then `infeasible` even when its
+// nodes hold every constraint.
 #pragma once
 
 #include "mcdpr/planning/planner.h"

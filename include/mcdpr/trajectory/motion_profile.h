@@ -16,8 +16,16 @@ struct MotionSample {
   Eigen::VectorXd x, v, a;
 };
 
+// The most samples a motion is sampled at (the profile, its commands and the dense check hold
+// all of them: about 1 kB each with four bases).
+inline constexpr double kMaxSamples = 200'000;
+
+// How many samples SampleTimes gives (NaN or above kMaxSamples for a duration or rate out of
+// range: compare before sampling).
+double SampleCount(double duration, double rate);
+
 // Times from 0 to `duration` at `rate` Hz, the end included (s). Throws std::invalid_argument
-// for a rate that is not > 0.
+// for a rate that is not > 0, a duration that is not finite and >= 0, or more than kMaxSamples.
 std::vector<double> SampleTimes(double duration, double rate);
 
 class MotionProfile {

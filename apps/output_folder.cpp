@@ -1,0 +1,42 @@
+#include "output_folder.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <system_error>
+
+#include "commands.h"
+
+namespace mcdpr::cli {
+
+void CheckOutputFolder(const std::string& dir, const std::string& flag) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) throw UsageError(flag + ": the output folder is empty");
+  // The folder itself, or the nearest folder above it that exists (the rest is created later).
+  fs::path existing = fs::absolute(dir);
+  std::error_code ec;
+  while (!fs::exists(existing, ec)) {
+    if (!existing.has_parent_path() || existing.parent_path() == existing) break;
+    existing = existing.parent_path();
+  }
+  if (!fs::is_directory(existing, ec)) {
+    throw UsageError(flag + " " + dir + ": " + existing.string() +
+                     (existing == fs::absolute(dir)
+                          ? " is a file, not a folder"
+                          : " is a file: no folder can be made under it"));
+  }
+  const fs::path probe = existing / (".mcdpr-write-check-" + std::to_string(::getpid()));
+  FILE* f = std::fopen(probe.c_str(), "wb");
+  const int error = errno;
+  if (f == nullptr) {
+    throw UsageError(flag + " " + dir + ": cannot write in " + existing.string() + ": " +
+                     std::strerror(error));
+  }
+  std::fclose(f);
+  fs::remove(probe, ec);
+}
+
+}  // namespace mcdpr::cli

@@ -1,0 +1,38 @@
+#include "mcdpr/io/input_file.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "mcdpr/io/scenario_loader.h"
+
+namespace mcdpr::io {
+
+std::string ReadInputFile(const std::string& path, const std::string& what, std::size_t max_bytes) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (path.empty()) throw ScenarioError("an empty path given for the " + what + " file");
+  if (std::filesystem::is_directory(status)) {
+    throw ScenarioError(path + ": is a directory, not a " + what + " file");
+  }
+  if (!std::filesystem::exists(status)) throw ScenarioError(path + ": cannot read: no such file");
+  if (!std::filesystem::is_regular_file(status)) {
+    throw ScenarioError(path + ": is not a regular file (a " + what + " file is expected)");
+  }
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    throw ScenarioError(path + ": file is " + std::to_string(size) + " bytes, above the limit of " +
+                        std::to_string(max_bytes) + " for a " + what + " file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path + ": cannot read: permission denied or unreadable");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (text.str().size() > max_bytes) {
+    throw ScenarioError(path + ": above the limit of " + std::to_string(max_bytes) +
+                        " bytes for a " + what + " file");
+  }
+  return text.str();
+}
+
+}  // namespace mcdpr::io
