@@ -98,6 +98,11 @@ class Reader {
       const std::string key = kv.first.Scalar();
       const std::string full = Join(path, key);
       if (!seen.insert(key).second) Fail(kv.first.Mark(), full, "duplicate key");
+      if (key == "<<") {
+        Fail(kv.first.Mark(), full,
+             "YAML merge keys are not supported: write the keys out, or use base_defaults for "
+             "what the bases share");
+      }
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
         std::string best;
         int best_distance = 4;
@@ -390,11 +395,22 @@ Scenario LoadScenarioText(const std::string& text, const std::string& source) {
   }
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      throw ScenarioError(r.Where(documents[1].Mark()) +
+                          "a second YAML document: a scenario file holds one");
+    }
+    if (!documents.empty()) root = documents[0];
   } catch (const YAML::Exception& e) {
     throw ScenarioError(r.Where(e.mark) + "YAML syntax error: " + e.msg);
   }
-  if (!root || root.IsNull()) throw ScenarioError(source + ": empty file, expected a scenario");
+  if (!root || root.IsNull()) {
+    // Old Mac line endings (CR only) make one long comment line of a whole file.
+    const bool cr_only = text.find('\r') != std::string::npos && text.find('\n') == std::string::npos;
+    throw ScenarioError(source + (cr_only ? ": CR-only line endings (convert them to LF or CRLF): "
+                                            "no scenario read"
+                                          : ": empty file, expected a scenario"));
+  }
   long budget = kMaxNodes;
   const int depth = Depth(root, kMaxDepth + 1, budget);
   if (budget < 0) {
