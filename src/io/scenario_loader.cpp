@@ -406,7 +406,8 @@ Scenario LoadScenarioText(const std::string& text, const std::string& source) {
   }
   if (!root || root.IsNull()) {
     // Old Mac line endings (CR only) make one long comment line of a whole file.
-    const bool cr_only = text.find('\r') != std::string::npos && text.find('\n') == std::string::npos;
+    const bool cr_only =
+        text.find('\r') != std::string::npos && text.find('\n') == std::string::npos;
     throw ScenarioError(source + (cr_only ? ": CR-only line endings (convert them to LF or CRLF): "
                                             "no scenario read"
                                           : ": empty file, expected a scenario"));
