@@ -275,3 +275,25 @@ TEST(SilencedTimers, ReadZeroInsideAScopeAndTheSystemOutside) {
 
 }  // namespace
 }  // namespace mcdpr
+
+namespace mcdpr {
+namespace {
+
+// Each value is read as the type IPOPT registered for its option.
+TEST(IpoptOptions, ValuesAreReadAsTheOptionsOwnType) {
+  const auto check = [](const char* key, const char* value) {
+    SolverOptions o;
+    o.extra = {{key, value}};
+    return ValidateIpoptOptions(o);
+  };
+  EXPECT_EQ(check("max_cpu_time", "60"), "");  // a number written as an integer
+  EXPECT_EQ(check("max_cpu_time", "60.5"), "");
+  EXPECT_EQ(check("max_iter", "5"), "");
+  EXPECT_EQ(check("mu_strategy", "monotone"), "");
+  EXPECT_EQ(check("max_iter", "5.5"), "IPOPT rejected the option max_iter=5.5");
+  EXPECT_EQ(check("max_cpu_time", "soon"), "IPOPT rejected the option max_cpu_time=soon");
+  EXPECT_EQ(check("no_such_option", "1"), "IPOPT rejected the option no_such_option=1");
+}
+
+}  // namespace
+}  // namespace mcdpr

@@ -222,15 +222,18 @@ std::string Configure(Ipopt::IpoptApplication& app, const SolverOptions& options
   if (options.hessian == Hessian::kLimitedMemory)
     o.SetStringValue("hessian_approximation", "limited-memory");
   for (const auto& [key, value] : options.extra) {
-    // IPOPT's option types: an integer, a number, else a string (it rejects the wrong kind).
+    // The value is read as the type IPOPT registered for the option, so that "60" is a number
+    // for max_cpu_time and an integer for max_iter; an unknown option is rejected by IPOPT.
+    const Ipopt::SmartPtr<const Ipopt::RegisteredOption> registered =
+        app.RegOptions()->GetOption(key);
     char* end = nullptr;
-    const long as_int = std::strtol(value.c_str(), &end, 10);
-    bool ok;
-    if (!value.empty() && *end == '\0') {
-      ok = o.SetIntegerValue(key, static_cast<Index>(as_int));
-    } else if (const double as_num = std::strtod(value.c_str(), &end);
-               !value.empty() && *end == '\0') {
-      ok = o.SetNumericValue(key, as_num);
+    bool ok = false;
+    if (IsValid(registered) && registered->Type() == Ipopt::OT_Integer) {
+      const long as_int = std::strtol(value.c_str(), &end, 10);
+      ok = !value.empty() && *end == '\0' && o.SetIntegerValue(key, static_cast<Index>(as_int));
+    } else if (IsValid(registered) && registered->Type() == Ipopt::OT_Number) {
+      const double as_num = std::strtod(value.c_str(), &end);
+      ok = !value.empty() && *end == '\0' && o.SetNumericValue(key, as_num);
     } else {
       ok = o.SetStringValue(key, value);
     }
