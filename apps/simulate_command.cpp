@@ -132,7 +132,12 @@ int RunSimulate(const SimulateOptions& o) {
   }
   Plan plan = MakePlan(task, WrenchModelOf(task), file.nodes);
   plan.drive = file.drive;
-  const MotionPlan motion = ProfilePlan(task, std::move(plan), o.rate);
+  const MotionPlan motion =
+      ProfilePlan(task, std::move(plan), o.rate, [] { return !Interrupted(); });
+  if (Interrupted()) {
+    std::cerr << "interrupted: nothing written\n";
+    return kExitInterrupted;
+  }
   sim::SimulationOptions options = o.sim;
   options.keep_going = [] { return !Interrupted(); };
   const sim::SimulationResult r = sim::Simulate(motion, options);

@@ -230,7 +230,7 @@ TEST(CliPlan, BadFlagValuesAndOutputFoldersExitTwoBeforePlanning) {
       {"plan " + s1 + " -o " + out + " --k1 nan", "--k1: must be a finite number"},
       {"plan " + s1 + " -o " + out + " --rate inf", "--rate: must be a finite number"},
       {"plan " + s1 + " -o " + out + " --dt 1e-9", "--dt: Value 1e-9 not in range"},
-      {"plan " + s1 + " -o " + out + " --rate 10000", "above the limit of 200000"},
+      {"plan " + s1 + " -o " + out + " --rate 10000", "above the limit of 50000"},
       {"workspace " + s1 + " -o " + out + " --z inf", "--z: must be a finite number"},
       {"plan " + s1 + " -o " + blocker, "is a file, not a folder"},
       {"plan " + s1 + " -o " + blocker + "/sub", "is a file: no folder can be made under it"},
@@ -504,30 +504,62 @@ TEST(CliBadInput, EveryFileOfTheCorpusIsRefusedWithItsMessageAndNothingWritten) 
 }
 
 // Ctrl-C during a plan: it stops within a second, writes nothing and exits 130.
+// Runs mcdpr with `args`, sends `signal` after `delay_s`, and returns the seconds it took to
+// exit after the signal; `exit_code` is its code (-1 if it did not exit normally).
+double SecondsToStop(const std::vector<std::string>& args, double delay_s, int signal,
+                     int* exit_code) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stderr);
+    std::freopen("/dev/null", "w", stdout);
+    std::vector<char*> argv = {const_cast<char*>(MCDPR_CLI)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(MCDPR_CLI, argv.data());
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::duration<double>(delay_s));
+  const auto sent = std::chrono::steady_clock::now();
+  kill(pid, signal);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  *exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+}
+
 TEST(CliPlan, SigintStopsWithinASecondAndWritesNothing) {
   for (const int signal : {SIGINT, SIGTERM}) {
     const std::string out = ::testing::TempDir() + "/plan_signal_" + std::to_string(signal);
-    const std::string scenario = kExamples + "/mopick_scenario1.yaml";
-    const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      std::freopen("/dev/null", "w", stderr);
-      std::freopen("/dev/null", "w", stdout);
-      execl(MCDPR_CLI, MCDPR_CLI, "plan", scenario.c_str(), "-o", out.c_str(), nullptr);
-      _exit(127);
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(400));  // inside the planning
-    const auto sent = std::chrono::steady_clock::now();
-    ASSERT_EQ(kill(pid, signal), 0);
-    int status = 0;
-    ASSERT_EQ(waitpid(pid, &status, 0), pid);
-    const double waited =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+    int code = 0;
+    // 0.4 s: inside the planning.
+    const double waited = SecondsToStop({"plan", kExamples + "/mopick_scenario1.yaml", "-o", out},
+                                        0.4, signal, &code);
     EXPECT_LT(waited, 1.0) << "signal " << signal;
-    ASSERT_TRUE(WIFEXITED(status)) << "signal " << signal;
-    EXPECT_EQ(WEXITSTATUS(status), 130) << "signal " << signal;
+    EXPECT_EQ(code, 130) << "signal " << signal;
     EXPECT_FALSE(std::filesystem::exists(out)) << "signal " << signal;
   }
+}
+
+// SIGTERM 1 s into the other long phases: the motion's sampling, commands and check (the greedy
+// nodes are planned in 0.3 s; 49 600 samples take about 2.5 s) and evaluate's rows (14 ms each).
+TEST(CliPlan, SigintStopsEveryLongPhaseWithinASecond) {
+  const std::string csv = ::testing::TempDir() + "/many_configs.csv";
+  std::string rows;
+  for (int k = 0; k < 10000; ++k) rows += "1.2,2.0,1.0,0.4,1.2,2.0,1.2,2.0,2.8,0.4,2.8\n";
+  WriteText(csv, rows);
+  const std::string out = ::testing::TempDir() + "/plan_signal_motion";
+  std::filesystem::remove_all(out);
+  const std::vector<std::vector<std::string>> runs = {
+      {"plan", kExamples + "/mopick_scenario2.yaml", "-o", out, "--planner", "greedy", "--repairs",
+       "0", "--no-plots", "--rate", "1240"},
+      {"evaluate", kExamples + "/mopick_scenario1.yaml", "--configs", csv}};
+  for (const std::vector<std::string>& args : runs) {
+    int code = 0;
+    const double waited = SecondsToStop(args, 1.0, SIGTERM, &code);
+    EXPECT_LT(waited, 1.0) << args[0];
+    EXPECT_EQ(code, 130) << args[0];
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 // A plan written over an older plan folder leaves nothing of the older run behind it.

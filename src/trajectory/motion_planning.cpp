@@ -75,8 +75,11 @@ bool TightenAround(const Scenario& task, const std::vector<Violation>& sample_vi
   return any;
 }
 
-MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate) {
+MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate,
+                       const std::function<bool()>& keep_going) {
   MotionPlan out{scenario, std::move(plan), BaseMotion::kTrackPath, {}, {}, {}};
+  // Each phase takes at most about a second at kMaxSamples: a stop is seen between them.
+  const auto stopped = [&] { return keep_going && !keep_going(); };
   const WrenchModel model = WrenchModelOf(scenario);
   if (out.plan.drive.empty()) {
     out.samples = MotionProfile(out.plan.nodes, scenario.task.dt).Sample(sample_rate);
@@ -85,7 +88,9 @@ MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate) 
     out.samples = DriveProfile(scenario.robot, out.plan.nodes, out.plan.drive, scenario.task.dt)
                       .Sample(sample_rate);
   }
+  if (stopped()) return out;
   out.commands = MakeCommands(scenario, model, out.samples, out.base_motion);
+  if (stopped()) return out;
   MotionCheck check = CheckMotion(scenario, model, out.samples, out.commands);
   out.plan.motion_checked = true;
   out.plan.motion_violations = check.violations;
@@ -120,7 +125,8 @@ MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
       const bool accepted =
           Planned(plan.status) && (repair == 0 || plan.status == PlanStatus::kOptimal ||
                                    first_status == PlanStatus::kFeasible);
-      MotionPlan out = ProfilePlan(task, std::move(plan), sample_rate);
+      MotionPlan out = ProfilePlan(task, std::move(plan), sample_rate, opts.keep_going);
+      if (opts.stopped()) return out;
       if (!accepted) {
         if (best) break;
         return out;

@@ -15,6 +15,8 @@
 // nodes hold every constraint.
 #pragma once
 
+#include <functional>
+
 #include "mcdpr/planning/planner.h"
 #include "mcdpr/trajectory/motion_check.h"
 
@@ -43,7 +45,9 @@ bool TightenAround(const Scenario& task, const std::vector<Violation>& sample_vi
                    Tightening& tightening);
 
 // Motion, commands and checks of an existing plan (no planning): fills samples and commands and
-// the plan's motion_violations and warnings.
-MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate);
+// the plan's motion_violations and warnings. When keep_going returns false between its phases it
+// returns what it has (the plan's motion_checked false).
+MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate,
+                       const std::function<bool()>& keep_going = {});
 
 }  // namespace mcdpr

@@ -17,8 +17,9 @@ struct MotionSample {
 };
 
 // The most samples a motion is sampled at (the profile, its commands and the dense check hold
-// all of them: about 1 kB each with four bases).
-inline constexpr double kMaxSamples = 200'000;
+// all of them, about 2.4 kB each with four bases, and each of those phases then takes about a
+// second, the longest a Ctrl-C waits).
+inline constexpr double kMaxSamples = 50'000;
 
 // How many samples SampleTimes gives (NaN or above kMaxSamples for a duration or rate out of
 // range: compare before sampling).
