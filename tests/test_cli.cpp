@@ -540,16 +540,30 @@ TEST(CliPlan, SigintStopsWithinASecondAndWritesNothing) {
   }
 }
 
-// SIGTERM 1 s into the other long phases: the motion's sampling, commands and check (the greedy
-// nodes are planned in 0.3 s; 49 600 samples take about 2.5 s) and evaluate's rows (14 ms each).
+// SIGTERM 1 s into the other long phases: the initial guess of a task among 995 obstacles, the
+// motion's sampling, commands and check (the greedy nodes are planned in 0.3 s; 49 600 samples
+// take about 2.5 s) and evaluate's rows (14 ms each).
 TEST(CliPlan, SigintStopsEveryLongPhaseWithinASecond) {
   const std::string csv = ::testing::TempDir() + "/many_configs.csv";
   std::string rows;
   for (int k = 0; k < 10000; ++k) rows += "1.2,2.0,1.0,0.4,1.2,2.0,1.2,2.0,2.8,0.4,2.8\n";
   WriteText(csv, rows);
+  // 995 small obstacles beside the task on a 27 m floor: the routing grids and key poses.
+  std::string crowded = Replace(Slurp(kExamples + "/mopick_scenario1.yaml"),
+                                "floor: {x: [0.0, 7.0]", "floor: {x: [0.0, 27.0]");
+  std::string obstacles = "  obstacles:\n";
+  for (int k = 0; k < 995; ++k) {
+    obstacles += "    - {name: o" + std::to_string(k) + ", center: [" +
+                 std::to_string(10 + (k % 50) * 0.3) + ", " +
+                 std::to_string(0.3 + (k / 50) * 0.22) + "], radius: 0.05, height: 1.0}\n";
+  }
+  crowded = Replace(crowded, "  obstacles:", obstacles.substr(0, obstacles.size() - 1));
+  const std::string crowded_file = ::testing::TempDir() + "/crowded.yaml";
+  WriteText(crowded_file, crowded);
   const std::string out = ::testing::TempDir() + "/plan_signal_motion";
   std::filesystem::remove_all(out);
   const std::vector<std::vector<std::string>> runs = {
+      {"plan", crowded_file, "-o", out, "--formulation", "paper", "--no-plots"},
       {"plan", kExamples + "/mopick_scenario2.yaml", "-o", out, "--planner", "greedy", "--repairs",
        "0", "--no-plots", "--rate", "1240"},
       {"evaluate", kExamples + "/mopick_scenario1.yaml", "--configs", csv}};

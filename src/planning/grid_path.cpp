@@ -1,5 +1,6 @@
 #include "mcdpr/planning/grid_path.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -11,9 +12,24 @@ OccupancyGrid::OccupancyGrid(const Eigen::Vector2d& floor_min, const Eigen::Vect
     : min_(floor_min), resolution_(resolution), regions_(std::move(regions)), margin_(margin) {
   nx_ = std::max(1, static_cast<int>(std::ceil((floor_max.x() - floor_min.x()) / resolution)));
   ny_ = std::max(1, static_cast<int>(std::ceil((floor_max.y() - floor_min.y()) / resolution)));
-  free_.resize(static_cast<std::size_t>(nx_) * ny_);
-  for (int iy = 0; iy < ny_; ++iy) {
-    for (int ix = 0; ix < nx_; ++ix) free_[Index(ix, iy)] = Free(Center(ix, iy));
+  free_.assign(static_cast<std::size_t>(nx_) * ny_, 1);
+  // Each region blocks cells inside its bounding box only (rho < 1 + margin lies within the
+  // semi-axes scaled by 1 + margin): the cost is the regions' area, not cells x regions.
+  const auto cell = [&](double v, double lo, int n) {
+    return std::clamp(static_cast<int>(std::floor((v - lo) / resolution_)), 0, n - 1);
+  };
+  for (const KeepOutRegion& r : regions_) {
+    const Eigen::Vector2d half = r.semi_axes * (1.0 + margin_);
+    const int x0 = cell(r.center.x() - half.x(), min_.x(), nx_);
+    const int x1 = cell(r.center.x() + half.x(), min_.x(), nx_);
+    const int y0 = cell(r.center.y() - half.y(), min_.y(), ny_);
+    const int y1 = cell(r.center.y() + half.y(), min_.y(), ny_);
+    for (int iy = y0; iy <= y1; ++iy) {
+      for (int ix = x0; ix <= x1; ++ix) {
+        const Eigen::Vector2d q = Center(ix, iy);
+        if (r.Radius(q.x(), q.y()) < 1.0 + margin_) free_[Index(ix, iy)] = 0;
+      }
+    }
   }
 }
 
