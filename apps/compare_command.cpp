@@ -120,8 +120,11 @@ int RunCompare(const CompareOptions& o) {
   earlier.insert(earlier.begin(), {"compare.csv", kReportFile});
   io::RemoveEarlierRun(o.outdir, earlier);
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    WritePlanFolder((dir / kComparedPlanners[k].name).string(), runs[k], o.scenario,
-                    !o.planning.no_plots);
+    if (!WritePlanFolder((dir / kComparedPlanners[k].name).string(), runs[k], o.scenario,
+                         !o.planning.no_plots)) {
+      std::cerr << "interrupted: the comparison is incomplete (no compare.csv written)\n";
+      return kExitInterrupted;
+    }
   }
   io::WriteFileAtomically((dir / "path_length.csv").string(),
                           io::PathLengthCsv(scenario.robot, scenario.task.dt, compared));

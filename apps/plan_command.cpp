@@ -51,7 +51,10 @@ int RunPlan(const PlanOptions& o) {
     std::cerr << "interrupted: no plan written\n";
     return kExitInterrupted;
   }
-  WritePlanFolder(o.outdir, run, o.scenario, !o.planning.no_plots);
+  if (!WritePlanFolder(o.outdir, run, o.scenario, !o.planning.no_plots)) {
+    std::cerr << "interrupted: no plan written\n";
+    return kExitInterrupted;
+  }
   PrintPlanSummary(run.motion);
   return Planned(run.motion.plan.status) ? kExitOk : kExitNotPlanned;
 }

@@ -144,14 +144,14 @@ PlanningRun RunPlanning(const Planner& planner, const Scenario& task, PlannerOpt
   return run;
 }
 
-void WritePlanFolder(const std::string& outdir, const PlanningRun& run,
+bool WritePlanFolder(const std::string& outdir, const PlanningRun& run,
                      const std::string& scenario_file, bool plots) {
   const MotionPlan& motion = run.motion;
   std::ifstream in(scenario_file, std::ios::binary);
   if (!in) throw io::FileError(scenario_file + ": cannot read the scenario file again");
   const std::string scenario((std::istreambuf_iterator<char>(in)),
                              std::istreambuf_iterator<char>());
-  std::filesystem::create_directories(outdir);
+  const bool made = std::filesystem::create_directories(outdir);
   const std::filesystem::path dir(outdir);
   // The plan file first (a folder without one is incomplete), and the simulation of the plan
   // it held, which no longer matches.
@@ -160,6 +160,9 @@ void WritePlanFolder(const std::string& outdir, const PlanningRun& run,
     for (const std::string& f : FigureFiles(*stems)) earlier.push_back(f);
   }
   io::RemoveEarlierRun(outdir, earlier);
+  std::vector<std::string> written = {"scenario.yaml", "trajectory.csv", "wheels.csv",
+                                      "cables.csv"};
+  written.insert(written.end(), earlier.begin() + 1, earlier.end());
   io::WriteFileAtomically((dir / "scenario.yaml").string(), scenario);
   // plan.json last: a folder with a plan.json holds the whole run.
   io::WriteFileAtomically((dir / "trajectory.csv").string(), io::TrajectoryCsv(motion));
@@ -178,8 +181,16 @@ void WritePlanFolder(const std::string& outdir, const PlanningRun& run,
                   {"scenario.yaml", "scenario.yaml"}};
   report.figures = DrawPlanFigures(outdir, motion, plots);
   WriteReport(outdir, report);
+  // The commit point: interrupted while writing, the run takes its files back.
+  if (Interrupted()) {
+    io::RemoveEarlierRun(outdir, written);
+    std::error_code ec;
+    if (made) std::filesystem::remove(dir, ec);  // only if empty
+    return false;
+  }
   io::WriteFileAtomically((dir / "plan.json").string(),
                           io::PlanToJson(motion.scenario, motion.plan).dump(1) + "\n");
+  return true;
 }
 
 void PrintPlanSummary(const MotionPlan& motion, const std::string& label) {

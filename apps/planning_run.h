@@ -67,8 +67,9 @@ PlanningRun RunPlanning(const Planner& planner, const Scenario& task, PlannerOpt
 
 // Writes trajectory.csv, wheels.csv, cables.csv, scenario.yaml (a copy of the scenario file, so
 // that the folder is all `mcdpr simulate` needs), the figures (when `plots`), report.html and,
-// last, plan.json into dir (created).
-void WritePlanFolder(const std::string& dir, const PlanningRun& run,
+// last, plan.json into dir (created). A Ctrl-C before plan.json removes what this run wrote (and
+// dir, if it made it) and returns false: nothing of the run is left.
+bool WritePlanFolder(const std::string& dir, const PlanningRun& run,
                      const std::string& scenario_file, bool plots);
 
 // One summary line on stdout, the violations and warnings on stderr.

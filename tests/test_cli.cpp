@@ -566,6 +566,9 @@ TEST(CliPlan, SigintStopsEveryLongPhaseWithinASecond) {
       {"plan", crowded_file, "-o", out, "--formulation", "paper", "--no-plots"},
       {"plan", kExamples + "/mopick_scenario2.yaml", "-o", out, "--planner", "greedy", "--repairs",
        "0", "--no-plots", "--rate", "1240"},
+      // 1 s into the motion's phases or into writing its files (which the run then takes back).
+      {"plan", kExamples + "/mopick_scenario2.yaml", "-o", out, "--planner", "greedy", "--repairs",
+       "0", "--no-plots", "--rate", "700"},
       {"evaluate", kExamples + "/mopick_scenario1.yaml", "--configs", csv}};
   for (const std::vector<std::string>& args : runs) {
     int code = 0;
