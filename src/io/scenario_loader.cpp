@@ -395,12 +395,9 @@ Scenario LoadScenarioText(const std::string& text, const std::string& source) {
   }
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      throw ScenarioError(r.Where(documents[1].Mark()) +
-                          "a second YAML document: a scenario file holds one");
-    }
-    if (!documents.empty()) root = documents[0];
+    // YAML::Load, not LoadAll: yaml-cpp 0.7's LoadAll allocates without bound on some 10-byte
+    // inputs (found by the fuzzer); a second document is therefore not detected.
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(r.Where(e.mark) + "YAML syntax error: " + e.msg);
   }
