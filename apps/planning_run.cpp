@@ -7,6 +7,8 @@
 #include <iostream>
 #include <iterator>
 #include <limits>
+#include <mutex>
+#include <thread>
 
 #include "commands.h"
 #include "flag_checks.h"
@@ -71,6 +73,15 @@ void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
                  "Times the nodes may be planned again with bounds tightened where the motion "
                  "breaks them between the nodes (0: plan the nodes once, no end ramp)")
       ->check(CLI::Range(0, 50));
+  cmd.add_option("--starts", o.starts,
+                 "Initial guesses the transcription solves from (formations and sides of the "
+                 "routes), keeping the best plan (default: 1 for the drive formulation, 3 for "
+                 "the paper's)")
+      ->check(CLI::Range(1, kMaxStarts));
+  cmd.add_option("--threads", o.threads,
+                 "Threads the starts run on (default: the cores available); the plan does not "
+                 "depend on it")
+      ->check(CLI::Range(1, 1024));
   cmd.add_flag("-q,--quiet", o.quiet, "No progress lines on stderr");
   cmd.add_flag("-v,--verbose", o.verbose, "IPOPT's own iteration output");
   AddNoPlotsFlag(cmd, o.no_plots);
@@ -113,6 +124,10 @@ PlannerOptions MakePlannerOptions(const PlanningOptions& o) {
   if (const std::string bad = ValidateIpoptOptions(options.solver); !bad.empty()) {
     throw UsageError("command line: " + bad);
   }
+  options.starts = o.starts;
+  options.threads = o.threads > 0
+                        ? o.threads
+                        : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   return options;
 }
 
@@ -137,6 +152,15 @@ PlanningRun RunPlanning(const Planner& planner, const Scenario& task, PlannerOpt
     return !Interrupted();
   };
   options.keep_going = [] { return !Interrupted(); };
+  std::mutex print;
+  options.on_start = [&](const StartSummary& start) {
+    if (o.quiet) return;
+    const std::lock_guard lock(print);
+    std::fprintf(stderr, "%sstart %d (%s): %s, objective %.6f, %d iterations, %.3f s\n",
+                 prefix.c_str(), start.index + 1, start.initial_guess.c_str(),
+                 ToString(start.status).c_str(), start.objective, start.iterations,
+                 start.wall_time_s);
+  };
   const auto begin = std::chrono::steady_clock::now();
   PlanningRun run{PlanMotion(planner, task, options, o.rate, o.refinements, o.repairs), 0, false};
   run.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
@@ -212,6 +236,8 @@ void PrintPlanSummary(const MotionPlan& motion, const std::string& label) {
     std::cerr << prefix << "between nodes: " << v.message << "\n";
   }
   for (const Violation& v : plan.warnings) std::cerr << prefix << "warning: " << v.message << "\n";
+  for (const std::string& why : plan.solver.hand_overs)
+    std::cerr << prefix << "note: a solve left LDL for MUMPS: " << why << "\n";
 }
 
 }  // namespace mcdpr::cli

@@ -23,6 +23,8 @@ inline const std::vector<ComparedPlanner> kComparedPlanners = {{"drive", "transc
                                                                {"paper", "transcription", "paper"},
                                                                {"greedy", "greedy", ""}};
 
+inline constexpr int kMaxStarts = 64;
+
 struct PlanningOptions {
   int steps = 0;
   double dt = 0;
@@ -40,6 +42,8 @@ struct PlanningOptions {
   bool no_plots = false;
   std::string tipping_heading;  // empty: the scenario's
   std::string formulation = "drive";
+  int starts = 0;   // 0: the formulation's DefaultStarts
+  int threads = 0;  // 0: the cores available
 };
 
 // Registers the options above on a subcommand.

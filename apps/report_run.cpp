@@ -85,6 +85,13 @@ SummaryRows PlanSummaryRows(const MotionPlan& motion, double run_wall_time_s) {
   rows.push_back({"max cable tension at the nodes (N)", Number(max_tension, 3)});
   rows.push_back({"solver iterations", std::to_string(plan.solver.iterations)});
   rows.push_back({"solve time (s)", Number(plan.solver.wall_time_s, 3)});
+  if (!plan.solver.linear_solver.empty()) {
+    const std::size_t hand_overs = plan.solver.hand_overs.size();
+    rows.push_back({"linear solver",
+                    plan.solver.linear_solver + (hand_overs ? " (" + std::to_string(hand_overs) +
+                                                                  " solves handed over to MUMPS)"
+                                                            : "")});
+  }
   rows.push_back({"whole run (s)", Number(run_wall_time_s, 3)});
   rows.push_back({"nodes N, dt (s)", std::to_string(s.task.steps) + ", " + Number(s.task.dt, 4)});
   rows.push_back({"repairs, refinements",

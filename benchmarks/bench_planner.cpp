@@ -40,8 +40,19 @@ void DriveExactBenchmark(benchmark::State& state, const char* file, int refine) 
   Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kDrive), file, refine, options);
 }
 
+// One start (the routed guess), as the paper's own transcription.
 void PaperBenchmark(benchmark::State& state, const char* file, int refine) {
-  Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kPaper), file, refine);
+  PlannerOptions options;
+  options.starts = 1;
+  Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kPaper), file, refine, options);
+}
+
+// The paper's formulation from several starts (its default, 3) on 1 or 2 threads.
+void PaperStartsBenchmark(benchmark::State& state, const char* file, int starts, int threads) {
+  PlannerOptions options;
+  options.starts = starts;
+  options.threads = threads;
+  Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kPaper), file, 1, options);
 }
 
 void GreedyBenchmark(benchmark::State& state, const char* file) {
@@ -66,6 +77,15 @@ BENCHMARK_CAPTURE(PaperBenchmark, scenario1, "mopick_scenario1.yaml", 1)
 BENCHMARK_CAPTURE(PaperBenchmark, scenario2, "mopick_scenario2.yaml", 1)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
+BENCHMARK_CAPTURE(PaperStartsBenchmark, scenario1_3starts_1thread, "mopick_scenario1.yaml", 3, 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(PaperStartsBenchmark, scenario1_3starts_2threads, "mopick_scenario1.yaml", 3, 2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(PaperStartsBenchmark, scenario2_3starts_2threads, "mopick_scenario2.yaml", 3, 2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(GreedyBenchmark, scenario1, "mopick_scenario1.yaml")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);

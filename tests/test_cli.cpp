@@ -148,9 +148,38 @@ TEST(CliPlan, WritesAPlanFileAndExitsZero) {
   EXPECT_NE(plan.find("\"step\": 81"), std::string::npos);
   EXPECT_EQ(plan.find("\"step\": 82"), std::string::npos);
   EXPECT_NE(plan.find("\"motion\""), std::string::npos);
+  // The solver record names the linear solver; no solve of the bundled scenario hands over.
+  const nlohmann::json solver = nlohmann::json::parse(plan)["solver"];
+  EXPECT_EQ(solver["linear_solver"], "ldl");
+  EXPECT_EQ(solver["hand_overs"], nlohmann::json::array());
   EXPECT_EQ(Slurp(out + "/trajectory.csv").rfind("t_s,px_m,py_m,pz_m,vx_m_s", 0), 0u);
   EXPECT_EQ(Slurp(out + "/wheels.csv").rfind("t_s,M1_left_rad_s,M1_right_rad_s", 0), 0u);
   EXPECT_EQ(Slurp(out + "/cables.csv").rfind("t_s,cable1_length_m,cable1_rate_m_s", 0), 0u);
+}
+
+TEST(CliPlan, SeveralStartsReportEachAndRecordThemInThePlan) {
+  const std::string out = ::testing::TempDir() + "/plan_starts";
+  const Result r = RunCli("plan " + kExamples +
+                          "/mopick_scenario1.yaml --formulation paper --repairs 0 --no-plots "
+                          "--starts 2 --threads 2 -o " +
+                          out);
+  EXPECT_EQ(r.code, 3) << r.out;  // without repairs the paper's motion breaks limits
+  EXPECT_NE(r.out.find("start 1 (routed: key poses at the waypoints"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("start 2 (routed: key poses of formation rank 0, grid paths passing left)"),
+            std::string::npos)
+      << r.out;
+  const nlohmann::json plan = nlohmann::json::parse(Slurp(out + "/plan.json"));
+  ASSERT_EQ(plan["starts"].size(), 2u);
+  const double best = std::min(plan["starts"][0]["objective"].get<double>(),
+                               plan["starts"][1]["objective"].get<double>());
+  EXPECT_EQ(plan["objective"].get<double>(), best);
+  for (const char* bad : {"--starts 0", "--starts 65", "--threads 0", "--threads x"}) {
+    const Result b =
+        RunCli("plan " + kExamples + "/mopick_scenario1.yaml -o " + out + "_bad " + bad);
+    EXPECT_EQ(b.code, 2) << bad << b.out;
+    EXPECT_NE(b.out.find(std::string(bad).substr(0, std::string(bad).find(' '))), std::string::npos)
+        << b.out;
+  }
 }
 
 TEST(CliPlan, ProgressGoesToStderrUnlessQuiet) {

@@ -124,9 +124,14 @@ INSTANTIATE_TEST_SUITE_P(Examples, BundledGreedy,
                          ::testing::Values("mopick_scenario1.yaml", "mopick_scenario2.yaml"));
 
 // The paper's claim holds on scenario 2; on scenario 1 it does not (see docs/planners.md).
+// The paper's comparison (Fig. 5), with its transcription started once as in the paper. (The
+// best of the default three starts has a lower objective, -281.144 against -281.080, from more
+// capacity margin, and its bases travel 20.3 m: more than the greedy planner's; docs/planners.md.)
 TEST(Comparison, DirectTranscriptionBasesTravelLessOnScenarioTwo) {
   const Scenario s = Load("mopick_scenario2.yaml");
-  const Plan dt = TranscriptionPlanner(SolveWithIpopt, Formulation::kPaper).Solve(s, {});
+  PlannerOptions single;
+  single.starts = 1;
+  const Plan dt = TranscriptionPlanner(SolveWithIpopt, Formulation::kPaper).Solve(s, single);
   const double dt_total = MeasurePlan(dt, 4).base_total;
   const double greedy_total = MeasurePlan(GreedyPlanOf("mopick_scenario2.yaml"), 4).base_total;
   EXPECT_LT(dt_total, greedy_total);

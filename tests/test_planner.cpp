@@ -1,6 +1,8 @@
 // The direct-transcription planner end to end on the bundled scenarios and on constructed ones.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <map>
 #include <span>
 #include <thread>
@@ -198,6 +200,94 @@ TEST(Threads, OneBlockEvaluatedFromTwoThreadsAtOnce) {
     EXPECT_EQ(first, second) << c->name();
     EXPECT_EQ(first, evaluate()) << c->name();
   }
+}
+
+}  // namespace
+}  // namespace mcdpr
+
+namespace mcdpr {
+namespace {
+
+// Several starts (initial_guess.h's variants), the best kept.
+Plan PaperPlan(const std::string& file, int starts, int threads) {
+  PlannerOptions options;
+  options.starts = starts;
+  options.threads = threads;
+  return TranscriptionPlanner(SolveWithIpopt, Formulation::kPaper).Solve(Load(file), options);
+}
+
+TEST(MultiStart, KeepsTheBestStartAndRecordsEach) {
+  const Plan single = PaperPlan("mopick_scenario1.yaml", 1, 1);
+  const Plan best = PaperPlan("mopick_scenario1.yaml", 3, 2);
+  ASSERT_TRUE(Planned(best.status)) << best.solver.message;
+  ASSERT_EQ(best.starts.size(), 3u);
+  EXPECT_TRUE(single.starts.empty());
+  // Start 1 is the single start's guess; the plan is the lowest objective of those that hold
+  // every constraint.
+  EXPECT_EQ(best.starts[0].initial_guess, single.initial_guess);
+  EXPECT_EQ(best.starts[0].objective, single.objective);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const StartSummary& start : best.starts) {
+    EXPECT_EQ(start.status, PlanStatus::kOptimal) << start.initial_guess;
+    lowest = std::min(lowest, start.objective);
+  }
+  EXPECT_EQ(best.objective, lowest);
+  EXPECT_LE(best.objective, single.objective);
+  EXPECT_TRUE(best.violations.empty());
+}
+
+TEST(MultiStart, ThePlanDoesNotDependOnTheThreadCount) {
+  const Plan one = PaperPlan("mopick_scenario1.yaml", 3, 1);
+  const Plan two = PaperPlan("mopick_scenario1.yaml", 3, 2);
+  const Plan many = PaperPlan("mopick_scenario1.yaml", 3, 8);
+  ASSERT_EQ(one.nodes.size(), two.nodes.size());
+  for (std::size_t i = 0; i < one.nodes.size(); ++i) {
+    EXPECT_EQ(one.nodes[i], two.nodes[i]) << "node " << i;
+    EXPECT_EQ(one.nodes[i], many.nodes[i]) << "node " << i;
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(one.starts[k].objective, two.starts[k].objective);
+}
+
+// The paper's formulation without repairs: the best of the default starts reaches at least the
+// objectives of a scipy SLSQP transcription of Eqs. 9-19 (-157.856 on scenario 1) and of the
+// single start on scenario 2 (-281.08).
+TEST(MultiStart, ThePaperFormulationReachesThePeersObjectives) {
+  for (const auto& [file, peer] : {std::pair{"mopick_scenario1.yaml", -157.856},
+                                   std::pair{"mopick_scenario2.yaml", -281.08}}) {
+    const Plan plan = PaperPlan(file, 3, 2);
+    ASSERT_TRUE(Planned(plan.status)) << file << " " << plan.solver.message;
+    EXPECT_LE(plan.objective, peer) << file;
+  }
+}
+
+}  // namespace
+}  // namespace mcdpr
+
+namespace mcdpr {
+namespace {
+
+// A warm start hands IPOPT the multipliers of the solve it continues, not only its nodes.
+TEST(WarmStart, TheMultipliersOfTheEarlierSolveSaveIterations) {
+  const Scenario s = Load("mopick_scenario2.yaml");
+  const TranscriptionPlanner paper(SolveWithIpopt, Formulation::kPaper);
+  PlannerOptions cold;
+  cold.starts = 1;
+  const Plan first = paper.Solve(s, cold);
+  ASSERT_EQ(first.status, PlanStatus::kOptimal) << first.solver.message;
+  ASSERT_FALSE(first.multipliers.empty());
+  PlannerOptions nodes_only = cold;
+  nodes_only.warm_start = first.nodes;
+  PlannerOptions with_multipliers = nodes_only;
+  with_multipliers.warm_start_multipliers = first.multipliers;
+  const Plan a = paper.Solve(s, nodes_only), b = paper.Solve(s, with_multipliers);
+  ASSERT_EQ(a.status, PlanStatus::kOptimal) << a.solver.message;
+  ASSERT_EQ(b.status, PlanStatus::kOptimal) << b.solver.message;
+  EXPECT_LT(b.solver.iterations, a.solver.iterations);
+  EXPECT_NEAR(b.objective, first.objective, 1e-6 * std::abs(first.objective));
+  // Multipliers of another NLP (another N) are not used.
+  PlannerOptions wrong = with_multipliers;
+  wrong.warm_start_multipliers.constraints.pop_back();
+  EXPECT_EQ(paper.Solve(s, wrong).solver.iterations, a.solver.iterations);
 }
 
 }  // namespace

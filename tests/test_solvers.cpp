@@ -4,11 +4,13 @@
 #include <sys/resource.h>
 
 #include <Eigen/Dense>
+#include <IpUtils.hpp>
 #include <array>
 #include <cmath>
 #include <memory>
 #include <optional>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "ipopt_timers.h"
@@ -16,7 +18,7 @@
 #include "mcdpr/nlp/element_component.h"
 #include "mcdpr/solvers/ipopt_solver.h"
 
-// IPOPT's HSL loader forwards these to the functions InstallLdlAsMa27 registers.
+// IPOPT's HSL loader forwards these to the functions an LdlAsMa27 registers.
 extern "C" {
 void ma27id_(int* icntl, double* cntl);
 void ma27ad_(int* n, int* nz, const int* irn, const int* icn, int* iw, int* liw, int* ikeep,
@@ -80,20 +82,39 @@ Kkt MakeKkt(const KktBlocks& b, double delta_c, unsigned seed) {
   return kkt;
 }
 
+// The triplets of `kkt.dense` again, after a test changed it.
+void RebuildTriplets(Kkt& kkt) {
+  kkt.irn.clear(), kkt.icn.clear(), kkt.values.clear();
+  for (int j = 0; j < kkt.dense.cols(); ++j) {
+    for (int i = j; i < kkt.dense.rows(); ++i) {
+      if (kkt.dense(i, j) == 0 && i != j) continue;
+      kkt.irn.push_back(i + 1), kkt.icn.push_back(j + 1), kkt.values.push_back(kkt.dense(i, j));
+    }
+  }
+}
+
 // The MA27 calling sequence of IPOPT's Ma27TSolverInterface, with its workspace handling.
 struct Ma27Run {
   int iflag = 0, negative = -1, rank = -1;
   std::vector<double> solution;
+  std::optional<std::string> trouble;  // the scope's, after the factorization
 };
 
-Ma27Run Factor(const Kkt& kkt, const Eigen::VectorXd& rhs, bool with_scope = true) {
-  detail::InstallLdlAsMa27();
-  std::optional<detail::KktBlocksScope> scope;
-  if (with_scope) scope.emplace(kkt.blocks);
+enum class Scope { kOwn, kNone };
+
+// Factors in its own solve scope, in none (the entry points installed alone), or in `outer`,
+// with IPOPT's pivot tolerance `pivot_tolerance`.
+Ma27Run Factor(const Kkt& kkt, const Eigen::VectorXd& rhs, Scope mode = Scope::kOwn,
+               detail::LdlSolveScope* outer = nullptr, double pivot_tolerance = 1e-8) {
+  const detail::LdlAsMa27 hook;
+  std::optional<detail::LdlSolveScope> own;
+  if (mode == Scope::kOwn && outer == nullptr) own.emplace(kkt.blocks);
+  detail::LdlSolveScope* scope = outer != nullptr ? outer : own ? &*own : nullptr;
   int n = static_cast<int>(kkt.dense.rows()), nz = static_cast<int>(kkt.values.size());
   std::array<int, 30> icntl{};
   std::array<double, 5> cntl{};
   ma27id_(icntl.data(), cntl.data());
+  cntl[0] = pivot_tolerance;
   int liw = 2 * (2 * nz + 3 * n + 1), nsteps = 0, iflag = 0, maxfrt = 0;
   std::vector<int> iw(liw), ikeep(3 * n), iw1(2 * n);
   std::array<int, 20> info{};
@@ -117,6 +138,7 @@ Ma27Run Factor(const Kkt& kkt, const Eigen::VectorXd& rhs, bool with_scope = tru
       continue;
     }
     run.iflag = info[0], run.negative = info[14], run.rank = info[1];
+    if (scope != nullptr) run.trouble = scope->trouble();
     if (info[0] != 0) return run;
     std::vector<double> w(maxfrt);
     run.solution.assign(rhs.data(), rhs.data() + n);
@@ -156,21 +178,30 @@ TEST(LdlKkt, ReportsTheRankOfASingularSystem) {
   const int c0 = 6;
   kkt.dense.row(c0).setZero();
   kkt.dense.col(c0).setZero();
-  kkt.irn.clear(), kkt.icn.clear(), kkt.values.clear();
-  for (int j = 0; j < kkt.dense.cols(); ++j) {
-    for (int i = j; i < kkt.dense.rows(); ++i) {
-      if (kkt.dense(i, j) == 0 && i != j) continue;
-      kkt.irn.push_back(i + 1), kkt.icn.push_back(j + 1), kkt.values.push_back(kkt.dense(i, j));
-    }
-  }
+  RebuildTriplets(kkt);
   const Ma27Run run = Factor(kkt, Eigen::VectorXd::Ones(kkt.dense.rows()));
   EXPECT_EQ(run.iflag, 3);
   EXPECT_LT(run.rank, kkt.dense.rows());
+  EXPECT_FALSE(run.trouble);  // nothing cancelled: IPOPT regularizes, no hand-over
+}
+
+// A system whose second equality row is the first plus `difference` times a random row.
+Kkt TwinRows(double difference) {
+  Kkt kkt = MakeKkt({8, 3, 2}, 0.0, 4);
+  const int nx = 8, c0 = 8 + 2;  // [x | s | y_c | y_d]
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < nx; ++i) {
+    const double v = kkt.dense(c0, i) + difference * u(rng);
+    kkt.dense(c0 + 1, i) = kkt.dense(i, c0 + 1) = v;
+  }
+  RebuildTriplets(kkt);
+  return kkt;
 }
 
 TEST(LdlKkt, RefusesAMatrixWithoutTheBlocksOfTheNlp) {
   const Kkt kkt = MakeKkt({6, 2, 2}, 0.0, 1);
-  EXPECT_EQ(Factor(kkt, Eigen::VectorXd::Ones(kkt.dense.rows()), false).iflag, -1);
+  EXPECT_EQ(Factor(kkt, Eigen::VectorXd::Ones(kkt.dense.rows()), Scope::kNone).iflag, -1);
   Kkt wrong = kkt;
   wrong.blocks.free_variables += 1;  // not the size of the system
   EXPECT_EQ(Factor(wrong, Eigen::VectorXd::Ones(kkt.dense.rows())).iflag, -1);
@@ -249,6 +280,135 @@ TEST(LdlKkt, IpoptsRestorationPhaseFactorsToo) {
   EXPECT_EQ(SolveWithIpopt(p, mumps).status, SolverStatus::kInfeasible);
 }
 
+TEST(LdlKkt, HandsOverARankDeficientOrNearlyRankDeficientSystem) {
+  // Two equal equality rows (delta_c = 0): singular, and whatever the order a pivot is the
+  // cancellation of the terms of the first row; 1e-12 apart, nonsingular but as bad.
+  for (double difference : {0.0, 1e-12}) {
+    const Kkt kkt = TwinRows(difference);
+    const Ma27Run run = Factor(kkt, Eigen::VectorXd::Ones(kkt.dense.rows()));
+    EXPECT_EQ(run.iflag, -7) << difference;
+    ASSERT_TRUE(run.trouble) << difference;
+    EXPECT_NE(run.trouble->find("below the rounding error"), std::string::npos) << *run.trouble;
+  }
+  // 1e-3 apart: ill-conditioned but sound; LDL keeps it and solves it.
+  const Kkt kkt = TwinRows(1e-3);
+  const Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(kkt.dense.rows(), -1, 2);
+  const Ma27Run run = Factor(kkt, rhs);
+  ASSERT_EQ(run.iflag, 0);
+  EXPECT_FALSE(run.trouble);
+  EXPECT_EQ(run.negative, NegativeEigenvalues(kkt.dense));
+  const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(
+      run.solution.data(), static_cast<Eigen::Index>(run.solution.size()));
+  EXPECT_LT((kkt.dense * x - rhs).norm(), 1e-8 * (1 + x.norm()));
+}
+
+TEST(LdlKkt, HandsOverWhenIpoptAsksForAMoreAccurateFactorization) {
+  const Kkt kkt = MakeKkt({12, 3, 5}, 1e-8, 2);
+  const Eigen::VectorXd rhs = Eigen::VectorXd::Ones(kkt.dense.rows());
+  detail::LdlSolveScope scope(kkt.blocks);
+  EXPECT_EQ(Factor(kkt, rhs, Scope::kOwn, &scope, 1e-8).iflag, 0);
+  EXPECT_EQ(Factor(kkt, rhs, Scope::kOwn, &scope, 1e-8).iflag, 0);
+  // IPOPT raises MA27's pivot tolerance when iterative refinement fails.
+  const Ma27Run raised = Factor(kkt, rhs, Scope::kOwn, &scope, 1e-6);
+  EXPECT_EQ(raised.iflag, -7);
+  ASSERT_TRUE(raised.trouble);
+  EXPECT_NE(raised.trouble->find("iterative refinement"), std::string::npos) << *raised.trouble;
+  // Once refused, the solve stays refused: IPOPT stops and the solver starts again with MUMPS.
+  EXPECT_EQ(Factor(kkt, rhs, Scope::kOwn, &scope, 1e-8).iflag, -7);
+}
+
+// Equality rows a * x = b over free variables (no bounds), and the cost sum_i w_i x_i^2.
+struct LinearRows {
+  static constexpr int kVars = 3;
+  std::vector<std::array<double, 3>> a;
+  std::vector<double> b;
+  int num_elements() const { return 1; }
+  int rows_per_element() const { return static_cast<int>(a.size()); }
+  void Variables(int, int* index) const {
+    for (int i = 0; i < 3; ++i) index[i] = i;
+  }
+  void RowBounds(int, int r, double* lo, double* hi) const { *lo = *hi = b[r]; }
+  template <class T>
+  void Evaluate(int, const T* x, T* out) const {
+    for (std::size_t r = 0; r < a.size(); ++r)
+      out[r] = a[r][0] * x[0] + a[r][1] * x[1] + a[r][2] * x[2];
+  }
+  std::string Label(int, int r) const { return "row " + std::to_string(r); }
+};
+
+struct WeightedSquares {
+  static constexpr int kVars = 3;
+  std::array<double, 3> w;
+  int num_elements() const { return 1; }
+  int rows_per_element() const { return 1; }
+  void Variables(int, int* index) const {
+    for (int i = 0; i < 3; ++i) index[i] = i;
+  }
+  void RowBounds(int, int, double*, double*) const {}
+  template <class T>
+  void Evaluate(int, const T* x, T* out) const {
+    out[0] = w[0] * x[0] * x[0] + w[1] * x[1] * x[1] + w[2] * (x[2] - 2) * (x[2] - 2);
+  }
+  std::string Label(int, int) const { return "cost"; }
+};
+
+nlp::Problem Linear(const LinearRows& rows, const std::array<double, 3>& weights) {
+  nlp::Problem p;
+  p.AddVariables("x", 3);
+  p.AddCost(std::make_unique<nlp::ElementComponent<WeightedSquares>>(
+      "cost", WeightedSquares{weights}, nlp::Sum::kYes));
+  p.AddConstraint(std::make_unique<nlp::ElementComponent<LinearRows>>("rows", rows));
+  return p;
+}
+
+TEST(LdlKkt, AVariableOnlyAnEqualityRowTouchesIsRegularizedNotHandedOver) {
+  // min x2^2 + (x3 - 2)^2 s.t. x1 + x2 = 1: x1 has no curvature and no bound, and its equality
+  // row is its only tie (the key-pose NLP has such variables). LDL meets a zero pivot with
+  // nothing cancelled; IPOPT regularizes and reaches MUMPS's optimum.
+  const nlp::Problem p = Linear({{{1, 1, 0}}, {1}}, {0, 1, 1});
+  SolverOptions mumps;
+  mumps.extra = {{"linear_solver", "mumps"}};
+  const SolverResult ldl = SolveWithIpopt(p, {});
+  const SolverResult reference = SolveWithIpopt(p, mumps);
+  ASSERT_EQ(ldl.status, SolverStatus::kSolved) << ldl.message;
+  ASSERT_EQ(reference.status, SolverStatus::kSolved) << reference.message;
+  EXPECT_EQ(ldl.linear_solver, "ldl");
+  EXPECT_EQ(ldl.hand_over, "");
+  EXPECT_EQ(reference.linear_solver, "mumps");
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(ldl.x[i], reference.x[i], 1e-8);
+  EXPECT_NEAR(ldl.x[0], 1, 1e-8);
+}
+
+TEST(LdlKkt, DependentEqualityRowsHandTheSolveOverToMumps) {
+  // x1 + x2 = 1 twice (once doubled): rank-deficient rows. The solve is MUMPS's own, with the
+  // reason recorded.
+  const nlp::Problem p = Linear({{{1, 1, 0}, {2, 2, 0}, {0, 1, 1}}, {1, 2, 3}}, {1, 1, 1});
+  SolverOptions mumps;
+  mumps.extra = {{"linear_solver", "mumps"}};
+  const SolverResult ldl = SolveWithIpopt(p, {});
+  const SolverResult reference = SolveWithIpopt(p, mumps);
+  ASSERT_EQ(reference.status, SolverStatus::kSolved) << reference.message;
+  EXPECT_EQ(ldl.status, reference.status) << ldl.message;
+  EXPECT_EQ(ldl.linear_solver, "mumps");
+  EXPECT_NE(ldl.hand_over, "");
+  EXPECT_EQ(reference.hand_over, "");
+  ASSERT_EQ(ldl.x.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(ldl.x[i], reference.x[i]);
+  EXPECT_EQ(ldl.iterations, reference.iterations);
+}
+
+TEST(LdlKkt, NoEntryPointIsLeftBehindAfterASolve) {
+  // After mcdpr's own solve, IPOPT's ma27 is what it is without mcdpr: not available in Debian.
+  const nlp::Problem p = Hs71(25);
+  ASSERT_EQ(SolveWithIpopt(p, {}).status, SolverStatus::kSolved);
+  SolverOptions ma27;
+  ma27.extra = {{"linear_solver", "ma27"}};
+  const SolverResult r = SolveWithIpopt(p, ma27);
+  EXPECT_EQ(r.status, SolverStatus::kFailed);
+  EXPECT_EQ(r.message, "Invalid_Option");
+  EXPECT_EQ(r.hand_over, "");  // a user's choice of linear solver is never replaced
+}
+
 double CpuSeconds(int who) {
   rusage usage{};
   EXPECT_EQ(getrusage(who, &usage), 0);
@@ -256,21 +416,40 @@ double CpuSeconds(int who) {
          1e-6 * usage.ru_stime.tv_usec;
 }
 
-TEST(SilencedTimers, ReadZeroInsideAScopeAndTheSystemOutside) {
+TEST(SilencedTimers, IpoptReadsZerosInsideAScopeAndTheProgramNeverDoes) {
   volatile double sink = 0;
   for (int i = 0; i < 20'000'000; ++i) sink = sink + std::sqrt(static_cast<double>(i));
   const double before = CpuSeconds(RUSAGE_SELF);
   EXPECT_GT(before, 0);
+  const double ipopt_before = Ipopt::CpuTime();  // user time, by getrusage through IPOPT's entry
+  EXPECT_GT(ipopt_before, 0);
+  EXPECT_FALSE(detail::TimersRedirected());
   {
     const detail::SilencedTimersScope silenced;
-    EXPECT_EQ(CpuSeconds(RUSAGE_SELF), 0);
-    EXPECT_EQ(CpuSeconds(RUSAGE_THREAD), 0);
-    rusage usage{};
-    EXPECT_EQ(getrusage(RUSAGE_CHILDREN, &usage), 0);  // not IPOPT's: the system answers
+    EXPECT_TRUE(detail::TimersRedirected());
+    EXPECT_EQ(Ipopt::CpuTime(), 0);
+    EXPECT_GE(CpuSeconds(RUSAGE_SELF), before);  // the program's own getrusage is untouched
+    {
+      const detail::SilencedTimersScope nested;
+      EXPECT_EQ(Ipopt::CpuTime(), 0);
+    }
+    EXPECT_TRUE(detail::TimersRedirected());  // the outer scope still lives
+    EXPECT_EQ(Ipopt::CpuTime(), 0);
   }
-  EXPECT_GE(CpuSeconds(RUSAGE_SELF), before);
+  EXPECT_FALSE(detail::TimersRedirected());  // given back
+  EXPECT_GE(Ipopt::CpuTime(), ipopt_before);
   rusage usage{};
   EXPECT_EQ(getrusage(12345, &usage), -1);  // the system call's own error
+}
+
+TEST(SilencedTimers, AnotherThreadInsideNoScopeReadsTheSystem) {
+  volatile double sink = 0;
+  for (int i = 0; i < 20'000'000; ++i) sink = sink + std::sqrt(static_cast<double>(i));
+  const detail::SilencedTimersScope silenced;
+  double other = -1;
+  std::thread([&] { other = Ipopt::CpuTime(); }).join();
+  EXPECT_GT(other, 0);
+  EXPECT_EQ(Ipopt::CpuTime(), 0);
 }
 
 }  // namespace

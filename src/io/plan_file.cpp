@@ -70,8 +70,21 @@ nlohmann::json PlanToJson(const Scenario& s, const Plan& plan) {
   j["solver"] = {{"name", plan.solver.name},
                  {"iterations", plan.solver.iterations},
                  {"wall_time_s", plan.solver.wall_time_s},
-                 {"message", plan.solver.message}};
+                 {"message", plan.solver.message},
+                 {"linear_solver", plan.solver.linear_solver},
+                 {"hand_overs", plan.solver.hand_overs}};
   j["initial_guess"] = plan.initial_guess;
+  if (!plan.starts.empty()) {
+    nlohmann::json starts = nlohmann::json::array();
+    for (const StartSummary& start : plan.starts) {
+      starts.push_back({{"initial_guess", start.initial_guess},
+                        {"status", ToString(start.status)},
+                        {"objective", Finite(start.objective)},
+                        {"iterations", start.iterations},
+                        {"wall_time_s", start.wall_time_s}});
+    }
+    j["starts"] = starts;
+  }
   auto list = [](const std::vector<Violation>& vs) {
     nlohmann::json out = nlohmann::json::array();
     for (const Violation& v : vs) {

@@ -203,7 +203,8 @@ Plan GreedyPlanner::Solve(const Scenario& s, const PlannerOptions& options) cons
   } else {
     message = "walked all " + std::to_string(s.task.steps) + " steps";
   }
-  plan.solver = {"greedy", sweeps, elapsed(), message + " with " + MovesName(levels) + history};
+  plan.solver = {"greedy", sweeps, elapsed(), message + " with " + MovesName(levels) + history,
+                 "",       {}};
   if (!walk.complete) {
     plan.status = PlanStatus::kFailed;
   } else {

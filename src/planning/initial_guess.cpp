@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "mcdpr/model/geometry.h"
 #include "mcdpr/planning/grid_path.h"
@@ -36,10 +38,11 @@ Eigen::VectorXd CarriedFormation(const Eigen::VectorXd& from, const Eigen::Vecto
   return x;
 }
 
-// The key pose at a waypoint: best of the two-node solves from several turned formations.
+// The key pose at a waypoint: the rank-th best of the two-node solves from several turned
+// formations (the carried formation when none converged).
 Eigen::VectorXd KeyPose(const Scenario& s, const WrenchModel& model, const NlpSolver& solver,
                         const SolverOptions& options, const Eigen::VectorXd& previous,
-                        const Eigen::Vector3d& platform, int steps) {
+                        const Eigen::Vector3d& platform, int steps, int rank) {
   TranscriptionSpec spec;
   spec.num_nodes = 2;
   spec.dt = 1.0;
@@ -50,18 +53,40 @@ Eigen::VectorXd KeyPose(const Scenario& s, const WrenchModel& model, const NlpSo
   spec.weight_base_motion = s.planner.weight_base_motion / std::max(1, steps);
   TranscriptionLayout layout;
   const auto problem = BuildTranscription(s, model, spec, &layout);
-  Eigen::VectorXd best = CarriedFormation(previous, platform, 0.0);
-  double best_objective = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<double, Eigen::VectorXd>> converged;  // (objective, key pose)
   for (double degrees : {0.0, 45.0, -45.0, 90.0, -90.0, 180.0}) {
     const Eigen::VectorXd guess = CarriedFormation(previous, platform, degrees * M_PI / 180);
     FillInitialPoint(s, model, layout, {previous, guess}, spec.dt, problem->initial_point());
     const SolverResult r = solver(*problem, options);
-    if (Converged(r.status) && r.objective < best_objective) {
-      best_objective = r.objective;
-      best = NodesOf(layout, r.x.data(), previous)[1];
+    if (Converged(r.status))
+      converged.emplace_back(r.objective, NodesOf(layout, r.x.data(), previous)[1]);
+  }
+  if (converged.empty()) return CarriedFormation(previous, platform, 0.0);
+  // Equal objectives keep the order of the turns, so that the ranking is deterministic.
+  std::stable_sort(converged.begin(), converged.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  return converged[std::min<std::size_t>(rank, converged.size() - 1)].second;
+}
+
+// A base's route from a to b on its grid, passing `side` of the straight line a-b (through a via
+// point beside its middle, half the leg's length away); the straight line when no path exists.
+std::vector<Eigen::Vector2d> Route(const OccupancyGrid& grid, const Eigen::Vector2d& a,
+                                   const Eigen::Vector2d& b, RouteSide side) {
+  const double length = (b - a).norm();
+  constexpr double kShortLeg = 0.1;  // m: a base that hardly moves has no side to choose
+  if (side != RouteSide::kShortest && length > kShortLeg) {
+    const Eigen::Vector2d left(-(b - a).y() / length, (b - a).x() / length);
+    const Eigen::Vector2d via =
+        0.5 * (a + b) + (side == RouteSide::kLeft ? 0.5 : -0.5) * length * left;
+    auto first = grid.ShortestPath(a, via);
+    const auto second = grid.ShortestPath(via, b);
+    if (first && second) {
+      first->insert(first->end(), second->begin() + 1, second->end());
+      return *first;
     }
   }
-  return best;
+  if (auto path = grid.ShortestPath(a, b)) return *path;
+  return {a, b};
 }
 
 }  // namespace
@@ -74,10 +99,33 @@ InitialGuess StraightFormationGuess(const Scenario& s) {
   return guess;
 }
 
+std::string ToString(RouteSide side) {
+  switch (side) {
+    case RouteSide::kShortest:
+      return "shortest";
+    case RouteSide::kLeft:
+      return "left";
+    case RouteSide::kRight:
+      return "right";
+  }
+  return "?";
+}
+
+GuessVariant VariantOfStart(int start) {
+  constexpr RouteSide kSides[] = {RouteSide::kShortest, RouteSide::kLeft, RouteSide::kRight};
+  return {start / 3, kSides[start % 3]};
+}
+
 InitialGuess RoutedGuess(const Scenario& s, const WrenchModel& model, const NlpSolver& solver,
-                         const SolverOptions& options) {
+                         const SolverOptions& options, const GuessVariant& variant) {
   InitialGuess guess = StraightFormationGuess(s);
-  guess.method = "routed: key poses at the waypoints, bases on shortest grid paths";
+  guess.method =
+      variant.formation_rank == 0 && variant.side == RouteSide::kShortest
+          ? "routed: key poses at the waypoints, bases on shortest grid paths"
+          : "routed: key poses of formation rank " + std::to_string(variant.formation_rank) +
+                ", grid paths " +
+                (variant.side == RouteSide::kShortest ? std::string("shortest")
+                                                      : "passing " + ToString(variant.side));
   const int p = s.robot.num_bases();
   std::vector<OccupancyGrid> grids;
   for (int j = 0; j < p; ++j) {
@@ -90,13 +138,12 @@ InitialGuess RoutedGuess(const Scenario& s, const WrenchModel& model, const NlpS
   Eigen::VectorXd previous = StartState(s);
   for (std::size_t k = 1; k < keys.size(); ++k) {
     const int n0 = keys[k - 1].first, n1 = keys[k].first;
-    const Eigen::VectorXd key =
-        KeyPose(s, model, solver, options, previous, keys[k].second, n1 - n0);
+    const Eigen::VectorXd key = KeyPose(s, model, solver, options, previous, keys[k].second,
+                                        n1 - n0, variant.formation_rank);
     for (int j = 0; j < p; ++j) {
       const Eigen::Vector2d a = Config::BaseOf(previous, j), b = Config::BaseOf(key, j);
-      const auto route = grids[j].ShortestPath(a, b);
       const std::vector<Eigen::Vector2d> points =
-          ResampleByArcLength(route ? *route : std::vector<Eigen::Vector2d>{a, b}, n1 - n0 + 1);
+          ResampleByArcLength(Route(grids[j], a, b, variant.side), n1 - n0 + 1);
       for (int i = n0; i <= n1; ++i) Config::BaseOf(guess.nodes[i], j) = points[i - n0];
     }
     previous = key;

@@ -1,5 +1,11 @@
 #include "mcdpr/planning/transcription_planner.h"
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <thread>
+
 #include "../common/format.h"
 #include "mcdpr/planning/drive_transcription.h"
 #include "mcdpr/planning/initial_guess.h"
@@ -102,7 +108,61 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
     plan.violations.insert(plan.violations.begin(), unreachable.begin(), unreachable.end());
     return plan;
   }
+  const int starts = options.warm_start   ? 1
+                     : options.starts > 0 ? options.starts
+                                          : DefaultStarts(formulation_);
+  if (starts == 1) return SolveStart(s, model, options, 0, true);
 
+  // Each start writes only its own slot and every solve is deterministic, so the choice below
+  // sees the same plans whatever the number of threads and the order they finish in.
+  std::vector<Plan> plans(starts);
+  std::vector<std::exception_ptr> errors(starts);
+  std::atomic<int> next{0};
+  const auto work = [&] {
+    for (int k = next++; k < starts; k = next++) {
+      try {
+        const auto begin = std::chrono::steady_clock::now();
+        plans[k] = SolveStart(s, model, options, k, false);
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        plans[k].starts = {{k, plans[k].initial_guess, plans[k].status, plans[k].objective,
+                            plans[k].solver.iterations, wall}};
+        if (options.on_start) options.on_start(plans[k].starts[0]);
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min(std::max(1, options.threads), starts); ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  int best = 0;
+  for (int k = 1; k < starts; ++k) {
+    const bool better = Planned(plans[k].status) && (!Planned(plans[best].status) ||
+                                                     plans[k].objective < plans[best].objective);
+    if (better) best = k;
+  }
+  std::vector<StartSummary> summaries;
+  for (const Plan& p : plans) summaries.push_back(p.starts[0]);
+  Plan plan = std::move(plans[best]);
+  plan.starts = std::move(summaries);
+  return plan;
+}
+
+Plan TranscriptionPlanner::SolveStart(const Scenario& s, const WrenchModel& model,
+                                      const PlannerOptions& options, int start,
+                                      bool report_iterations) const {
+  // Every solve of this start goes through here, so that its plan records each hand-over.
+  std::vector<std::string> hand_overs;
+  const NlpSolver solver = [this, &hand_overs](const nlp::Problem& p, const SolverOptions& o) {
+    SolverResult r = solver_(p, o);
+    if (!r.hand_over.empty()) hand_overs.push_back(r.hand_over);
+    return r;
+  };
   TranscriptionSpec spec = TaskSpec(s);
   spec.tightening = options.tightening;
   TranscriptionLayout layout;
@@ -121,7 +181,7 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
     quiet.extra = options.solver.extra;
     quiet.tolerance = kKeyPoseTolerance;
     quiet.on_iteration = [&options](const IterationInfo&) { return !options.stopped(); };
-    guess = RoutedGuess(s, model, solver_, quiet);
+    guess = RoutedGuess(s, model, solver, quiet, VariantOfStart(start));
   }
   if (drive) {
     FillDriveInitialPoint(s, model, drive_layout, guess.nodes, options.warm_start_drive,
@@ -137,11 +197,12 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
   // against 207, 3.6 s against 12.6 s; docs/benchmarks.md). The paper's NLP is the other way round.
   if (!solve_options.hessian)
     solve_options.hessian = drive ? Hessian::kLimitedMemory : Hessian::kExact;
-  solve_options.on_iteration = [&options](const IterationInfo& it) {
-    const bool go_on = !options.on_iteration || options.on_iteration(it);
+  if (options.warm_start) solve_options.warm_multipliers = options.warm_start_multipliers;
+  solve_options.on_iteration = [&options, report_iterations](const IterationInfo& it) {
+    const bool go_on = !report_iterations || !options.on_iteration || options.on_iteration(it);
     return go_on && !options.stopped();
   };
-  const SolverResult result = solver_(*problem, solve_options);
+  const SolverResult result = solver(*problem, solve_options);
 
   std::vector<Eigen::VectorXd> nodes = guess.nodes;
   if (!result.x.empty())
@@ -149,9 +210,11 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
                   : NodesOf(layout, result.x.data(), spec.start);
   Plan plan = MakePlan(s, model, nodes);
   if (drive && !result.x.empty()) plan.drive = DriveRatesOf(drive_layout, result.x.data());
+  plan.multipliers = result.multipliers;
   plan.planner = name();
   plan.initial_guess = guess.method;
-  plan.solver = {result.solver, result.iterations, result.wall_time_s, result.message};
+  plan.solver = {result.solver,  result.iterations,    result.wall_time_s,
+                 result.message, result.linear_solver, hand_overs};
   plan.status = StatusOf(result.status, plan.violations.empty());
   if (!drive && !Planned(plan.status) && !Converged(result.status)) {
     // Stopped early (a limit, an interruption, a failure) on an iterate that breaks a constraint:

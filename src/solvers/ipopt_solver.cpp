@@ -41,9 +41,16 @@ class ProblemAdapter : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool,
-                          Number*) override {
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_l, Number* z_u,
+                          Index m, bool init_lambda, Number* lambda) override {
     if (init_x) std::copy_n(problem_.initial_point().begin(), n, x);
+    const Multipliers& warm = options_.warm_multipliers;
+    if (init_z || init_lambda) {
+      if (!warm.Fit(n, m)) return false;  // Configure asks for them only when they fit
+      if (init_z) std::copy(warm.lower.begin(), warm.lower.end(), z_l);
+      if (init_z) std::copy(warm.upper.begin(), warm.upper.end(), z_u);
+      if (init_lambda) std::copy(warm.constraints.begin(), warm.constraints.end(), lambda);
+    }
     return true;
   }
 
@@ -99,10 +106,15 @@ class ProblemAdapter : public Ipopt::TNLP {
     return true;
   }
 
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
-                         const Number*, Index, const Number*, const Number*, Number obj_value,
-                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_l,
+                         const Number* z_u, Index m, const Number*, const Number* lambda,
+                         Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
     if (x != nullptr) result_.x.assign(x, x + n);
+    if (x != nullptr && z_l != nullptr && z_u != nullptr && lambda != nullptr) {
+      result_.multipliers = {std::vector<double>(z_l, z_l + n), std::vector<double>(z_u, z_u + n),
+                             std::vector<double>(lambda, lambda + m)};
+    }
     result_.objective = obj_value;
   }
 
@@ -180,6 +192,15 @@ bool UsesLdl(const SolverOptions& options) {
   return !HasOption(options, "linear_solver") && !HasOption(options, "fixed_variable_treatment");
 }
 
+// The linear solver IPOPT is told to use (its default when none).
+std::string LinearSolverOption(const SolverOptions& options) {
+  std::string name = "mumps";
+  for (const auto& [key, value] : options.extra) {
+    if (key == "linear_solver") name = value;
+  }
+  return name;
+}
+
 // The blocks of the KKT systems IPOPT will factor: fixed variables are removed (IPOPT's
 // fixed_variable_treatment=make_parameter), rows with equal bounds are equalities.
 detail::KktBlocks BlocksOf(const nlp::Problem& problem) {
@@ -195,8 +216,16 @@ detail::KktBlocks BlocksOf(const nlp::Problem& problem) {
   return blocks;
 }
 
-// Applies the options; returns what IPOPT rejected, or "" when all were taken.
-std::string Configure(Ipopt::IpoptApplication& app, const SolverOptions& options) {
+// How far IPOPT pushes a warm start into the interior of its bounds, relative and absolute.
+// Measured on the paper formulation's motion repairs (docs/benchmarks.md): 1e-2 keeps the repairs
+// of scenario 1 at 6 and its final solve at 13 iterations (16 without the multipliers); 1e-3 and
+// below let a repair end elsewhere, and scenario 1 then needs all 12 and stays infeasible.
+constexpr double kWarmPush = 1e-2;
+
+// Applies the options; returns what IPOPT rejected, or "" when all were taken. `warm_start`:
+// the solve starts from options.warm_multipliers.
+std::string Configure(Ipopt::IpoptApplication& app, const SolverOptions& options,
+                      bool warm_start = false) {
   // IPOPT reports rejected options on its console journal; mcdpr reports them itself.
   if (options.print_level == 0) app.Jnlst()->DeleteAllJournals();
   Ipopt::OptionsList& o = *app.Options();
@@ -210,7 +239,6 @@ std::string Configure(Ipopt::IpoptApplication& app, const SolverOptions& options
     // The sparse LDL' of ldl_kkt_solver.h behind IPOPT's MA27 interface: about ten times
     // faster than MUMPS on the planner's KKT systems (docs/benchmarks.md). Its workspace sizes
     // are exact, so IPOPT's safety factors of 5 would only waste memory.
-    detail::InstallLdlAsMa27();
     o.SetStringValue("linear_solver", "ma27");
     o.SetNumericValue("ma27_la_init_factor", 1.0);
     o.SetNumericValue("ma27_liw_init_factor", 1.0);
@@ -221,6 +249,16 @@ std::string Configure(Ipopt::IpoptApplication& app, const SolverOptions& options
   if (options.print_level >= 5) o.SetStringValue("print_timing_statistics", "yes");
   if (options.hessian == Hessian::kLimitedMemory)
     o.SetStringValue("hessian_approximation", "limited-memory");
+  if (warm_start) {
+    // The primal point and the multipliers of a nearby solve: start from both instead of
+    // estimating the multipliers afresh.
+    o.SetStringValue("warm_start_init_point", "yes");
+    o.SetNumericValue("warm_start_bound_push", kWarmPush);
+    o.SetNumericValue("warm_start_bound_frac", kWarmPush);
+    o.SetNumericValue("warm_start_slack_bound_push", kWarmPush);
+    o.SetNumericValue("warm_start_slack_bound_frac", kWarmPush);
+    o.SetNumericValue("warm_start_mult_bound_push", kWarmPush);
+  }
   for (const auto& [key, value] : options.extra) {
     // The value is read as the type IPOPT registered for the option, so that "60" is a number
     // for max_cpu_time and an integer for max_iter; an unknown option is rejected by IPOPT.
@@ -252,7 +290,11 @@ std::string ValidateIpoptOptions(const SolverOptions& options) {
   return Configure(*app, quiet);
 }
 
-SolverResult SolveWithIpopt(const nlp::Problem& problem, const SolverOptions& options) {
+namespace {
+
+// One IPOPT solve. With LDL, `trouble` receives why a factorization was refused, if one was.
+SolverResult SolveOnce(const nlp::Problem& problem, const SolverOptions& options,
+                       std::optional<std::string>& trouble) {
   SolverResult result;
   result.solver = "ipopt";
   const std::string invalid = options.Validate();
@@ -262,7 +304,9 @@ SolverResult SolveWithIpopt(const nlp::Problem& problem, const SolverOptions& op
   }
   const auto start = Clock::now();
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  if (const std::string bad = Configure(*app, options); !bad.empty()) {
+  const bool warm =
+      options.warm_multipliers.Fit(problem.num_variables(), problem.num_constraints());
+  if (const std::string bad = Configure(*app, options, warm); !bad.empty()) {
     result.message = bad;
     return result;
   }
@@ -271,11 +315,13 @@ SolverResult SolveWithIpopt(const nlp::Problem& problem, const SolverOptions& op
     return result;
   }
   Ipopt::SmartPtr<ProblemAdapter> adapter = new ProblemAdapter(problem, options, result);
-  std::optional<detail::KktBlocksScope> blocks;  // only LDL reads them
-  if (UsesLdl(options)) blocks.emplace(BlocksOf(problem));
+  std::optional<detail::LdlSolveScope> ldl;
+  if (UsesLdl(options)) ldl.emplace(BlocksOf(problem));
+  result.linear_solver = ldl ? "ldl" : LinearSolverOption(options);
   std::optional<detail::SilencedTimersScope> silenced;
   if (!HasOption(options, "max_cpu_time")) silenced.emplace();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(adapter);
+  if (ldl) trouble = ldl->trouble();
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
   result.message = ReturnName(status);
   if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); IsValid(stats)) {
@@ -306,6 +352,35 @@ SolverResult SolveWithIpopt(const nlp::Problem& problem, const SolverOptions& op
       result.status = SolverStatus::kFailed;
       break;
   }
+  return result;
+}
+
+}  // namespace
+
+SolverResult SolveWithIpopt(const nlp::Problem& problem, const SolverOptions& options) {
+  const auto start = Clock::now();
+  std::optional<std::string> trouble;
+  SolverResult result = SolveOnce(problem, options, trouble);
+  // LDL does not pivot: where its factors cannot be trusted, or IPOPT could not step with them,
+  // the solve is done again from the start with MUMPS, so that the result is MUMPS's own.
+  if (!trouble && result.linear_solver == "ldl" && result.message == "Error_In_Step_Computation")
+    trouble = "IPOPT could not compute a step with LDL's factors (Error_In_Step_Computation)";
+  if (!trouble || result.status == SolverStatus::kInterrupted) return result;
+  SolverOptions mumps = options;
+  mumps.extra.emplace_back("linear_solver", "mumps");
+  const double spent = std::chrono::duration<double>(Clock::now() - start).count();
+  if (options.time_limit_s > 0) {
+    if (spent >= options.time_limit_s) {
+      result.status = SolverStatus::kTimeLimit;
+      result.message = "time limit reached (LDL refused a system: " + *trouble + ")";
+      return result;
+    }
+    mumps.time_limit_s = options.time_limit_s - spent;
+  }
+  std::optional<std::string> unused;
+  result = SolveOnce(problem, mumps, unused);
+  result.hand_over = *trouble;
+  result.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
 }
 

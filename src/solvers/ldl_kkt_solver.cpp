@@ -3,10 +3,15 @@
 #include <HSLLoader.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <climits>
 #include <cmath>
 #include <mutex>
+#include <optional>
+#include <string>
 #include <vector>
+
+#include "../common/format.h"
 
 extern "C" {
 #include <suitesparse/camd.h>
@@ -16,7 +21,7 @@ extern "C" {
 namespace mcdpr::detail {
 namespace {
 
-thread_local const KktBlocks* t_blocks = nullptr;
+thread_local LdlSolveScope* t_scope = nullptr;
 
 // MA27's error codes as IPOPT reads them (INFO(1)).
 constexpr int kBadOrder = -1;    // N < 1, or the matrix is not one of IPOPT's augmented systems
@@ -26,6 +31,14 @@ constexpr int kRealsTooSmall = -4;
 // INFO(2) then holds the number of pivots before the first zero or non-finite one (MA27's rank;
 // IPOPT only prints it).
 constexpr int kSingular = 3;
+// Not one of MA27's codes: IPOPT treats it as a fatal error of the factorization and stops; the
+// solve is then done again with MUMPS (LdlSolveScope::trouble).
+constexpr int kHandOver = -7;
+
+// A pivot below this fraction of the terms it is the sum of is within a few roundings of them:
+// its value and its sign are noise. (The planner's factorizations on the bundled scenarios keep
+// at least 7e-15, 32 roundings; docs/reliability.md.)
+constexpr double kCancellation = 4 * DBL_EPSILON;
 
 // Where the factorization keeps its arrays inside the two workspaces IPOPT owns (IW: integers,
 // A: reals), so that nothing outlives IPOPT's solver object. A[0, nz) holds IPOPT's values.
@@ -57,9 +70,9 @@ struct Workspace {
 // slack is not tied to its inequality row alone (a layout this code does not know).
 std::vector<int> OrderingSets(int n, const std::vector<int>& col_ptr,
                               const std::vector<int>& row_idx) {
-  if (t_blocks == nullptr) return {};
-  const long primal = t_blocks->free_variables, mc = t_blocks->equalities,
-             md = t_blocks->inequalities;
+  if (t_scope == nullptr) return {};
+  const long primal = t_scope->blocks().free_variables, mc = t_scope->blocks().equalities,
+             md = t_scope->blocks().inequalities;
   if (n != primal + 2 * md + mc) return {};
   std::vector<int> sets(n, 1);
   for (long t = 0; t < md; ++t) {
@@ -83,7 +96,7 @@ std::vector<int> OrderingSets(int n, const std::vector<int>& col_ptr,
 // equalities (each node linked to the next): 0.9 s a factorization for 15 000 rows.
 bool ConstrainedOrder(int n, const std::vector<int>& col_ptr, const std::vector<int>& row_idx,
                       const std::vector<int>& sets, int* ikeep) {
-  const long primal = t_blocks->free_variables;
+  const long primal = t_scope->blocks().free_variables;
   constexpr int kNone = -1;
   std::vector<int> equalities_of(primal, 0);  // equality rows touching each variable
   std::vector<int> rows;
@@ -217,15 +230,49 @@ void Ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*
   *iflag = 0;
 }
 
+// Why the factorization P A P' = L D L' cannot be trusted, or empty. `magnitude` holds |a_kk| of
+// P A P' and becomes the size of the terms each pivot is the sum of: d_k = a_kk - sum_j L_kj^2 d_j.
+// `l_count`: the entries of each column of L computed so far (rows up to `rank` are complete).
+std::optional<std::string> Unsound(int n, int rank, const int* l_ptr, const int* l_count,
+                                   const int* l_idx, const double* l_values, const double* d,
+                                   double* magnitude) {
+  for (int j = 0; j < rank; ++j) {
+    for (int q = l_ptr[j]; q < l_ptr[j] + l_count[j]; ++q)
+      magnitude[l_idx[q]] += l_values[q] * l_values[q] * std::abs(d[j]);
+  }
+  for (int k = 0; k < std::min(rank + 1, n); ++k) {
+    const double pivot = k < rank ? d[k] : 0.0;
+    if (!std::isfinite(pivot) || !std::isfinite(magnitude[k]))
+      return "pivot " + std::to_string(k + 1) + " of " + std::to_string(n) + " is not finite";
+    if (std::abs(pivot) < kCancellation * magnitude[k]) {
+      return "pivot " + std::to_string(k + 1) + " of " + std::to_string(n) + " (" +
+             FormatNumber(pivot, 3) + ", from terms of size " + FormatNumber(magnitude[k], 3) +
+             ") is below the rounding error of the terms it is the sum of";
+    }
+  }
+  return std::nullopt;
+}
+
 // Numerical factorization: P A P' = L D L' with the analysis' ordering; INFO(15) the number of
-// negative pivots, INFO(1) = 3 at a zero or non-finite pivot. The compressed columns and the
-// symbolic factorization are formed again at each call: IPOPT replaces IW after the analysis,
-// and rebuilding them costs a fraction of the numerical factorization.
+// negative pivots, INFO(1) = 3 at a zero pivot with nothing cancelled, kHandOver when the factors
+// cannot be trusted (see the header). The compressed columns and the symbolic factorization are
+// formed again at each call: IPOPT replaces IW after the analysis, and rebuilding them costs a
+// fraction of the numerical factorization.
 void Ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double* a, ipfint* la,
             ipfint* iw, ipfint* liw, ipfint* ikeep, ipfint*, ipfint* maxfrt, ipfint* iw1, ipfint*,
-            double*, ipfint* info) {
+            double* cntl, ipfint* info) {
   std::fill_n(info, 20, 0);
   const int n = *N, nz = *NZ;
+  if (t_scope == nullptr) {
+    info[0] = kBadOrder;
+    return;
+  }
+  if (t_scope->AsksForMoreAccuracy(cntl[0]))
+    t_scope->Refuse("IPOPT's iterative refinement did not bring the residual down");
+  if (t_scope->trouble()) {
+    info[0] = kHandOver;
+    return;
+  }
   // Whether the workspaces hold `w`; else MA27's request for more (IPOPT grows them and calls
   // again).
   auto fits = [&](const Workspace& w) {
@@ -253,15 +300,28 @@ void Ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double*
   iw[0] = nz;
   iw[1] = static_cast<int>(w.lnz);
   double* d = a + w.diagonal();
+  double* l_values = a + w.l_values();
   const int rank =
-      ldl_numeric(n, col_ptr, row_idx, col_values, l_ptr, parent, l_count, iw + w.l_idx(),
-                  a + w.l_values(), d, a + w.work(), iw + w.pattern(), flag, perm, inverse);
-  int negative = 0, finite = 0;
-  while (finite < rank && std::isfinite(d[finite])) negative += d[finite++] < 0;
+      ldl_numeric(n, col_ptr, row_idx, col_values, l_ptr, parent, l_count, iw + w.l_idx(), l_values,
+                  d, a + w.work(), iw + w.pattern(), flag, perm, inverse);
+  double* magnitude = a + w.work();  // the solve's work array, free until then
+  for (int j = 0; j < n; ++j) {
+    double diagonal = 0;
+    for (int q = col_ptr[j]; q < col_ptr[j + 1]; ++q)
+      if (row_idx[q] == j) diagonal += col_values[q];
+    magnitude[inverse[j]] = std::abs(diagonal);
+  }
+  if (auto why = Unsound(n, rank, l_ptr, l_count, iw + w.l_idx(), l_values, d, magnitude)) {
+    t_scope->Refuse(*std::move(why));
+    info[0] = kHandOver;
+    return;
+  }
+  int negative = 0;
+  for (int k = 0; k < rank; ++k) negative += d[k] < 0;
   info[14] = negative;
   info[8] = static_cast<int>(w.lnz + n);
   info[9] = static_cast<int>(w.ints());
-  if (finite < n) info[0] = kSingular, info[1] = finite;
+  if (rank < n) info[0] = kSingular, info[1] = rank;
   *maxfrt = n;  // IPOPT hands the solve a work array of this length
 }
 
@@ -283,15 +343,34 @@ void Ma27cd(ipfint* N, double* a, ipfint*, ipfint* iw, ipfint*, double* work, ip
 
 }  // namespace
 
-void InstallLdlAsMa27() {
-  static std::once_flag once;
-  std::call_once(once, [] { LSL_setMA27(&Ma27ad, &Ma27bd, &Ma27cd, &Ma27id); });
+namespace {
+std::mutex g_hook_mutex;
+int g_hooks = 0;  // LdlAsMa27 objects alive
+}  // namespace
+
+LdlAsMa27::LdlAsMa27() {
+  const std::lock_guard lock(g_hook_mutex);
+  if (g_hooks++ == 0) LSL_setMA27(&Ma27ad, &Ma27bd, &Ma27cd, &Ma27id);
 }
 
-KktBlocksScope::KktBlocksScope(const KktBlocks& blocks) : blocks_(blocks), previous_(t_blocks) {
-  t_blocks = &blocks_;
+LdlAsMa27::~LdlAsMa27() {
+  const std::lock_guard lock(g_hook_mutex);
+  if (--g_hooks == 0) LSL_setMA27(nullptr, nullptr, nullptr, nullptr);
 }
 
-KktBlocksScope::~KktBlocksScope() { t_blocks = previous_; }
+LdlSolveScope::LdlSolveScope(const KktBlocks& blocks) : blocks_(blocks), previous_(t_scope) {
+  t_scope = this;
+}
+
+LdlSolveScope::~LdlSolveScope() { t_scope = previous_; }
+
+void LdlSolveScope::Refuse(std::string reason) {
+  if (!trouble_) trouble_ = std::move(reason);
+}
+
+bool LdlSolveScope::AsksForMoreAccuracy(double tolerance) {
+  if (first_tolerance_ < 0) first_tolerance_ = tolerance;
+  return tolerance > first_tolerance_;
+}
 
 }  // namespace mcdpr::detail

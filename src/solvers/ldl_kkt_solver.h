@@ -9,11 +9,22 @@
 // [x | s | y_c | y_d] (free variables, slacks of the inequality rows, equality rows, inequality
 // rows). The ordering eliminates every slack first (pivot Sigma_s + delta_w > 0), which leaves
 // each inequality row with the negative pivot -delta_c - 1 / (Sigma_s + delta_w); the free
-// variables and inequality rows follow in fill-reducing order, and the equality rows come last,
-// once the variables they tie are gone (their own diagonal is -delta_c, often zero). The signs of
-// D give the inertia IPOPT asks for (Sylvester's law); IPOPT's iterative refinement corrects the
-// rounding of small pivots late in a solve.
+// variables and inequality rows follow in fill-reducing order, and each equality row comes right
+// after a variable it ties (its own diagonal is -delta_c, often zero). The signs of D give the
+// inertia IPOPT asks for (Sylvester's law).
+//
+// How it cannot fail silently: a factorization is refused, and the solve must be done again with
+// MUMPS (which pivots), when a pivot is not finite, when a pivot is within a few roundings of the
+// terms it is the sum of (|d_k| < 4 eps (|a_kk| + sum_j L_kj^2 |d_j|): its value and sign are
+// noise, as in a rank-deficient or nearly rank-deficient system), or when IPOPT asks for a more
+// accurate factorization (it raises MA27's pivot tolerance when iterative refinement does not
+// bring the residual down). A pivot that is exactly zero with nothing cancelled (a variable
+// the Lagrangian does not curve, before the equality row it ties) is reported as singular, as
+// MA27 does; IPOPT then regularizes the system.
 #pragma once
+
+#include <optional>
+#include <string>
 
 namespace mcdpr::detail {
 
@@ -26,22 +37,42 @@ struct KktBlocks {
   int inequalities = 0;
 };
 
-// Points IPOPT's MA27 entry points (`linear_solver=ma27`) at the LDL factorization. Idempotent
-// and thread-safe; call before IpoptApplication::Initialize.
-void InstallLdlAsMa27();
-
-// The MA27 interface carries no user data: while a scope lives, factorizations on its thread
-// read the blocks of the NLP being solved from it. Scopes nest.
-class KktBlocksScope {
+// While one lives (on any thread), IPOPT's MA27 entry points are the LDL factorization; when the
+// last one ends they are unset again, so that a later `linear_solver=ma27` meets IPOPT's own
+// "not available" instead of a factorization without its blocks. Thread-safe.
+class LdlAsMa27 {
  public:
-  explicit KktBlocksScope(const KktBlocks& blocks);
-  ~KktBlocksScope();
-  KktBlocksScope(const KktBlocksScope&) = delete;
-  KktBlocksScope& operator=(const KktBlocksScope&) = delete;
+  LdlAsMa27();
+  ~LdlAsMa27();
+  LdlAsMa27(const LdlAsMa27&) = delete;
+  LdlAsMa27& operator=(const LdlAsMa27&) = delete;
+};
+
+// One IPOPT solve with LDL on this thread: the MA27 interface carries no user data, so the
+// factorizations read the blocks of the NLP from the innermost scope of their thread, and report
+// there why they refused a system. Scopes nest.
+class LdlSolveScope {
+ public:
+  explicit LdlSolveScope(const KktBlocks& blocks);
+  ~LdlSolveScope();
+  LdlSolveScope(const LdlSolveScope&) = delete;
+  LdlSolveScope& operator=(const LdlSolveScope&) = delete;
+
+  const KktBlocks& blocks() const { return blocks_; }
+  // Why a factorization was refused (the first reason); empty while LDL was sound. Once set,
+  // every later factorization of the scope is refused too, so IPOPT stops.
+  const std::optional<std::string>& trouble() const { return trouble_; }
+  void Refuse(std::string reason);
+  // IPOPT raises the pivot tolerance it passes when it wants a more accurate factorization.
+  // Returns whether `tolerance` is larger than the first one the scope saw.
+  bool AsksForMoreAccuracy(double tolerance);
 
  private:
+  LdlAsMa27 hook_;
   KktBlocks blocks_;
-  const KktBlocks* previous_;
+  LdlSolveScope* previous_;
+  std::optional<std::string> trouble_;
+  double first_tolerance_ = -1;
 };
 
 }  // namespace mcdpr::detail

@@ -108,6 +108,7 @@ MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
                               int max_refinements, int max_repairs) {
   Scenario task = scenario;
   PlannerOptions opts = options;
+  std::vector<StartSummary> first_starts;
   if (max_repairs > 0 && opts.tightening.empty() && !planner.PlansTheMotion())
     opts.tightening = EndRamp(task);
   for (int refinement = 0;; ++refinement) {
@@ -115,6 +116,9 @@ MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
     PlanStatus first_status = PlanStatus::kFailed;
     for (int repair = 0;; ++repair) {
       Plan plan = planner.Solve(task, opts);
+      // The later solves are warm starts of the first: its starts stay on the record.
+      if (plan.starts.empty()) plan.starts = first_starts;
+      if (first_starts.empty()) first_starts = plan.starts;
       plan.refinements = refinement;
       plan.repairs = repair;
       // Stopped: the caller discards the run, so no motion is profiled.
@@ -138,6 +142,7 @@ MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
         break;
       opts.warm_start = best->plan.nodes;
       opts.warm_start_drive = best->plan.drive;
+      opts.warm_start_multipliers = best->plan.multipliers;
     }
     if (best->plan.motion_violations.empty() || refinement == max_refinements) return *best;
     // Twice as fine, warm-started from the motion at the new node times.
@@ -161,6 +166,7 @@ MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
       }
     }
     opts.warm_start = start;
+    opts.warm_start_multipliers = {};  // another NLP: N has doubled
     opts.tightening = {};
   }
 }

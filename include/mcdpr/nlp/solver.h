@@ -28,6 +28,19 @@ enum class Hessian {
 
 std::string ToString(Hessian hessian);  // "exact", "limited-memory"
 
+// The multipliers of a solve: of the variables' lower and upper bounds (num_variables() each) and
+// of the constraints (num_constraints()).
+struct Multipliers {
+  std::vector<double> lower, upper, constraints;
+  bool empty() const { return lower.empty(); }
+  // Whether they fit a problem of these sizes.
+  bool Fit(int variables, int constraints_count) const {
+    return static_cast<int>(lower.size()) == variables &&
+           static_cast<int>(upper.size()) == variables &&
+           static_cast<int>(constraints.size()) == constraints_count;
+  }
+};
+
 struct SolverOptions {
   double tolerance = 1e-8;             // IPOPT tol
   double constraint_tolerance = 1e-8;  // IPOPT constr_viol_tol
@@ -41,6 +54,10 @@ struct SolverOptions {
   std::vector<std::pair<std::string, std::string>> extra;
   // Called after every iteration; returning false stops the solve (status kInterrupted).
   std::function<bool(const IterationInfo&)> on_iteration;
+  // A warm start's multipliers (of an earlier solve of a problem of the same sizes): the solver
+  // starts from them and the problem's initial point instead of estimating them. Ignored when
+  // they do not fit the problem.
+  Multipliers warm_multipliers;
 
   // Empty when valid, else what is wrong.
   std::string Validate() const;
@@ -67,10 +84,15 @@ struct SolverResult {
   std::string solver;  // which solver answered
   SolverStatus status = SolverStatus::kFailed;
   std::string message;  // IPOPT's return status name
+  // The linear solver of the KKT systems ("ldl", or IPOPT's name, e.g. "mumps"), and why the
+  // solve left LDL for MUMPS when it did (empty otherwise): the result is then MUMPS's solve.
+  std::string linear_solver;
+  std::string hand_over;
   int iterations = 0;
   double wall_time_s = 0;
   double objective = 0;
-  std::vector<double> x;  // the last iterate (empty if IPOPT returned none)
+  std::vector<double> x;    // the last iterate (empty if IPOPT returned none)
+  Multipliers multipliers;  // at x (empty with x)
 };
 
 // A solver: the planner receives one, so the core library does not depend on IPOPT.

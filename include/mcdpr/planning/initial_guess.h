@@ -9,6 +9,10 @@
 //     tried from the carried formation and from it turned about the platform;
 //  2. routes: each base goes from key pose to key pose along its shortest collision-free path
 //     on the floor grid (grid_path.h), at constant speed over the steps in between.
+// Its variants, one per start of the planner, differ in what decides the basin IPOPT lands in:
+// which of the turned formations each key pose comes from, and which side of the straight line
+// between two key poses each route passes (through a via point beside the line's middle, so
+// that routes go round the other side of an obstacle wall).
 #pragma once
 
 #include <string>
@@ -27,7 +31,24 @@ struct InitialGuess {
 
 InitialGuess StraightFormationGuess(const Scenario& scenario);
 
+enum class RouteSide {
+  kShortest,  // the shortest path
+  kLeft,      // through a point left of the straight line (seen from the leg's start)
+  kRight,
+};
+std::string ToString(RouteSide side);  // "shortest", "left", "right"
+
+struct GuessVariant {
+  // The key pose from the formation_rank-th best of the turned formations at each waypoint
+  // (the best available when fewer converged).
+  int formation_rank = 0;
+  RouteSide side = RouteSide::kShortest;
+};
+// Start 0 is {0, shortest}; then {0, left}, {0, right}, {1, shortest}, ...
+GuessVariant VariantOfStart(int start);
+
 InitialGuess RoutedGuess(const Scenario& scenario, const WrenchModel& model,
-                         const NlpSolver& solver, const SolverOptions& options);
+                         const NlpSolver& solver, const SolverOptions& options,
+                         const GuessVariant& variant = {});
 
 }  // namespace mcdpr

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mcdpr/model/scenario.h"
+#include "mcdpr/nlp/solver.h"
 #include "mcdpr/wrench/wrench_model.h"
 
 namespace mcdpr {
@@ -74,6 +75,19 @@ struct SolverSummary {
   int iterations = 0;
   double wall_time_s = 0;
   std::string message;
+  std::string linear_solver;  // of the main solve ("ldl", "mumps"; empty: none)
+  // Why each solve of the plan (key poses included) that LDL refused was done again with MUMPS.
+  std::vector<std::string> hand_overs;
+};
+
+// One start of a multi-start plan: how it was started and where its solve ended.
+struct StartSummary {
+  int index = 0;  // 0-based; start 0 is the single start's guess
+  std::string initial_guess;
+  PlanStatus status = PlanStatus::kFailed;
+  double objective = 0;  // Eq. (13) with the exact margins
+  int iterations = 0;
+  double wall_time_s = 0;  // the start's guess and solve
 };
 
 struct Plan {
@@ -101,6 +115,10 @@ struct Plan {
   std::vector<Violation> warnings;  // reported, not constraints (cables crossing furniture)
   int refinements = 0;              // times N was doubled to repair the motion
   int repairs = 0;                  // times the nodes were planned again with tightened bounds
+  // Every start of the first solve, when it had several (the plan continues the best one).
+  std::vector<StartSummary> starts;
+  // The main solve's multipliers, for a warm start of the same NLP (not in the plan file).
+  Multipliers multipliers;
 };
 
 // Eq. (13) at the nodes: -k1 sum_{i>=2} mu_i + k2 sum_{i>=2} sum_j |b_j,i - b_j,i-1|^2.

@@ -31,10 +31,23 @@ struct PlannerOptions {
   std::optional<std::vector<Eigen::VectorXd>> warm_start;
   // With a warm start: the rates of a differential-drive plan (Plan::drive), or empty.
   std::vector<DriveNode> warm_start_drive;
-  // Progress of the main solve (iteration, objective, violation); return false to stop.
+  // With a warm start: the multipliers of the solve that gave it (Plan::multipliers), when its
+  // NLP had the same sizes (a repair's); else empty.
+  Multipliers warm_start_multipliers;
+  // Progress of the main solve (iteration, objective, violation); return false to stop. Not
+  // called when several starts run at once.
   std::function<bool(const IterationInfo&)> on_iteration;
+  // Without a warm start: solve from this many initial guesses (initial_guess.h's variants) and
+  // keep the best plan that holds every constraint (the lowest objective; the lowest start on a
+  // tie), on up to `threads` threads. The plan does not depend on `threads`. 0: the planner's
+  // default (DefaultStarts of its formulation).
+  int starts = 0;
+  int threads = 1;
+  // Called as each start ends, from the thread that solved it (so it must be thread-safe).
+  std::function<void(const StartSummary&)> on_start;
   // Asked during every solve (the initial guess's too) and between them; false stops the planner
-  // as soon as it can (the plan is then `failed`). Empty: never stop.
+  // as soon as it can (the plan is then `failed`). Empty: never stop. Asked from every thread
+  // the starts run on, so it must be thread-safe.
   std::function<bool()> keep_going;
   bool stopped() const { return keep_going && !keep_going(); }
 };

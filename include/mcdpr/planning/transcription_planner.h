@@ -16,6 +16,14 @@ enum class Formulation {
 };
 std::string ToString(Formulation formulation);  // "drive", "paper"
 
+// The starts a formulation is solved from by default (PlannerOptions::starts), as measured on
+// the bundled scenarios (docs/benchmarks.md): the paper's NLP lands in a better basin from the
+// routes passing left (scenario 1) or right (scenario 2) at half a second a start; the drive
+// NLP's best plan on both came from the first start, and each start costs seconds.
+inline int DefaultStarts(Formulation formulation) {
+  return formulation == Formulation::kPaper ? 3 : 1;
+}
+
 class TranscriptionPlanner : public Planner {
  public:
   explicit TranscriptionPlanner(NlpSolver solver, Formulation formulation = Formulation::kDrive)
@@ -26,6 +34,10 @@ class TranscriptionPlanner : public Planner {
   Plan Solve(const Scenario& scenario, const PlannerOptions& options) const override;
 
  private:
+  // The plan from one start: the warm start, or the routed guess's variant `start`.
+  Plan SolveStart(const Scenario& scenario, const WrenchModel& model, const PlannerOptions& options,
+                  int start, bool report_iterations) const;
+
   NlpSolver solver_;
   Formulation formulation_;
 };
