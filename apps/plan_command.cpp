@@ -26,10 +26,7 @@ int RunPlan(const PlanOptions& o) {
   PlannerOptions options = MakePlannerOptions(o.planning);
   if (!o.init.empty()) {
     io::PlanFile init = io::ReadPlanFile(o.init, scenario.robot.num_bases());
-    if (!init.scenario.empty() && init.scenario != scenario.name) {
-      throw io::ScenarioError(o.init + ": scenario: the plan is of '" + init.scenario + "', " +
-                              o.scenario + " is '" + scenario.name + "'");
-    }
+    io::CheckPlanIsOf(init, o.init, scenario, o.scenario);
     options.warm_start = std::move(init.nodes);
     options.warm_start_drive = std::move(init.drive);
     if (static_cast<int>(options.warm_start->size()) != scenario.task.steps) {

@@ -116,10 +116,7 @@ int RunSimulate(const SimulateOptions& o) {
   }
   // The plan's own grid (a refined plan has more nodes than its scenario), with the waypoints at
   // their times as the planner put them; one past the plan's last node is not part of the motion.
-  if (!file.scenario.empty() && file.scenario != task.name) {
-    throw io::ScenarioError((plandir / "plan.json").string() + ": scenario: the plan is of '" +
-                            file.scenario + "', " + scenario_file + " is '" + task.name + "'");
-  }
+  io::CheckPlanIsOf(file, (plandir / "plan.json").string(), task, scenario_file);
   CheckSampleCount((file.nodes.size() - 1) * file.dt, o.rate,
                    (plandir / "plan.json").string() + ": nodes and dt");
   task = Resampled(task, static_cast<int>(file.nodes.size()), file.dt);

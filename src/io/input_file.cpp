@@ -2,7 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <string>
 
 #include "mcdpr/io/scenario_loader.h"
 
@@ -26,13 +26,17 @@ std::string ReadInputFile(const std::string& path, const std::string& what, std:
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path + ": cannot read: permission denied or unreadable");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (text.str().size() > max_bytes) {
+  // At most one buffer past the limit is read, so a file that grew after the size check cannot
+  // make the read unbounded.
+  std::string text;
+  char buffer[1 << 16];
+  while (text.size() <= max_bytes && in.read(buffer, sizeof buffer).gcount() > 0)
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+  if (text.size() > max_bytes) {
     throw ScenarioError(path + ": above the limit of " + std::to_string(max_bytes) +
                         " bytes for a " + what + " file");
   }
-  return text.str();
+  return text;
 }
 
 }  // namespace mcdpr::io

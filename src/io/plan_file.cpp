@@ -1,7 +1,6 @@
 #include "mcdpr/io/plan_file.h"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 
 #include "mcdpr/io/input_file.h"
@@ -213,6 +212,14 @@ PlanFile ReadPlanFile(const std::string& path, int num_bases) {
   out.iterations = std::isfinite(iterations) ? static_cast<int>(iterations) : -1;
   out.solve_time_s = number(solver, "wall_time_s");
   return out;
+}
+
+void CheckPlanIsOf(const PlanFile& file, const std::string& plan_path, const Scenario& scenario,
+                   const std::string& scenario_path) {
+  if (!file.scenario.empty() && file.scenario != scenario.name) {
+    throw ScenarioError(plan_path + ": scenario: the plan is of '" + file.scenario + "', " +
+                        scenario_path + " is '" + scenario.name + "'");
+  }
 }
 
 }  // namespace mcdpr::io

@@ -31,4 +31,8 @@ struct PlanFile {
 // A plan file's nodes and dt. Throws ScenarioError naming the file and key.
 PlanFile ReadPlanFile(const std::string& path, int num_bases);
 
+// Throws ScenarioError naming both files when the plan names another scenario than `scenario`.
+void CheckPlanIsOf(const PlanFile& file, const std::string& plan_path, const Scenario& scenario,
+                   const std::string& scenario_path);
+
 }  // namespace mcdpr::io
