@@ -81,6 +81,8 @@ add_library(mcdpr::core ALIAS mcdpr_core)
 target_include_directories(mcdpr_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(mcdpr_core PUBLIC Eigen3::Eigen)
+# The headers use std::span and concepts: whoever includes them compiles as C++20.
+target_compile_features(mcdpr_core PUBLIC cxx_std_20)
 target_compile_options(mcdpr_core PRIVATE ${MCDPR_WARNINGS})
 
 # Solver adapter: IPOPT is linked privately, so nothing else sees its headers.
@@ -182,4 +184,13 @@ if(MCDPR_BUILD_PLOTS)
 endif()
 install(TARGETS mcdpr)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT mcdprTargets NAMESPACE mcdpr:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mcdpr)
+set(MCDPR_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mcdpr)
+install(EXPORT mcdprTargets NAMESPACE mcdpr:: DESTINATION ${MCDPR_CMAKE_DIR})
+# The package: find_package(mcdpr CONFIG) in another project (tests/package/ builds one).
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/mcdprConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/mcdprConfig.cmake INSTALL_DESTINATION ${MCDPR_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mcdprConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mcdprConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/mcdprConfigVersion.cmake DESTINATION ${MCDPR_CMAKE_DIR})

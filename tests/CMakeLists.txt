@@ -19,10 +19,13 @@ endfunction()
 mcdpr_test(test_jet test_jet.cpp)
 target_link_libraries(test_jet PRIVATE mcdpr::core)
 
+# qhull 2020.2's C++ headers use constructor template-ids, which C++20 no longer accepts: they
+# are compiled apart, as C++17, behind qhull_facets.h.
+add_library(mcdpr_test_qhull STATIC qhull_facets.cpp)
+set_target_properties(mcdpr_test_qhull PROPERTIES CXX_STANDARD 17)
+target_link_libraries(mcdpr_test_qhull PUBLIC Qhull::qhullcpp Qhull::qhull_r)
 mcdpr_test(test_wrench test_wrench.cpp)
-target_link_libraries(test_wrench PRIVATE mcdpr::core Qhull::qhullcpp Qhull::qhull_r)
-# qhull 2020.2's C++ headers use constructor template-ids, which C++20 no longer accepts.
-set_target_properties(test_wrench PROPERTIES CXX_STANDARD 17)
+target_link_libraries(test_wrench PRIVATE mcdpr::core mcdpr_test_qhull)
 
 mcdpr_test(test_scenario_loader test_scenario_loader.cpp)
 target_link_libraries(test_scenario_loader PRIVATE mcdpr::core mcdpr::io)
@@ -79,3 +82,11 @@ mcdpr_test(test_solvers test_solvers.cpp)
 # The solver adapter's private headers, and IPOPT's MA27 entry points the test calls directly.
 target_include_directories(test_solvers PRIVATE ${PROJECT_SOURCE_DIR}/src/solvers)
 target_link_libraries(test_solvers PRIVATE mcdpr::core mcdpr::ipopt PkgConfig::IPOPT)
+
+# The installed package from another project (tests/package/): install, configure, build, run.
+add_test(NAME Package.AConsumerBuildsAndRunsAgainstTheInstalledTree
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
+    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer
+    -DSCENARIO=${CMAKE_SOURCE_DIR}/examples/mopick_scenario1.yaml
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)

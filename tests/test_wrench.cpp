@@ -1,7 +1,4 @@
 #include <gtest/gtest.h>
-#include <libqhullcpp/Qhull.h>
-#include <libqhullcpp/QhullFacetList.h>
-#include <libqhullcpp/QhullHyperplane.h>
 
 #include <Eigen/Geometry>
 #include <random>
@@ -10,6 +7,7 @@
 #include "mcdpr/wrench/differentiable.h"
 #include "mcdpr/wrench/workspace_map.h"
 #include "mcdpr/wrench/wrench_model.h"
+#include "qhull_facets.h"
 #include "test_robots.h"
 
 namespace mcdpr {
@@ -36,16 +34,13 @@ double QhullCapacityMargin(const PoseEvaluation& e, const RequiredWrenchSet& rws
     }
     points.insert(points.end(), {f.x(), f.y(), f.z()});
   }
-  orgQhull::Qhull hull;
-  hull.runQhull("", 3, 1 << m, points.data(), "");
   double mu = std::numeric_limits<double>::infinity();
-  for (const orgQhull::QhullFacet& facet : hull.facetList()) {
-    const orgQhull::QhullHyperplane plane = facet.hyperplane();
-    const Eigen::Vector3d n(plane.coordinates()[0], plane.coordinates()[1], plane.coordinates()[2]);
+  for (const testing::HullFacet& facet : testing::ConvexHullFacets(points)) {
+    const Eigen::Vector3d n(facet.normal[0], facet.normal[1], facet.normal[2]);
     for (int corner = 0; corner < 8; ++corner) {
       Eigen::Vector3d v = rws.center;
       for (int a = 0; a < 3; ++a) v[a] += ((corner >> a) & 1 ? 1 : -1) * rws.half_width[a];
-      mu = std::min(mu, -(n.dot(v) + plane.offset()));
+      mu = std::min(mu, -(n.dot(v) + facet.offset));
     }
   }
   return mu;

@@ -1,0 +1,21 @@
+#include "qhull_facets.h"
+
+#include <libqhullcpp/Qhull.h>
+#include <libqhullcpp/QhullFacetList.h>
+#include <libqhullcpp/QhullHyperplane.h>
+
+namespace mcdpr::testing {
+
+std::vector<HullFacet> ConvexHullFacets(const std::vector<double>& points) {
+  orgQhull::Qhull hull;
+  hull.runQhull("", 3, static_cast<int>(points.size() / 3), points.data(), "");
+  std::vector<HullFacet> facets;
+  for (const orgQhull::QhullFacet& facet : hull.facetList()) {
+    const orgQhull::QhullHyperplane plane = facet.hyperplane();
+    facets.push_back(
+        {{plane.coordinates()[0], plane.coordinates()[1], plane.coordinates()[2]}, plane.offset()});
+  }
+  return facets;
+}
+
+}  // namespace mcdpr::testing
