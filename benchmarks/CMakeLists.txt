@@ -1,7 +1,8 @@
 find_package(benchmark REQUIRED)
 
 add_executable(bench_wrench bench_wrench.cpp)
-target_link_libraries(bench_wrench PRIVATE mcdpr::core benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(bench_wrench PRIVATE mcdpr::core mcdpr::io benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(bench_wrench PRIVATE MCDPR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 target_compile_options(bench_wrench PRIVATE ${MCDPR_WARNINGS})
 
 add_executable(bench_transcription bench_transcription.cpp)

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "../tests/test_robots.h"
+#include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/wrench/differentiable.h"
 #include "mcdpr/wrench/traction.h"
 #include "mcdpr/wrench/wrench_model.h"
@@ -34,6 +35,36 @@ void BM_CapacityMargin(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CapacityMargin)->Arg(4)->Arg(6);
+
+// mu of 100 000 configurations of scenario 1's robot in one pass, drawn as
+// benchmarks/bench_python.py draws them for the Python module (platform x, y in [1, 2] m, z in
+// [0.5, 1.2] m, bases within 1.5 m of it on each axis, any heading); the time per configuration
+// is the counter.
+void BM_CapacityMarginScenario1Batch(benchmark::State& state) {
+  const Scenario s =
+      io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml");
+  const WrenchModel model = WrenchModelOf(s);
+  constexpr int kCount = 100'000;
+  std::mt19937 rng(0);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  std::vector<Eigen::VectorXd> xs(kCount, Eigen::VectorXd::Zero(model.state_size()));
+  for (Eigen::VectorXd& x : xs) {
+    Config::PlatformOf(x) = Eigen::Vector3d(uniform(1, 2), uniform(1, 2), uniform(0.5, 1.2));
+    for (int j = 0; j < s.robot.num_bases(); ++j) {
+      Config::BaseOf(x, j) = x.head<2>() + Eigen::Vector2d(uniform(-1.5, 1.5), uniform(-1.5, 1.5));
+      x[Config::Heading(j)] = uniform(-M_PI, M_PI);
+    }
+  }
+  WrenchWorkspace ws = model.MakeWorkspace();
+  for (auto _ : state) {
+    for (const Eigen::VectorXd& x : xs) benchmark::DoNotOptimize(model.CapacityMarginValue(x, ws));
+  }
+  state.counters["ns_per_configuration"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kCount,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_CapacityMarginScenario1Batch)->Unit(benchmark::kMillisecond);
 
 void BM_FullEvaluation(benchmark::State& state) {
   const int m = static_cast<int>(state.range(0));

@@ -10,6 +10,7 @@ packages=(
   libfmt-dev libspdlog-dev libgtest-dev libgmock-dev libbenchmark-dev libqhull-dev
   libmujoco-dev libgl-dev libopengl-dev
   libplplot-dev plplot-driver-cairo fonts-dejavu-core
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml
   clang-format
 )
 missing=()

@@ -1,0 +1,443 @@
+// The Python module `mcdpr` (pybind11): scenarios, wrench feasibility of many configurations at
+// once on numpy arrays, planning with the command line's options, and the planned motion. A thin
+// layer: every computation is the C++ library's; arrays are in SI units and F0, as everywhere.
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "mcdpr/io/atomic_file.h"
+#include "mcdpr/io/motion_csv.h"
+#include "mcdpr/io/plan_file.h"
+#include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/planning/greedy_planner.h"
+#include "mcdpr/planning/transcription_planner.h"
+#include "mcdpr/solvers/ipopt_solver.h"
+#include "mcdpr/trajectory/motion_planning.h"
+#include "mcdpr/wrench/wrench_model.h"
+
+namespace py = pybind11;
+
+namespace mcdpr::python {
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+Scenario ScenarioFromDict(const py::dict& d) {
+  // JSON is YAML: the dict goes through the loader and its validation as a file's text would.
+  const std::string text = py::module_::import("json").attr("dumps")(d).cast<std::string>();
+  return io::LoadScenarioText(text, "<dict>");
+}
+
+std::string Shape(const py::array& a) {
+  std::string s = "(";
+  for (py::ssize_t k = 0; k < a.ndim(); ++k) s += (k ? ", " : "") + std::to_string(a.shape(k));
+  return s + (a.ndim() == 1 ? ",)" : ")");
+}
+
+// n configurations given as platform (n, 3), bases (n, p, 2) and headings (n, p) (zeros when
+// None), read one at a time into a state vector (no copy of them all).
+class Configurations {
+ public:
+  Configurations(const Scenario& s, const Array& platform, const Array& bases,
+                 const std::optional<Array>& headings)
+      : p_(s.robot.num_bases()), platform_(platform), bases_(bases), headings_(headings) {
+    if (platform.ndim() != 2 || platform.shape(1) != 3)
+      throw py::value_error("platform: expected shape (n, 3), got " + Shape(platform));
+    n_ = platform.shape(0);
+    const std::string n = std::to_string(n_), p = std::to_string(p_);
+    if (bases.ndim() != 3 || bases.shape(0) != n_ || bases.shape(1) != p_ || bases.shape(2) != 2)
+      throw py::value_error("bases: expected shape (" + n + ", " + p + ", 2), got " + Shape(bases));
+    if (headings && (headings->ndim() != 2 || headings->shape(0) != n_ || headings->shape(1) != p_))
+      throw py::value_error("headings: expected shape (" + n + ", " + p + "), got " +
+                            Shape(*headings));
+    // Checked up front, with the GIL held, so that the loops after it cannot fail.
+    Eigen::VectorXd x(Config::Size(p_));
+    for (py::ssize_t i = 0; i < n_; ++i) {
+      Read(i, x);
+      if (!x.allFinite())
+        throw py::value_error("configuration " + std::to_string(i) + ": not a finite number");
+    }
+  }
+  py::ssize_t size() const { return n_; }
+  void Read(py::ssize_t i, Eigen::VectorXd& x) const {
+    const double* pl = platform_.data() + 3 * i;
+    const double* b = bases_.data() + 2 * p_ * i;
+    for (int a = 0; a < 3; ++a) x[Config::Platform(a)] = pl[a];
+    for (int j = 0; j < p_; ++j) {
+      x[Config::Base(j, 0)] = b[2 * j];
+      x[Config::Base(j, 1)] = b[2 * j + 1];
+      x[Config::Heading(j)] = headings_ ? headings_->data()[p_ * i + j] : 0.0;
+    }
+  }
+
+ private:
+  int p_;
+  py::ssize_t n_ = 0;
+  const Array& platform_;
+  const Array& bases_;
+  const std::optional<Array>& headings_;
+};
+
+py::array_t<double> CapacityMargins(const Scenario& s, const Array& platform, const Array& bases,
+                                    const std::optional<Array>& headings) {
+  const Configurations configurations(s, platform, bases, headings);
+  py::array_t<double> mu(configurations.size());
+  double* out = mu.mutable_data();
+  {
+    const py::gil_scoped_release release;
+    const WrenchModel model = WrenchModelOf(s);
+    WrenchWorkspace ws = model.MakeWorkspace();
+    Eigen::VectorXd x(model.state_size());
+    for (py::ssize_t i = 0; i < configurations.size(); ++i) {
+      configurations.Read(i, x);
+      out[i] = model.CapacityMarginValue(x, ws);
+    }
+  }
+  return mu;
+}
+
+py::dict Evaluate(const Scenario& s, const Array& platform, const Array& bases,
+                  const std::optional<Array>& headings) {
+  const Configurations configurations(s, platform, bases, headings);
+  const py::ssize_t n = configurations.size();
+  const py::ssize_t p = s.robot.num_bases();
+  py::array_t<double> mu(n), tensions({n, p}), intervals({n, p, py::ssize_t{2}}), moments({n, p});
+  py::array_t<int> facet(n);
+  py::array_t<bool> feasible(n);
+  auto m = mu.mutable_unchecked<1>();
+  auto t = tensions.mutable_unchecked<2>();
+  auto iv = intervals.mutable_unchecked<3>();
+  auto mo = moments.mutable_unchecked<2>();
+  auto f = facet.mutable_unchecked<1>();
+  auto ok = feasible.mutable_unchecked<1>();
+  {
+    const py::gil_scoped_release release;
+    const WrenchModel model = WrenchModelOf(s);
+    Eigen::VectorXd x(model.state_size());
+    for (py::ssize_t i = 0; i < n; ++i) {
+      configurations.Read(i, x);
+      const PoseEvaluation e = model.Evaluate(x);
+      m(i) = e.margin.value;
+      f(i) = e.margin.facet;
+      ok(i) = e.wrench_feasible();
+      for (py::ssize_t j = 0; j < p; ++j) {
+        t(i, j) = e.tension.feasible ? e.tension.tensions[j] : kNaN;
+        iv(i, j, 0) = e.cables[j].interval.lo;
+        iv(i, j, 1) = e.cables[j].interval.hi;
+        mo(i, j) = e.cables[j].worst_tipping_moment;
+      }
+    }
+  }
+  py::dict out;
+  out["mu"] = mu;
+  out["facet"] = facet;
+  out["feasible"] = feasible;
+  out["tensions"] = tensions;
+  out["tension_intervals"] = intervals;
+  out["tipping_moments"] = moments;
+  return out;
+}
+
+// A plan and its motion, as `mcdpr plan` makes them.
+struct PyPlan {
+  MotionPlan motion;
+};
+
+// Node or sample states as arrays: platform (n, 3), bases (n, p, 2), headings (n, p).
+py::dict States(const std::vector<Eigen::VectorXd>& x, int p) {
+  const auto n = static_cast<py::ssize_t>(x.size());
+  py::array_t<double> platform({n, py::ssize_t{3}}), bases({n, py::ssize_t{p}, py::ssize_t{2}}),
+      headings({n, py::ssize_t{p}});
+  auto pl = platform.mutable_unchecked<2>();
+  auto b = bases.mutable_unchecked<3>();
+  auto h = headings.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    for (int a = 0; a < 3; ++a) pl(i, a) = x[i][Config::Platform(a)];
+    for (int j = 0; j < p; ++j) {
+      b(i, j, 0) = x[i][Config::Base(j, 0)];
+      b(i, j, 1) = x[i][Config::Base(j, 1)];
+      h(i, j) = x[i][Config::Heading(j)];
+    }
+  }
+  py::dict out;
+  out["platform"] = platform;
+  out["bases"] = bases;
+  out["headings"] = headings;
+  return out;
+}
+
+std::vector<std::string> Messages(const std::vector<Violation>& violations) {
+  std::vector<std::string> out;
+  for (const Violation& v : violations) out.push_back(v.message);
+  return out;
+}
+
+py::dict SolverRecord(const Plan& plan) {
+  py::dict d;
+  d["name"] = plan.solver.name;
+  d["iterations"] = plan.solver.iterations;
+  d["wall_time_s"] = plan.solver.wall_time_s;
+  d["message"] = plan.solver.message;
+  d["linear_solver"] = plan.solver.linear_solver;
+  d["hand_overs"] = plan.solver.hand_overs;
+  py::list starts;
+  for (const StartSummary& s : plan.starts) {
+    py::dict start;
+    start["initial_guess"] = s.initial_guess;
+    start["status"] = ToString(s.status);
+    start["objective"] = s.objective;
+    start["iterations"] = s.iterations;
+    start["wall_time_s"] = s.wall_time_s;
+    starts.append(start);
+  }
+  d["starts"] = starts;
+  return d;
+}
+
+py::dict Motion(const MotionPlan& m) {
+  const int p = m.scenario.robot.num_bases();
+  std::vector<Eigen::VectorXd> x;
+  for (const MotionSample& s : m.samples) x.push_back(s.x);
+  py::dict out = States(x, p);
+  const auto n = static_cast<py::ssize_t>(m.samples.size());
+  py::array_t<double> t(n), mu(n), wheels({n, py::ssize_t{p}, py::ssize_t{2}}),
+      lengths({n, py::ssize_t{p}}), rates({n, py::ssize_t{p}});
+  auto tt = t.mutable_unchecked<1>();
+  auto mm = mu.mutable_unchecked<1>();
+  auto w = wheels.mutable_unchecked<3>();
+  auto l = lengths.mutable_unchecked<2>();
+  auto r = rates.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    tt(i) = m.samples[i].t;
+    const bool commanded = static_cast<std::size_t>(i) < m.commands.size();
+    mm(i) = commanded ? m.commands[i].capacity_margin : kNaN;
+    for (int j = 0; j < p; ++j) {
+      w(i, j, 0) = commanded ? m.commands[i].bases[j].wheel_left : kNaN;
+      w(i, j, 1) = commanded ? m.commands[i].bases[j].wheel_right : kNaN;
+      l(i, j) = commanded ? m.commands[i].cables[j].length : kNaN;
+      r(i, j) = commanded ? m.commands[i].cables[j].rate : kNaN;
+    }
+  }
+  out["t"] = t;
+  out["mu"] = mu;
+  out["wheel_speeds"] = wheels;
+  out["cable_lengths"] = lengths;
+  out["cable_rates"] = rates;
+  return out;
+}
+
+template <class T>
+void Require(bool ok, const std::string& name, T value, const std::string& expected) {
+  if (!ok)
+    throw py::value_error(name + ": " + py::str(py::cast(value)).cast<std::string>() +
+                          " is out of range (" + expected + ")");
+}
+
+PyPlan PlanScenario(const Scenario& s, const std::string& planner, const std::string& formulation,
+                    int starts, int threads, double time_limit, int max_iterations,
+                    double tolerance, int repairs, int refinements, double rate,
+                    const std::optional<py::function>& progress) {
+  if (planner != "transcription" && planner != "greedy")
+    throw py::value_error("planner: '" + planner + "' is not 'transcription' or 'greedy'");
+  if (formulation != "drive" && formulation != "paper")
+    throw py::value_error("formulation: '" + formulation + "' is not 'drive' or 'paper'");
+  Require(starts >= 0 && starts <= 64, "starts", starts, "0 (the formulation's) .. 64");
+  Require(threads >= 0 && threads <= 1024, "threads", threads, "0 (the cores) .. 1024");
+  Require(std::isfinite(time_limit) && time_limit >= 0, "time_limit", time_limit, ">= 0 s");
+  Require(max_iterations >= 0, "max_iterations", max_iterations, ">= 0");
+  Require(std::isfinite(tolerance) && tolerance > 0, "tolerance", tolerance, "> 0");
+  Require(repairs >= 0 && repairs <= 50, "repairs", repairs, "0 .. 50");
+  Require(refinements >= 0 && refinements <= 4, "refinements", refinements, "0 .. 4");
+  Require(std::isfinite(rate) && rate >= 1 && rate <= 10000, "rate", rate, "1 .. 10000 Hz");
+  const Formulation f = formulation == "paper" ? Formulation::kPaper : Formulation::kDrive;
+  if (planner == "transcription") {
+    if (const std::optional<Refusal> refusal = TranscriptionRefusal(s, f))
+      throw py::value_error(refusal->message);
+  }
+  std::unique_ptr<Planner> p;
+  if (planner == "greedy") {
+    p = std::make_unique<GreedyPlanner>();
+  } else {
+    p = std::make_unique<TranscriptionPlanner>(SolveWithIpopt, f);
+  }
+  PlannerOptions options;
+  options.solver.tolerance = tolerance;
+  options.solver.max_iterations = max_iterations;
+  options.solver.time_limit_s = time_limit;
+  options.starts = starts;
+  options.threads =
+      threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  // Ctrl-C and an exception of the progress callback stop the planner; the error is raised once
+  // it has returned. Python's signal handlers run on its main thread only, which is the thread
+  // that plans (and one of the threads of the starts).
+  std::optional<py::error_already_set> error;
+  bool stop = false;
+  options.keep_going = [&] {
+    const py::gil_scoped_acquire gil;
+    if (!stop && PyErr_CheckSignals() != 0) {
+      error.emplace();
+      stop = true;
+    }
+    return !stop;
+  };
+  if (progress) {
+    options.on_iteration = [&](const IterationInfo& it) {
+      const py::gil_scoped_acquire gil;
+      if (stop) return false;
+      try {
+        const py::object go_on =
+            (*progress)(it.iteration, it.objective, it.primal_infeasibility, it.elapsed_s);
+        if (!go_on.is_none() && !go_on.cast<bool>()) stop = true;
+      } catch (py::error_already_set& e) {
+        error.emplace(std::move(e));
+        stop = true;
+      }
+      return !stop;
+    };
+  }
+  PyPlan out;
+  {
+    const py::gil_scoped_release release;
+    out.motion = PlanMotion(*p, s, options, rate, refinements, repairs);
+  }
+  if (error) throw std::move(*error);
+  return out;
+}
+
+void WritePlan(const PyPlan& plan, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path d(dir);
+  io::WriteFileAtomically((d / "trajectory.csv").string(), io::TrajectoryCsv(plan.motion));
+  io::WriteFileAtomically((d / "wheels.csv").string(), io::WheelsCsv(plan.motion));
+  io::WriteFileAtomically((d / "cables.csv").string(), io::CablesCsv(plan.motion));
+  // Last, as `mcdpr plan` does: a folder with a plan.json holds the whole plan.
+  io::WriteFileAtomically((d / "plan.json").string(),
+                          io::PlanToJson(plan.motion.scenario, plan.motion.plan).dump(1) + "\n");
+}
+
+}  // namespace
+}  // namespace mcdpr::python
+
+PYBIND11_MODULE(mcdpr, m) {
+  using namespace mcdpr;
+  using namespace mcdpr::python;
+  m.doc() =
+      "Trajectory planning of mobile cable-driven parallel robots (MoPICK), after Rasheed et "
+      "al., IROS 2019. SI units; frames and symbols of the paper.";
+  py::register_exception<io::ScenarioError>(m, "ScenarioError", PyExc_ValueError);
+
+  py::class_<Scenario>(m, "Scenario", "A validated scenario (mcdpr-scenario/1).")
+      .def_property_readonly("name", [](const Scenario& s) { return s.name; })
+      .def_property_readonly("num_bases", [](const Scenario& s) { return s.robot.num_bases(); })
+      .def_property_readonly(
+          "steps", [](const Scenario& s) { return s.task.steps; }, "N, the number of nodes")
+      .def_property_readonly(
+          "dt", [](const Scenario& s) { return s.task.dt; }, "s between nodes")
+      .def_property_readonly(
+          "start",
+          [](const Scenario& s) {
+            py::dict d = States({StartState(s)}, s.robot.num_bases());
+            for (const char* key : {"platform", "bases", "headings"})
+              d[key] = d[key].attr("__getitem__")(0);
+            return d;
+          },
+          "the start configuration: platform (3,) m, bases (p, 2) m, headings (p,) rad")
+      .def("__repr__", [](const Scenario& s) {
+        return "<mcdpr.Scenario '" + s.name + "': " + std::to_string(s.robot.num_bases()) +
+               " bases, N = " + std::to_string(s.task.steps) + ">";
+      });
+
+  m.def("load_scenario", &io::LoadScenarioFile, py::arg("path"),
+        "Loads and validates a scenario file; raises ScenarioError (a ValueError) naming the "
+        "file and the key path.");
+  m.def("scenario_from_dict", &ScenarioFromDict, py::arg("scenario"),
+        "A scenario from a dict shaped like the YAML file, with the same validation; raises "
+        "ScenarioError (a ValueError) naming the key path.");
+  m.def("capacity_margin", &CapacityMargins, py::arg("scenario"), py::arg("platform"),
+        py::arg("bases"), py::arg("headings") = py::none(),
+        "mu (N) of n configurations: platform (n, 3) m, bases (n, p, 2) m, headings (n, p) rad "
+        "(zeros when None); returns (n,).");
+  m.def("evaluate", &Evaluate, py::arg("scenario"), py::arg("platform"), py::arg("bases"),
+        py::arg("headings") = py::none(),
+        "Wrench feasibility of n configurations (arguments as capacity_margin): a dict of mu (n,) "
+        "N, facet (n,) the limiting facet, feasible (n,), tensions (n, p) N (NaN where none), "
+        "tension_intervals (n, p, 2) N, tipping_moments (n, p) N m.");
+
+  py::class_<PyPlan>(m, "Plan", "A plan and its motion, as `mcdpr plan` makes them.")
+      .def_property_readonly(
+          "status", [](const PyPlan& p) { return ToString(p.motion.plan.status); },
+          "optimal, feasible, infeasible or failed (the plan file's status)")
+      .def_property_readonly("objective", [](const PyPlan& p) { return p.motion.plan.objective; })
+      .def_property_readonly("planner", [](const PyPlan& p) { return p.motion.plan.planner; })
+      .def_property_readonly("initial_guess",
+                             [](const PyPlan& p) { return p.motion.plan.initial_guess; })
+      .def_property_readonly("dt", [](const PyPlan& p) { return p.motion.scenario.task.dt; })
+      .def_property_readonly(
+          "nodes",
+          [](const PyPlan& p) {
+            return States(p.motion.plan.nodes, p.motion.scenario.robot.num_bases());
+          },
+          "dict of platform (N, 3) m, bases (N, p, 2) m, headings (N, p) rad")
+      .def_property_readonly(
+          "mu",
+          [](const PyPlan& p) {
+            const std::vector<double>& v = p.motion.plan.margins;
+            return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
+          },
+          "exact capacity margin at each node (N,), N")
+      .def_property_readonly(
+          "tensions",
+          [](const PyPlan& p) {
+            const int n = static_cast<int>(p.motion.plan.nodes.size());
+            const int b = p.motion.scenario.robot.num_bases();
+            py::array_t<double> t({n, b});
+            auto a = t.mutable_unchecked<2>();
+            for (int i = 0; i < n; ++i) {
+              for (int j = 0; j < b; ++j) {
+                const bool has = i < static_cast<int>(p.motion.plan.tensions.size()) &&
+                                 p.motion.plan.tensions[i].size() == b;
+                a(i, j) = has ? p.motion.plan.tensions[i][j] : kNaN;
+              }
+            }
+            return t;
+          },
+          "a feasible tension vector at each node (N, p), N (NaN where none)")
+      .def_property_readonly(
+          "solver", [](const PyPlan& p) { return SolverRecord(p.motion.plan); },
+          "the solver record: name, iterations, wall_time_s, message, "
+          "linear_solver, hand_overs, starts")
+      .def_property_readonly("violations",
+                             [](const PyPlan& p) { return Messages(p.motion.plan.violations); })
+      .def_property_readonly(
+          "motion_violations",
+          [](const PyPlan& p) { return Messages(p.motion.plan.motion_violations); })
+      .def_property_readonly(
+          "motion", [](const PyPlan& p) { return Motion(p.motion); },
+          "the sampled motion: t (S,) s, platform (S, 3), bases (S, p, 2), headings (S, p), mu "
+          "(S,) N, wheel_speeds (S, p, 2) rad/s (left, right), cable_lengths (S, p) m, "
+          "cable_rates (S, p) m/s")
+      .def("write", &WritePlan, py::arg("dir"),
+           "Writes plan.json, trajectory.csv, wheels.csv and cables.csv into dir.");
+
+  m.def("plan", &PlanScenario, py::arg("scenario"), py::kw_only(),
+        py::arg("planner") = "transcription", py::arg("formulation") = "drive",
+        py::arg("starts") = 0, py::arg("threads") = 0, py::arg("time_limit") = 0.0,
+        py::arg("max_iterations") = 3000, py::arg("tolerance") = 1e-8,
+        py::arg("repairs") = kDefaultRepairs, py::arg("refinements") = kDefaultRefinements,
+        py::arg("rate") = kDefaultSampleRate, py::arg("progress") = py::none(),
+        "Plans the scenario's task as `mcdpr plan` does (the same options and defaults; starts "
+        "0: the formulation's, threads 0: the cores). progress(iteration, objective, violation, "
+        "elapsed_s) is called after each iteration of the main solve; returning False stops it. "
+        "Ctrl-C stops the planner and raises KeyboardInterrupt.");
+}

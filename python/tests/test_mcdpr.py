@@ -1,0 +1,158 @@
+"""The Python module against the C++ library: shapes, units, errors, planning, interruption."""
+import json
+import os
+import signal
+import threading
+
+import numpy as np
+import pytest
+
+import mcdpr
+
+EXAMPLES = os.environ["MCDPR_EXAMPLES_DIR"]
+SCENARIO1 = os.path.join(EXAMPLES, "mopick_scenario1.yaml")
+
+
+@pytest.fixture(scope="module")
+def scenario():
+    return mcdpr.load_scenario(SCENARIO1)
+
+
+def random_configurations(rng, n, p):
+    platform = np.column_stack(
+        [rng.uniform(1.0, 2.0, n), rng.uniform(1.0, 2.0, n), rng.uniform(0.5, 1.2, n)]
+    )
+    bases = platform[:, None, :2] + rng.uniform(-1.5, 1.5, (n, p, 2))
+    headings = rng.uniform(-np.pi, np.pi, (n, p))
+    return platform, bases, headings
+
+
+def test_scenario_properties(scenario):
+    assert scenario.name == "mopick_scenario1"
+    assert scenario.num_bases == 4
+    assert scenario.steps == 47
+
+
+def test_capacity_margin_equals_evaluate_and_has_shape_n(scenario):
+    rng = np.random.default_rng(1)
+    platform, bases, headings = random_configurations(rng, 500, scenario.num_bases)
+    mu = mcdpr.capacity_margin(scenario, platform, bases, headings)
+    assert mu.shape == (500,)
+    full = mcdpr.evaluate(scenario, platform, bases, headings)
+    # The allocation-free margin and the full evaluation are the same C++ computation.
+    np.testing.assert_array_equal(mu, full["mu"])
+    assert full["tensions"].shape == (500, 4)
+    assert full["tension_intervals"].shape == (500, 4, 2)
+    assert full["tipping_moments"].shape == (500, 4)
+    assert full["facet"].shape == (500,) and full["feasible"].dtype == bool
+    # Feasible poses have mu >= 0 and a tension vector within the intervals.
+    ok = full["feasible"]
+    assert ok.any() and (~ok).any()
+    assert (full["mu"][ok] >= 0).all()
+    t, iv = full["tensions"][ok], full["tension_intervals"][ok]
+    assert (t >= iv[..., 0] - 1e-9).all() and (t <= iv[..., 1] + 1e-9).all()
+
+
+def test_headings_default_to_zero(scenario):
+    rng = np.random.default_rng(2)
+    platform, bases, _ = random_configurations(rng, 20, 4)
+    np.testing.assert_array_equal(
+        mcdpr.capacity_margin(scenario, platform, bases),
+        mcdpr.capacity_margin(scenario, platform, bases, np.zeros((20, 4))),
+    )
+
+
+def test_wrong_shapes_and_nan_raise_value_error(scenario):
+    with pytest.raises(ValueError, match=r"bases: expected shape \(3, 4, 2\), got \(3, 3, 2\)"):
+        mcdpr.capacity_margin(scenario, np.ones((3, 3)), np.ones((3, 3, 2)))
+    with pytest.raises(ValueError, match=r"platform: expected shape \(n, 3\)"):
+        mcdpr.capacity_margin(scenario, np.ones((3, 2)), np.ones((3, 4, 2)))
+    platform = np.ones((2, 3))
+    platform[1, 2] = np.nan
+    with pytest.raises(ValueError, match="configuration 1: not a finite number"):
+        mcdpr.capacity_margin(scenario, platform, np.ones((2, 4, 2)))
+
+
+def scenario_dict():
+    """Scenario 1 as a dict, read by PyYAML (Debian's python3-yaml)."""
+    import yaml
+
+    with open(SCENARIO1) as f:
+        return yaml.safe_load(f)
+
+
+def test_a_dict_is_a_scenario_and_bad_keys_name_their_path():
+    d = scenario_dict()
+    assert mcdpr.scenario_from_dict(d).steps == 47
+    d["robot"]["cables"]["tension_max"] = -5
+    with pytest.raises(ValueError, match="robot.cables"):
+        mcdpr.scenario_from_dict(d)
+
+
+def test_a_bad_file_raises_scenario_error(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("format: mcdpr-scenario/1\nname: x\n")
+    with pytest.raises(mcdpr.ScenarioError, match="bad.yaml"):
+        mcdpr.load_scenario(str(bad))
+    assert issubclass(mcdpr.ScenarioError, ValueError)
+
+
+def test_the_paper_formulation_plans_scenario_one(scenario, tmp_path):
+    seen = []
+    plan = mcdpr.plan(
+        scenario,
+        formulation="paper",
+        starts=1,
+        repairs=0,
+        progress=lambda it, obj, viol, t: seen.append(it),
+    )
+    assert plan.status == "infeasible"  # no repair: the motion between nodes breaks limits
+    assert plan.violations == []  # the nodes themselves hold every constraint
+    assert plan.motion_violations
+    assert plan.objective == pytest.approx(-156.708211, abs=1e-6)
+    assert seen and seen[-1] == plan.solver["iterations"]
+    nodes = plan.nodes
+    assert nodes["platform"].shape == (47, 3)
+    assert nodes["bases"].shape == (47, 4, 2)
+    assert nodes["headings"].shape == (47, 4)
+    assert plan.mu.shape == (47,) and plan.tensions.shape == (47, 4)
+    # The node margins are the module's own evaluation of the nodes.
+    np.testing.assert_allclose(
+        plan.mu,
+        mcdpr.capacity_margin(scenario, nodes["platform"], nodes["bases"], nodes["headings"]),
+        rtol=0,
+        atol=1e-12,
+    )
+    motion = plan.motion
+    s = motion["t"].shape[0]
+    assert motion["t"][-1] == pytest.approx(46 * scenario.dt)
+    assert motion["wheel_speeds"].shape == (s, 4, 2) and motion["cable_lengths"].shape == (s, 4)
+    plan.write(str(tmp_path / "out"))
+    written = json.loads((tmp_path / "out" / "plan.json").read_text())
+    assert written["status"] == "infeasible" and len(written["nodes"]) == 47
+    assert (tmp_path / "out" / "wheels.csv").read_text().startswith("t_s,M1_left_rad_s")
+
+
+def test_bad_options_raise_value_error(scenario):
+    with pytest.raises(ValueError, match="formulation: 'fast'"):
+        mcdpr.plan(scenario, formulation="fast")
+    with pytest.raises(ValueError, match="starts: 65 is out of range"):
+        mcdpr.plan(scenario, starts=65)
+    with pytest.raises(ValueError, match="rate"):
+        mcdpr.plan(scenario, rate=float("nan"))
+
+
+def test_ctrl_c_interrupts_a_solve(scenario):
+    # SIGINT to the process 0.5 s into the drive solve (seconds long): KeyboardInterrupt soon.
+    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        mcdpr.plan(scenario, starts=1)
+    timer.join()
+
+
+def test_a_progress_callback_can_stop_the_solve(scenario):
+    plan = mcdpr.plan(scenario, formulation="paper", starts=1, repairs=0,
+                      progress=lambda it, *_: it < 3)
+    assert plan.solver["iterations"] == 3
+    assert plan.status in ("failed", "feasible", "infeasible")
