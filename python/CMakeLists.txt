@@ -6,6 +6,10 @@ set_target_properties(mcdpr_python PROPERTIES OUTPUT_NAME mcdpr PREFIX ""
   SUFFIX "${PYTHON_MODULE_EXTENSION}" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   CXX_VISIBILITY_PRESET hidden)
 target_compile_options(mcdpr_python PRIVATE ${MCDPR_WARNINGS})
+if(MCDPR_BUILD_SIMULATION)
+  target_link_libraries(mcdpr_python PRIVATE mcdpr::sim)
+  target_compile_definitions(mcdpr_python PRIVATE MCDPR_WITH_SIMULATION=1)
+endif()
 configure_file(mcdpr.pyi ${CMAKE_CURRENT_BINARY_DIR}/mcdpr.pyi COPYONLY)
 
 if(MCDPR_BUILD_TESTS)

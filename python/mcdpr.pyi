@@ -60,6 +60,8 @@ class Plan:
     def motion(self) -> dict[str, np.ndarray]: ...
     def write(self, dir: str) -> None: ...
 
+def simulate(plan: Plan) -> dict: ...  # when built with MuJoCo
+
 def plan(
     scenario: Scenario,
     *,

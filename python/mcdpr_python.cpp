@@ -24,6 +24,9 @@
 #include "mcdpr/solvers/ipopt_solver.h"
 #include "mcdpr/trajectory/motion_planning.h"
 #include "mcdpr/wrench/wrench_model.h"
+#if MCDPR_WITH_SIMULATION
+#include "mcdpr/simulation/simulator.h"
+#endif
 
 namespace py = pybind11;
 
@@ -326,6 +329,63 @@ void WritePlan(const PyPlan& plan, const std::string& dir) {
                           io::PlanToJson(plan.motion.scenario, plan.motion.plan).dump(1) + "\n");
 }
 
+#if MCDPR_WITH_SIMULATION
+// The plan's motion run in MuJoCo as `mcdpr simulate` runs it; Ctrl-C stops it.
+py::dict SimulatePlan(const PyPlan& plan) {
+  std::optional<py::error_already_set> error;
+  sim::SimulationOptions options;
+  options.keep_going = [&] {
+    const py::gil_scoped_acquire gil;
+    if (!error && PyErr_CheckSignals() != 0) error.emplace();
+    return !error;
+  };
+  sim::SimulationResult r;
+  {
+    const py::gil_scoped_release release;
+    r = sim::Simulate(plan.motion, options);
+  }
+  if (error) throw std::move(*error);
+  const int p = plan.motion.scenario.robot.num_bases();
+  const auto n = static_cast<py::ssize_t>(r.samples.size());
+  py::array_t<double> t(n), platform({n, py::ssize_t{3}}), planned({n, py::ssize_t{3}}),
+      tensions({n, py::ssize_t{p}}), tracking({n, py::ssize_t{p}});
+  auto tt = t.mutable_unchecked<1>();
+  auto pl = platform.mutable_unchecked<2>();
+  auto pp = planned.mutable_unchecked<2>();
+  auto te = tensions.mutable_unchecked<2>();
+  auto tr = tracking.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const sim::SimulationSample& s = r.samples[i];
+    tt(i) = s.t;
+    for (int a = 0; a < 3; ++a) pl(i, a) = s.platform[a], pp(i, a) = s.planned[a];
+    for (int j = 0; j < p; ++j) {
+      te(i, j) = j < s.tensions.size() ? s.tensions[j] : kNaN;
+      tr(i, j) = j < static_cast<int>(s.bases.size()) ? s.bases[j].tracking_error : kNaN;
+    }
+  }
+  const std::vector<std::string> failures = sim::Failures(plan.motion.scenario, r.summary);
+  py::dict out;
+  out["valid"] = failures.empty();
+  out["failures"] = failures;
+  out["max_error"] = r.summary.max_error;
+  out["rms_error"] = r.summary.rms_error;
+  out["max_tension"] = r.summary.max_tension;
+  out["max_tracking_error"] = r.summary.max_tracking_error;
+  std::vector<std::string> contacts;
+  for (const sim::Contact& c : r.summary.contacts) contacts.push_back(c.what);
+  out["contacts"] = contacts;
+  out["tipped"] = r.summary.tipped;
+  out["duration"] = r.summary.duration;
+  out["wall_time_s"] = r.summary.wall_time_s;
+  out["t"] = t;
+  out["platform"] = platform;
+  out["planned_platform"] = planned;
+  out["tensions"] = tensions;
+  out["tracking_errors"] = tracking;
+  return out;
+}
+#endif
+
 }  // namespace
 }  // namespace mcdpr::python
 
@@ -430,6 +490,14 @@ PYBIND11_MODULE(mcdpr, m) {
       .def("write", &WritePlan, py::arg("dir"),
            "Writes plan.json, trajectory.csv, wheels.csv and cables.csv into dir.");
 
+#if MCDPR_WITH_SIMULATION
+  m.def("simulate", &SimulatePlan, py::arg("plan"),
+        "Runs the plan's motion in MuJoCo as `mcdpr simulate` does: a dict of valid, failures "
+        "(the acceptance checks that failed), max_error and rms_error (platform, m), max_tension "
+        "(N), max_tracking_error (per base, m), contacts, tipped, duration and wall_time_s (s), "
+        "and per sample t (S,), platform and planned_platform (S, 3), tensions and "
+        "tracking_errors (S, p). Ctrl-C stops it and raises KeyboardInterrupt.");
+#endif
   m.def("plan", &PlanScenario, py::arg("scenario"), py::kw_only(),
         py::arg("planner") = "transcription", py::arg("formulation") = "drive",
         py::arg("starts") = 0, py::arg("threads") = 0, py::arg("time_limit") = 0.0,

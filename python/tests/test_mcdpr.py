@@ -156,3 +156,16 @@ def test_a_progress_callback_can_stop_the_solve(scenario):
                       progress=lambda it, *_: it < 3)
     assert plan.solver["iterations"] == 3
     assert plan.status in ("failed", "feasible", "infeasible")
+
+
+@pytest.mark.skipif(not hasattr(mcdpr, "simulate"), reason="built without MuJoCo")
+def test_the_drive_plan_of_scenario_one_validates_in_mujoco(scenario):
+    plan = mcdpr.plan(scenario, formulation="drive", starts=1)
+    assert plan.status == "optimal"
+    run = mcdpr.simulate(plan)
+    assert run["valid"], run["failures"]
+    assert run["max_error"] < 0.01
+    n = run["t"].shape[0]
+    assert run["platform"].shape == (n, 3) and run["tensions"].shape == (n, 4)
+    assert run["t"][-1] == pytest.approx(plan.motion["t"][-1])
+    assert run["contacts"] == [] and run["tipped"] == []
