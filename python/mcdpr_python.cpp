@@ -152,6 +152,31 @@ py::dict Evaluate(const Scenario& s, const Array& platform, const Array& bases,
   return out;
 }
 
+// Stops a long C++ call on Ctrl-C or on an error of a Python callback, and raises that error
+// once the call has returned. Python's signal handlers run on its main thread only, which is the
+// thread that makes the call (and one of the threads of the starts).
+class Stop {
+ public:
+  // For keep_going: false once Ctrl-C was pressed (takes the GIL).
+  bool KeepGoing() {
+    const py::gil_scoped_acquire gil;
+    if (!error_ && PyErr_CheckSignals() != 0) error_.emplace();
+    return !stopped();
+  }
+  // A callback's error (the GIL held) or its request to stop.
+  void Raise(py::error_already_set e) { error_.emplace(std::move(e)); }
+  void Request() { requested_ = true; }
+  bool stopped() const { return error_.has_value() || requested_; }
+  // With the GIL held, after the call.
+  void RaiseIfAny() {
+    if (error_) throw std::move(*error_);
+  }
+
+ private:
+  std::optional<py::error_already_set> error_;
+  bool requested_ = false;
+};
+
 // A plan and its motion, as `mcdpr plan` makes them.
 struct PyPlan {
   MotionPlan motion;
@@ -281,32 +306,20 @@ PyPlan PlanScenario(const Scenario& s, const std::string& planner, const std::st
   options.starts = starts;
   options.threads =
       threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  // Ctrl-C and an exception of the progress callback stop the planner; the error is raised once
-  // it has returned. Python's signal handlers run on its main thread only, which is the thread
-  // that plans (and one of the threads of the starts).
-  std::optional<py::error_already_set> error;
-  bool stop = false;
-  options.keep_going = [&] {
-    const py::gil_scoped_acquire gil;
-    if (!stop && PyErr_CheckSignals() != 0) {
-      error.emplace();
-      stop = true;
-    }
-    return !stop;
-  };
+  Stop stop;
+  options.keep_going = [&stop] { return stop.KeepGoing(); };
   if (progress) {
     options.on_iteration = [&](const IterationInfo& it) {
       const py::gil_scoped_acquire gil;
-      if (stop) return false;
+      if (stop.stopped()) return false;
       try {
         const py::object go_on =
             (*progress)(it.iteration, it.objective, it.primal_infeasibility, it.elapsed_s);
-        if (!go_on.is_none() && !go_on.cast<bool>()) stop = true;
+        if (!go_on.is_none() && !go_on.cast<bool>()) stop.Request();
       } catch (py::error_already_set& e) {
-        error.emplace(std::move(e));
-        stop = true;
+        stop.Raise(std::move(e));
       }
-      return !stop;
+      return !stop.stopped();
     };
   }
   PyPlan out;
@@ -314,7 +327,7 @@ PyPlan PlanScenario(const Scenario& s, const std::string& planner, const std::st
     const py::gil_scoped_release release;
     out.motion = PlanMotion(*p, s, options, rate, refinements, repairs);
   }
-  if (error) throw std::move(*error);
+  stop.RaiseIfAny();
   return out;
 }
 
@@ -332,19 +345,15 @@ void WritePlan(const PyPlan& plan, const std::string& dir) {
 #if MCDPR_WITH_SIMULATION
 // The plan's motion run in MuJoCo as `mcdpr simulate` runs it; Ctrl-C stops it.
 py::dict SimulatePlan(const PyPlan& plan) {
-  std::optional<py::error_already_set> error;
+  Stop stop;
   sim::SimulationOptions options;
-  options.keep_going = [&] {
-    const py::gil_scoped_acquire gil;
-    if (!error && PyErr_CheckSignals() != 0) error.emplace();
-    return !error;
-  };
+  options.keep_going = [&stop] { return stop.KeepGoing(); };
   sim::SimulationResult r;
   {
     const py::gil_scoped_release release;
     r = sim::Simulate(plan.motion, options);
   }
-  if (error) throw std::move(*error);
+  stop.RaiseIfAny();
   const int p = plan.motion.scenario.robot.num_bases();
   const auto n = static_cast<py::ssize_t>(r.samples.size());
   py::array_t<double> t(n), platform({n, py::ssize_t{3}}), planned({n, py::ssize_t{3}}),
