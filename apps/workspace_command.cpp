@@ -4,10 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 
 #include "commands.h"
 #include "flag_checks.h"
+#include "interrupt.h"
 #include "mcdpr/io/atomic_file.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
@@ -63,17 +65,25 @@ int RunWorkspace(const WorkspaceOptions& o) {
   const Scenario scenario = io::LoadScenarioFile(o.scenario);
   CheckOutputFolder(o.outdir, "-o");
   const Eigen::VectorXd bases = BasePositions(scenario, o.bases);
+  // The map and its CSV text (4 million points at most: seconds each) stop on Ctrl-C, before
+  // anything is written.
+  const auto keep_going = [] { return !Interrupted(); };
   const double z = std::isnan(o.z) ? scenario.task.start.z() : o.z;
   const auto begin = std::chrono::steady_clock::now();
   WorkspaceGrid grid;
   try {
     grid = MapWorkspace(WrenchModelOf(scenario), bases, z, scenario.environment.floor_min,
-                        scenario.environment.floor_max, o.resolution);
+                        scenario.environment.floor_max, o.resolution, keep_going);
   } catch (const std::invalid_argument& e) {
     throw UsageError("--resolution " + Number(o.resolution, 4) + ": " + e.what());
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  const std::string csv = Interrupted() ? "" : io::WorkspaceCsv(grid, keep_going);
+  if (Interrupted()) {
+    std::cerr << "interrupted: nothing written\n";
+    return kExitInterrupted;
+  }
   const long points = static_cast<long>(grid.margin.size());
   long feasible = 0;
   Eigen::Index bi = 0, bk = 0;
@@ -108,8 +118,14 @@ int RunWorkspace(const WorkspaceOptions& o) {
   }
 #endif
   WriteReport(o.outdir, report);
+  // The commit point: interrupted while drawing, the run takes its files back.
+  if (Interrupted()) {
+    io::RemoveEarlierRun(o.outdir, earlier);
+    std::cerr << "interrupted: nothing written\n";
+    return kExitInterrupted;
+  }
   // workspace.csv last: a folder with a workspace.csv holds the whole run.
-  io::WriteFileAtomically((dir / "workspace.csv").string(), io::WorkspaceCsv(grid));
+  io::WriteFileAtomically((dir / "workspace.csv").string(), csv);
   std::printf(
       "%s: workspace at z = %.3f m, %ld x %ld points, %.1f %% wrench feasible, max mu %.4f N at "
       "(%.3f, %.3f) m; %.3f s\n",

@@ -598,7 +598,10 @@ TEST(CliPlan, SigintStopsEveryLongPhaseWithinASecond) {
       // 1 s into the motion's phases or into writing its files (which the run then takes back).
       {"plan", kExamples + "/mopick_scenario2.yaml", "-o", out, "--planner", "greedy", "--repairs",
        "0", "--no-plots", "--rate", "700"},
-      {"evaluate", kExamples + "/mopick_scenario1.yaml", "--configs", csv}};
+      {"evaluate", kExamples + "/mopick_scenario1.yaml", "--configs", csv},
+      // 1.4 million points: the map (0.5 s), then the CSV text (about 3 s).
+      {"workspace", kExamples + "/mopick_scenario1.yaml", "-o", out, "--resolution", "0.005",
+       "--no-plots"}};
   for (const std::vector<std::string>& args : runs) {
     int code = 0;
     const double waited = SecondsToStop(args, 1.0, SIGTERM, &code);

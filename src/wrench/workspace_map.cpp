@@ -1,6 +1,7 @@
 #include "mcdpr/wrench/workspace_map.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -22,8 +23,8 @@ Eigen::VectorXd GridCoordinates(double lo, double hi, double resolution) {
 }
 
 WorkspaceGrid MapWorkspace(const WrenchModel& model, const Eigen::VectorXd& bases, double z,
-                           const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
-                           double resolution) {
+                           const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double resolution,
+                           const std::function<bool()>& keep_going) {
   if (bases.size() != model.state_size()) {
     throw std::invalid_argument("MapWorkspace: a configuration of " + std::to_string(bases.size()) +
                                 " entries for " + std::to_string(model.num_cables()) + " bases");
@@ -37,14 +38,15 @@ WorkspaceGrid MapWorkspace(const WrenchModel& model, const Eigen::VectorXd& base
     throw std::invalid_argument("workspace grid: more than " + std::to_string(kMaxWorkspacePoints) +
                                 " points");
   }
-  g.margin.resize(g.xs.size(), g.ys.size());
+  g.margin.setConstant(g.xs.size(), g.ys.size(), std::numeric_limits<double>::quiet_NaN());
   WrenchWorkspace ws = model.MakeWorkspace();
   Eigen::VectorXd x = bases;
-  x[2] = z;
+  x[Config::Platform(2)] = z;
   for (int i = 0; i < g.xs.size(); ++i) {
-    x[0] = g.xs[i];
+    if (keep_going && !keep_going()) break;
+    x[Config::Platform(0)] = g.xs[i];
     for (int k = 0; k < g.ys.size(); ++k) {
-      x[1] = g.ys[k];
+      x[Config::Platform(1)] = g.ys[k];
       g.margin(i, k) = model.CapacityMarginValue(x, ws);
     }
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 
 #include "mcdpr/wrench/wrench_model.h"
 
@@ -23,8 +24,10 @@ Eigen::VectorXd GridCoordinates(double lo, double hi, double resolution);
 
 // mu at every grid point of the rectangle [lo, hi] at height z with the bases (positions and
 // headings) of the configuration `bases`. Allocation-free per point
-// (WrenchModel::CapacityMarginValue).
+// (WrenchModel::CapacityMarginValue). `keep_going` is asked before each row of the grid; when it
+// says stop, the grid is returned with the rows computed so far (the rest NaN).
 WorkspaceGrid MapWorkspace(const WrenchModel& model, const Eigen::VectorXd& bases, double z,
-                           const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double resolution);
+                           const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double resolution,
+                           const std::function<bool()>& keep_going = {});
 
 }  // namespace mcdpr
