@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -144,6 +145,22 @@ TEST(ScenarioLoader, SyntaxErrorHasPosition) {
   const std::string error = ErrorOf("format: mcdpr-scenario/1\nrobot: [1, 2\n");
   EXPECT_TRUE(std::regex_search(error, std::regex("^bad\\.yaml:[0-9]+:[0-9]+: YAML syntax error")))
       << error;
+}
+
+// One document per file: its start and end markers are fine, anything after them is not.
+TEST(ScenarioLoader, ASecondDocumentIsRefusedWithItsLine) {
+  const std::string one = Scenario1Text();
+  EXPECT_EQ(ErrorOf("%YAML 1.2\n--- # the scenario\n" + one + "...\n# the end\n"), "");
+  const int lines = static_cast<int>(std::count(one.begin(), one.end(), '\n'));
+  EXPECT_EQ(ErrorOf(one + "---\nname: other\n"), "bad.yaml:" + std::to_string(lines + 1) +
+                                                     ":1: a second YAML document: a scenario "
+                                                     "file holds one");
+  EXPECT_EQ(ErrorOf("---\n" + one + "...\nname: other\n"),
+            "bad.yaml:" + std::to_string(lines + 3) +
+                ":1: a second YAML document: a scenario "
+                "file holds one");
+  // A `---` inside a value's text is no marker.
+  EXPECT_EQ(ErrorOf(Mutated("name: mopick_scenario1", "name: \"mopick---1\"")), "");
 }
 
 TEST(ScenarioLoader, MissingFileIsReported) {

@@ -10,6 +10,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "mcdpr/io/input_file.h"
@@ -381,6 +382,39 @@ PlannerSettings ReadPlanner(Reader& r, const YAML::Node& node) {
   return s;
 }
 
+// The 1-based line where a second YAML document starts, or 0. yaml-cpp's LoadAll cannot be used
+// to count documents (see below), so the markers are found in the text: a `---` line after
+// content, or content after a `...` line. Both are document boundaries wherever they stand at
+// the start of a line (YAML forbids them inside scalars there).
+int SecondDocumentLine(const std::string& text) {
+  bool content = false, ended = false;
+  int line = 0;
+  for (std::size_t begin = 0; begin < text.size();) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    std::string_view l(text.data() + begin, end - begin);
+    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+    ++line;
+    begin = end + 1;
+    const auto marker = [&](std::string_view m) {
+      return l.substr(0, 3) == m && (l.size() == 3 || l[3] == ' ' || l[3] == '\t');
+    };
+    const std::size_t first = l.find_first_not_of(" \t");
+    const bool blank = first == std::string_view::npos || l[first] == '#';
+    if (marker("---")) {
+      if (content || ended) return line;
+      content = l.find_first_not_of(" \t", 3) != std::string_view::npos &&
+                l[l.find_first_not_of(" \t", 3)] != '#';
+    } else if (marker("...")) {
+      ended = true;
+    } else if (!blank && l[0] != '%') {
+      if (ended) return line;
+      content = true;
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 Scenario LoadScenarioText(const std::string& text, const std::string& source) {
@@ -393,10 +427,14 @@ Scenario LoadScenarioText(const std::string& text, const std::string& source) {
   if (text.find('\0') != std::string::npos) {
     throw ScenarioError(source + ": not a text file (it contains NUL bytes)");
   }
+  if (const int line = SecondDocumentLine(text)) {
+    throw ScenarioError(source + ":" + std::to_string(line) +
+                        ":1: a second YAML document: a scenario file holds one");
+  }
   YAML::Node root;
   try {
     // YAML::Load, not LoadAll: yaml-cpp 0.7's LoadAll allocates without bound on some 10-byte
-    // inputs (found by the fuzzer); a second document is therefore not detected.
+    // inputs (found by the fuzzer); a second document is found by SecondDocumentLine.
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(r.Where(e.mark) + "YAML syntax error: " + e.msg);
