@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "interrupt.h"
 #include "mcdpr/io/atomic_file.h"
 #include "mcdpr/planning/plan_metrics.h"
 #ifdef MCDPR_WITH_PLOTS
@@ -39,6 +40,25 @@ io::ReportFigure FigureOf(const std::string& dir, const std::string& stem,
   return {caption, (std::filesystem::path(dir) / (stem + ".png")).string(), stem + ".svg"};
 }
 
+namespace {
+
+// A figure needs no more points a curve than this; a faster command rate is drawn at a stride
+// (the CSV files keep every sample). At the most samples a motion may have, drawing every one
+// took 1.8 s a figure, past the second a Ctrl-C may wait.
+constexpr std::size_t kPlotSamples = 4000;
+
+template <class T>
+std::vector<T> Thinned(const std::vector<T>& all) {
+  if (all.size() <= kPlotSamples) return all;
+  const std::size_t stride = (all.size() + kPlotSamples - 1) / kPlotSamples;
+  std::vector<T> out;
+  for (std::size_t i = 0; i < all.size(); i += stride) out.push_back(all[i]);
+  if ((all.size() - 1) % stride != 0) out.push_back(all.back());
+  return out;
+}
+
+}  // namespace
+
 std::vector<io::ReportFigure> DrawPlanFigures(const std::string& dir, const MotionPlan& motion,
                                               bool plots) {
   if (!plots || !PlotsAvailable() || motion.plan.nodes.size() < 2) return {};
@@ -46,13 +66,19 @@ std::vector<io::ReportFigure> DrawPlanFigures(const std::string& dir, const Moti
 #ifdef MCDPR_WITH_PLOTS
   const std::filesystem::path d(dir);
   const Scenario& s = motion.scenario;
-  plot::PlotPaths(s, motion.plan, motion.samples, (d / "paths").string());
+  // Ctrl-C is seen between the figures (each under a second once thinned);
+  // the caller then takes back what was written.
+  const std::vector<MotionSample> samples = Thinned(motion.samples);
+  const std::vector<CommandSample> commands = Thinned(motion.commands);
+  plot::PlotPaths(s, motion.plan, samples, (d / "paths").string());
   figures.push_back(FigureOf(dir, "paths", "Paths of the bases and the platform, top view"));
-  if (!motion.samples.empty()) {
-    plot::PlotVelocities(s, motion.samples, (d / "velocities").string());
+  if (Interrupted()) return figures;
+  if (!samples.empty()) {
+    plot::PlotVelocities(s, samples, (d / "velocities").string());
     figures.push_back(FigureOf(dir, "velocities", "Velocity profiles of the cubic splines"));
+    if (Interrupted()) return figures;
   }
-  plot::PlotMargin(s, motion.plan, motion.commands, (d / "margin").string());
+  plot::PlotMargin(s, motion.plan, commands, (d / "margin").string());
   figures.push_back(
       FigureOf(dir, "margin", "Capacity margin and cable tensions along the trajectory"));
 #endif

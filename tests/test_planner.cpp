@@ -209,16 +209,19 @@ namespace mcdpr {
 namespace {
 
 // Several starts (initial_guess.h's variants), the best kept.
-Plan PaperPlan(const std::string& file, int starts, int threads) {
+// `nodes` > 0: the task resampled to that many nodes (the waypoints at their times), which keeps
+// a test short under the sanitizers.
+Plan PaperPlan(const std::string& file, int starts, int threads, int nodes = 0) {
   PlannerOptions options;
   options.starts = starts;
   options.threads = threads;
-  return TranscriptionPlanner(SolveWithIpopt, Formulation::kPaper).Solve(Load(file), options);
+  const Scenario s = nodes > 0 ? Resampled(Load(file), nodes) : Load(file);
+  return TranscriptionPlanner(SolveWithIpopt, Formulation::kPaper).Solve(s, options);
 }
 
 TEST(MultiStart, KeepsTheBestStartAndRecordsEach) {
-  const Plan single = PaperPlan("mopick_scenario1.yaml", 1, 1);
-  const Plan best = PaperPlan("mopick_scenario1.yaml", 3, 2);
+  const Plan single = PaperPlan("mopick_scenario1.yaml", 1, 1, 13);
+  const Plan best = PaperPlan("mopick_scenario1.yaml", 3, 2, 13);
   ASSERT_TRUE(Planned(best.status)) << best.solver.message;
   ASSERT_EQ(best.starts.size(), 3u);
   EXPECT_TRUE(single.starts.empty());
@@ -237,9 +240,9 @@ TEST(MultiStart, KeepsTheBestStartAndRecordsEach) {
 }
 
 TEST(MultiStart, ThePlanDoesNotDependOnTheThreadCount) {
-  const Plan one = PaperPlan("mopick_scenario1.yaml", 3, 1);
-  const Plan two = PaperPlan("mopick_scenario1.yaml", 3, 2);
-  const Plan many = PaperPlan("mopick_scenario1.yaml", 3, 8);
+  const Plan one = PaperPlan("mopick_scenario1.yaml", 3, 1, 13);
+  const Plan two = PaperPlan("mopick_scenario1.yaml", 3, 2, 13);
+  const Plan many = PaperPlan("mopick_scenario1.yaml", 3, 8, 13);
   ASSERT_EQ(one.nodes.size(), two.nodes.size());
   for (std::size_t i = 0; i < one.nodes.size(); ++i) {
     EXPECT_EQ(one.nodes[i], two.nodes[i]) << "node " << i;
