@@ -8,7 +8,6 @@
 #include <iterator>
 #include <limits>
 #include <mutex>
-#include <thread>
 
 #include "commands.h"
 #include "flag_checks.h"
@@ -125,9 +124,7 @@ PlannerOptions MakePlannerOptions(const PlanningOptions& o) {
     throw UsageError("command line: " + bad);
   }
   options.starts = o.starts;
-  options.threads = o.threads > 0
-                        ? o.threads
-                        : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  options.threads = o.threads;
   return options;
 }
 
@@ -184,14 +181,12 @@ bool WritePlanFolder(const std::string& outdir, const PlanningRun& run,
     for (const std::string& f : FigureFiles(*stems)) earlier.push_back(f);
   }
   io::RemoveEarlierRun(outdir, earlier);
-  std::vector<std::string> written = {"scenario.yaml", "trajectory.csv", "wheels.csv",
-                                      "cables.csv"};
+  std::vector<std::string> written = {"scenario.yaml"};
+  written.insert(written.end(), io::kMotionFiles.begin(), io::kMotionFiles.end());
   written.insert(written.end(), earlier.begin() + 1, earlier.end());
   io::WriteFileAtomically((dir / "scenario.yaml").string(), scenario);
   // plan.json last: a folder with a plan.json holds the whole run.
-  io::WriteFileAtomically((dir / "trajectory.csv").string(), io::TrajectoryCsv(motion));
-  io::WriteFileAtomically((dir / "wheels.csv").string(), io::WheelsCsv(motion));
-  io::WriteFileAtomically((dir / "cables.csv").string(), io::CablesCsv(motion));
+  io::WriteMotionFiles(outdir, motion);
   io::Report report;
   report.title = motion.scenario.name + ": plan (" + motion.plan.planner + ")";
   report.status = ToString(motion.plan.status);
@@ -212,8 +207,7 @@ bool WritePlanFolder(const std::string& outdir, const PlanningRun& run,
     if (made) std::filesystem::remove(dir, ec);  // only if empty
     return false;
   }
-  io::WriteFileAtomically((dir / "plan.json").string(),
-                          io::PlanToJson(motion.scenario, motion.plan).dump(1) + "\n");
+  io::WritePlanJson((dir / "plan.json").string(), motion.scenario, motion.plan);
   return true;
 }
 

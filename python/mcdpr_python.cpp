@@ -12,10 +12,8 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
-#include "mcdpr/io/atomic_file.h"
 #include "mcdpr/io/motion_csv.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
@@ -304,8 +302,7 @@ PyPlan PlanScenario(const Scenario& s, const std::string& planner, const std::st
   options.solver.max_iterations = max_iterations;
   options.solver.time_limit_s = time_limit;
   options.starts = starts;
-  options.threads =
-      threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  options.threads = threads;
   Stop stop;
   options.keep_going = [&stop] { return stop.KeepGoing(); };
   if (progress) {
@@ -333,13 +330,10 @@ PyPlan PlanScenario(const Scenario& s, const std::string& planner, const std::st
 
 void WritePlan(const PyPlan& plan, const std::string& dir) {
   std::filesystem::create_directories(dir);
-  const std::filesystem::path d(dir);
-  io::WriteFileAtomically((d / "trajectory.csv").string(), io::TrajectoryCsv(plan.motion));
-  io::WriteFileAtomically((d / "wheels.csv").string(), io::WheelsCsv(plan.motion));
-  io::WriteFileAtomically((d / "cables.csv").string(), io::CablesCsv(plan.motion));
+  io::WriteMotionFiles(dir, plan.motion);
   // Last, as `mcdpr plan` does: a folder with a plan.json holds the whole plan.
-  io::WriteFileAtomically((d / "plan.json").string(),
-                          io::PlanToJson(plan.motion.scenario, plan.motion.plan).dump(1) + "\n");
+  io::WritePlanJson((std::filesystem::path(dir) / "plan.json").string(), plan.motion.scenario,
+                    plan.motion.plan);
 }
 
 #if MCDPR_WITH_SIMULATION

@@ -1,7 +1,10 @@
 #include "mcdpr/io/motion_csv.h"
 
+#include <filesystem>
 #include <iomanip>
 #include <sstream>
+
+#include "mcdpr/io/atomic_file.h"
 
 namespace mcdpr::io {
 namespace {
@@ -85,6 +88,13 @@ std::string CablesCsv(const MotionPlan& m) {
         }
         s << "," << c.capacity_margin;
       });
+}
+
+void WriteMotionFiles(const std::string& dir, const MotionPlan& motion) {
+  const std::filesystem::path d(dir);
+  WriteFileAtomically((d / kMotionFiles[0]).string(), TrajectoryCsv(motion));
+  WriteFileAtomically((d / kMotionFiles[1]).string(), WheelsCsv(motion));
+  WriteFileAtomically((d / kMotionFiles[2]).string(), CablesCsv(motion));
 }
 
 }  // namespace mcdpr::io

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "mcdpr/io/atomic_file.h"
 #include "mcdpr/io/input_file.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/configuration.h"
@@ -212,6 +213,10 @@ PlanFile ReadPlanFile(const std::string& path, int num_bases) {
   out.iterations = std::isfinite(iterations) ? static_cast<int>(iterations) : -1;
   out.solve_time_s = number(solver, "wall_time_s");
   return out;
+}
+
+void WritePlanJson(const std::string& path, const Scenario& scenario, const Plan& plan) {
+  WriteFileAtomically(path, PlanToJson(scenario, plan).dump(1) + "\n");
 }
 
 void CheckPlanIsOf(const PlanFile& file, const std::string& plan_path, const Scenario& scenario,

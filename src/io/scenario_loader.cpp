@@ -403,8 +403,8 @@ int SecondDocumentLine(const std::string& text) {
     const bool blank = first == std::string_view::npos || l[first] == '#';
     if (marker("---")) {
       if (content || ended) return line;
-      content = l.find_first_not_of(" \t", 3) != std::string_view::npos &&
-                l[l.find_first_not_of(" \t", 3)] != '#';
+      const std::size_t after = l.find_first_not_of(" \t", 3);  // "--- value" holds content
+      content = after != std::string_view::npos && l[after] != '#';
     } else if (marker("...")) {
       ended = true;
     } else if (!blank && l[0] != '%') {

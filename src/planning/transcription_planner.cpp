@@ -133,8 +133,11 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
       }
     }
   };
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   std::vector<std::thread> pool;
-  for (int t = 1; t < std::min(std::max(1, options.threads), starts); ++t) pool.emplace_back(work);
+  for (int t = 1; t < std::min(threads, starts); ++t) pool.emplace_back(work);
   work();
   for (std::thread& t : pool) t.join();
   for (const std::exception_ptr& e : errors) {

@@ -181,24 +181,23 @@ std::string ReturnName(Ipopt::ApplicationReturnStatus s) {
   return "Unknown_Status";
 }
 
+// The value the caller gave an IPOPT option (the last one, as IPOPT takes it), if any.
+std::optional<std::string> OptionValue(const SolverOptions& options, const std::string& name) {
+  std::optional<std::string> value;
+  for (const auto& [key, v] : options.extra) {
+    if (key == name) value = v;
+  }
+  return value;
+}
+
 bool HasOption(const SolverOptions& options, const std::string& name) {
-  return std::any_of(options.extra.begin(), options.extra.end(),
-                     [&](const auto& option) { return option.first == name; });
+  return OptionValue(options, name).has_value();
 }
 
 // LDL unless the caller picks IPOPT's linear solver, or changes how IPOPT removes fixed
 // variables (which changes the KKT blocks the LDL ordering relies on).
 bool UsesLdl(const SolverOptions& options) {
   return !HasOption(options, "linear_solver") && !HasOption(options, "fixed_variable_treatment");
-}
-
-// The linear solver IPOPT is told to use (its default when none).
-std::string LinearSolverOption(const SolverOptions& options) {
-  std::string name = "mumps";
-  for (const auto& [key, value] : options.extra) {
-    if (key == "linear_solver") name = value;
-  }
-  return name;
 }
 
 // The blocks of the KKT systems IPOPT will factor: fixed variables are removed (IPOPT's
@@ -317,7 +316,8 @@ SolverResult SolveOnce(const nlp::Problem& problem, const SolverOptions& options
   Ipopt::SmartPtr<ProblemAdapter> adapter = new ProblemAdapter(problem, options, result);
   std::optional<detail::LdlSolveScope> ldl;
   if (UsesLdl(options)) ldl.emplace(BlocksOf(problem));
-  result.linear_solver = ldl ? "ldl" : LinearSolverOption(options);
+  // IPOPT's own linear solver when not LDL: the caller's, else its default, MUMPS.
+  result.linear_solver = ldl ? "ldl" : OptionValue(options, "linear_solver").value_or("mumps");
   std::optional<detail::SilencedTimersScope> silenced;
   if (!HasOption(options, "max_cpu_time")) silenced.emplace();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(adapter);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "mcdpr/trajectory/motion_planning.h"
 
@@ -13,5 +14,9 @@ namespace mcdpr::io {
 std::string TrajectoryCsv(const MotionPlan& motion);
 std::string WheelsCsv(const MotionPlan& motion);
 std::string CablesCsv(const MotionPlan& motion);
+
+// The three files' names, and all three written atomically into the folder `dir` (which exists).
+inline const std::vector<std::string> kMotionFiles = {"trajectory.csv", "wheels.csv", "cables.csv"};
+void WriteMotionFiles(const std::string& dir, const MotionPlan& motion);
 
 }  // namespace mcdpr::io

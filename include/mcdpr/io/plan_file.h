@@ -15,6 +15,10 @@ namespace mcdpr::io {
 
 nlohmann::json PlanToJson(const Scenario& scenario, const Plan& plan);
 
+// PlanToJson written atomically to `path` (a plan folder's plan.json: written last, it marks the
+// folder complete).
+void WritePlanJson(const std::string& path, const Scenario& scenario, const Plan& plan);
+
 struct PlanFile {
   std::vector<Eigen::VectorXd> nodes;  // configuration layout, F0, m
   std::vector<DriveNode> drive;        // per node, for a differential-drive plan; else empty
