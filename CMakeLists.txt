@@ -14,6 +14,7 @@ option(MCDPR_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(MCDPR_BUILD_SIMULATION "Build the MuJoCo simulation (mcdpr::sim, mcdpr simulate)" ON)
 option(MCDPR_BUILD_PLOTS "Build the figures (mcdpr::plot with PLplot; --no-plots otherwise)" ON)
 option(MCDPR_BUILD_FUZZERS "Build the libFuzzer targets (clang only, fuzz/)" OFF)
+option(MCDPR_BUILD_REPLAY "Build the 3D replay of report.html (three.js from Debian's libjs-three)" ON)
 option(MCDPR_BUILD_PYTHON "Build the Python module (pybind11; skipped when it is not installed)" ON)
 option(MCDPR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MCDPR_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
@@ -97,6 +98,7 @@ add_library(mcdpr_core
   src/trajectory/robot_commands.cpp
   src/trajectory/motion_check.cpp
   src/trajectory/motion_planning.cpp
+  src/trajectory/replay_track.cpp
 )
 set_target_properties(mcdpr_core PROPERTIES EXPORT_NAME core)
 add_library(mcdpr::core ALIAS mcdpr_core)
@@ -133,11 +135,35 @@ add_library(mcdpr_io
   src/io/compare_csv.cpp
   src/io/report_html.cpp
   src/io/workspace_csv.cpp
+  src/io/replay.cpp
 )
 set_target_properties(mcdpr_io PROPERTIES EXPORT_NAME io)
 add_library(mcdpr::io ALIAS mcdpr_io)
 target_link_libraries(mcdpr_io PUBLIC mcdpr::core nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
 target_compile_options(mcdpr_io PRIVATE ${MCDPR_WARNINGS})
+# The replay's scripts are compiled into mcdpr_io, so that every report.html is self-contained.
+if(MCDPR_BUILD_REPLAY)
+  find_file(MCDPR_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH)
+  find_file(MCDPR_ORBIT_CONTROLS_JS OrbitControls.js
+    PATHS /usr/share/javascript/three/examples/js/controls NO_DEFAULT_PATH)
+  if(MCDPR_THREE_JS AND MCDPR_ORBIT_CONTROLS_JS)
+    message(STATUS "3D replay: built with ${MCDPR_THREE_JS}")
+    set(replay_files ${MCDPR_THREE_JS} ${MCDPR_ORBIT_CONTROLS_JS}
+      ${CMAKE_CURRENT_SOURCE_DIR}/src/io/replay/viewer.js)
+    set(replay_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/replay_assets.cpp)
+    add_custom_command(OUTPUT ${replay_cpp}
+      COMMAND ${CMAKE_COMMAND} -DOUTPUT=${replay_cpp} -DNAMESPACE=mcdpr::io::replay
+        -DNAMES=ThreeJs,OrbitControlsJs,ViewerJs "-DFILES=${replay_files}"
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedText.cmake
+      DEPENDS ${replay_files} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedText.cmake
+      COMMENT "Embedding three.js and the replay viewer" VERBATIM)
+    target_sources(mcdpr_io PRIVATE ${replay_cpp})
+    target_include_directories(mcdpr_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/io)
+    target_compile_definitions(mcdpr_io PRIVATE MCDPR_WITH_REPLAY=1)
+  else()
+    message(STATUS "3D replay: skipped (libjs-three not found; scripts/setup.sh installs it)")
+  endif()
+endif()
 
 # Simulation: the MuJoCo model and runner. Optional: the core builds and tests without it.
 if(MCDPR_BUILD_SIMULATION)

@@ -64,8 +64,14 @@ void PrintTable(const std::vector<std::vector<std::string>>& table) {
 
 // The page of the comparison: the table, Fig. 5, links to each plan's page and the CSV files.
 io::Report CompareReport(const std::string& dir, const Scenario& scenario,
-                         const std::vector<io::ComparedPlan>& plans, bool plots) {
+                         const std::vector<io::ComparedPlan>& plans,
+                         const std::vector<PlanningRun>& runs, bool plots) {
   io::Report r;
+  std::vector<ReplayTrack> tracks;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    tracks.push_back(PlannedTrack(plans[k].planner, runs[k].motion));
+  }
+  r.replay_scene = ReplayScene(scenario, tracks, plots);
   r.title = scenario.name + ": planners compared";
   bool all = true;
   for (const io::ComparedPlan& c : plans) {
@@ -128,7 +134,7 @@ int RunCompare(const CompareOptions& o) {
   }
   io::WriteFileAtomically((dir / "path_length.csv").string(),
                           io::PathLengthCsv(scenario.robot, scenario.task.dt, compared));
-  WriteReport(o.outdir, CompareReport(o.outdir, scenario, compared, !o.planning.no_plots));
+  WriteReport(o.outdir, CompareReport(o.outdir, scenario, compared, runs, !o.planning.no_plots));
   // compare.csv last: a folder with a compare.csv holds the whole comparison.
   io::WriteFileAtomically((dir / "compare.csv").string(), io::CompareCsv(scenario.robot, compared));
   for (const PlanningRun& run : runs) PrintPlanSummary(run.motion, run.motion.plan.planner);

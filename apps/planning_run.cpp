@@ -199,6 +199,7 @@ bool WritePlanFolder(const std::string& outdir, const PlanningRun& run,
                   {"cables.csv", "cables.csv"},
                   {"scenario.yaml", "scenario.yaml"}};
   report.figures = DrawPlanFigures(outdir, motion, plots);
+  report.replay_scene = ReplayScene(motion.scenario, {PlannedTrack("plan", motion)}, plots);
   WriteReport(outdir, report);
   // The commit point: interrupted while writing, the run takes its files back.
   if (Interrupted()) {

@@ -7,6 +7,7 @@
 
 #include "interrupt.h"
 #include "mcdpr/io/atomic_file.h"
+#include "mcdpr/io/replay.h"
 #include "mcdpr/planning/plan_metrics.h"
 #ifdef MCDPR_WITH_PLOTS
 #include "mcdpr/plotting/figures.h"
@@ -24,7 +25,14 @@ std::vector<std::string> FigureFiles(const std::vector<std::string>& stems) {
 }
 
 void AddNoPlotsFlag(CLI::App& cmd, bool& no_plots) {
-  cmd.add_flag("--no-plots", no_plots, "Write no figures (report.html then has the summary only)");
+  cmd.add_flag("--no-plots", no_plots,
+               "Write no figures and no 3D replay (report.html then has the summary only)");
+}
+
+std::string ReplayScene(const Scenario& scenario, const std::vector<ReplayTrack>& tracks,
+                        bool plots) {
+  if (!plots || !io::ReplayAvailable()) return {};
+  return io::ReplaySceneJson(scenario, tracks);
 }
 
 bool PlotsAvailable() {

@@ -1,5 +1,5 @@
-// The figures and report.html of each command's output folder (`--no-plots` skips the figures;
-// the page is written either way, with the summary).
+// The figures and report.html of each command's output folder (`--no-plots` skips the figures
+// and the 3D replay; the page is written either way, with the summary).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -9,6 +9,7 @@
 
 #include "mcdpr/io/report_html.h"
 #include "mcdpr/trajectory/motion_planning.h"
+#include "mcdpr/trajectory/replay_track.h"
 
 namespace mcdpr::cli {
 
@@ -30,6 +31,10 @@ bool PlotsAvailable();
 // PLplot) and returns them as report figures.
 std::vector<io::ReportFigure> DrawPlanFigures(const std::string& dir, const MotionPlan& motion,
                                               bool plots);
+
+// The replay's scene of the tracks for report.html ("" when !plots or the build has no replay).
+std::string ReplayScene(const Scenario& scenario, const std::vector<ReplayTrack>& tracks,
+                        bool plots);
 
 // A report figure for dir/STEM.png drawn by one of mcdpr::plot's functions.
 io::ReportFigure FigureOf(const std::string& dir, const std::string& stem,

@@ -73,6 +73,9 @@ io::Report SimulationReport(const std::string& dir, const Scenario& task, const 
   }
   report.links = {{"sim.json", "sim.json"}, {"sim.csv", "sim.csv"}, {"model.xml", "model.xml"}};
   report.figures = DrawPlanFigures(dir, motion, plots);
+  // The simulated robot solid, the planned one beside it, faint.
+  report.replay_scene =
+      ReplayScene(task, {sim::SimulatedTrack(task, r), PlannedTrack("planned", motion)}, plots);
 #ifdef MCDPR_WITH_PLOTS
   if (plots) {
     plot::TrackingSeries series;

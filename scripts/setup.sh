@@ -11,6 +11,7 @@ packages=(
   libmujoco-dev libgl-dev libopengl-dev
   libplplot-dev plplot-driver-cairo fonts-dejavu-core
   pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml
+  libjs-three chromium chromium-driver python3-selenium python3-pil
   clang-format
 )
 missing=()

@@ -33,6 +33,9 @@ target_link_libraries(test_scenario_loader PRIVATE mcdpr::core mcdpr::io)
 mcdpr_test(test_cli test_cli.cpp)
 add_dependencies(test_cli mcdpr)
 target_link_libraries(test_cli PRIVATE mcdpr::core nlohmann_json::nlohmann_json)
+if(MCDPR_THREE_JS AND MCDPR_ORBIT_CONTROLS_JS)
+  target_compile_definitions(test_cli PRIVATE MCDPR_WITH_REPLAY=1)
+endif()
 if(MCDPR_BUILD_SIMULATION)
   target_compile_definitions(test_cli PRIVATE MCDPR_WITH_SIMULATION=1)
 endif()
@@ -72,6 +75,9 @@ if(MCDPR_BUILD_PLOTS)
   target_compile_definitions(test_cli PRIVATE MCDPR_WITH_PLOTS=1)
 endif()
 
+mcdpr_test(test_replay test_replay.cpp)
+target_link_libraries(test_replay PRIVATE mcdpr::core mcdpr::io nlohmann_json::nlohmann_json)
+
 mcdpr_test(test_traction test_traction.cpp)
 target_link_libraries(test_traction PRIVATE mcdpr::core mcdpr::io)
 
@@ -90,3 +96,22 @@ add_test(NAME Package.AConsumerBuildsAndRunsAgainstTheInstalledTree
     -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer
     -DSCENARIO=${CMAKE_SOURCE_DIR}/examples/mopick_scenario1.yaml
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+
+# The 3D replay in a real browser (tests/browser/): Debian's chromium and chromedriver through
+# python3-selenium, on pages the program writes.
+if(MCDPR_THREE_JS AND MCDPR_ORBIT_CONTROLS_JS AND MCDPR_BUILD_SIMULATION AND MCDPR_BUILD_PLOTS)
+  find_program(MCDPR_CHROMIUM chromium)
+  find_program(MCDPR_CHROMEDRIVER chromedriver)
+  execute_process(COMMAND /usr/bin/python3 -c "import selenium, PIL, pytest"
+    RESULT_VARIABLE browser_python OUTPUT_QUIET ERROR_QUIET)
+  if(MCDPR_CHROMIUM AND MCDPR_CHROMEDRIVER AND browser_python EQUAL 0)
+    message(STATUS "Browser tests: ${MCDPR_CHROMIUM} with ${MCDPR_CHROMEDRIVER}")
+    add_test(NAME Browser.replay
+      COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+    set_tests_properties(Browser.replay PROPERTIES TIMEOUT 600 ENVIRONMENT
+      "MCDPR_BINARY=$<TARGET_FILE:mcdpr>;MCDPR_EXAMPLES_DIR=${CMAKE_SOURCE_DIR}/examples")
+  else()
+    message(STATUS "Browser tests: skipped (chromium, chromium-driver, python3-selenium or "
+      "python3-pil missing; scripts/setup.sh installs them)")
+  endif()
+endif()

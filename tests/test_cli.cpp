@@ -687,9 +687,25 @@ TEST(CliFigures, PlanDrawsItsFiguresAndAReportWithThemInside) {
   EXPECT_NE(page.find("mopick_scenario2: plan (greedy)"), std::string::npos);
   EXPECT_NE(page.find("<th>min mu (N)</th>"), std::string::npos);
   EXPECT_EQ(Count(page, "src=\"data:image/png;base64,"), 3u);
-  // Self-contained: nothing fetched from the network.
-  EXPECT_EQ(page.find("http://"), std::string::npos);
-  EXPECT_EQ(page.find("https://"), std::string::npos);
+  // Self-contained: nothing fetched from the network (three.js's comments name web sites: the
+  // markup outside the inlined scripts is what a browser would fetch from).
+  std::string markup;
+  for (std::size_t at = 0; at < page.size();) {
+    const std::size_t open = page.find("<script", at);
+    markup += page.substr(at, open == std::string::npos ? open : open - at);
+    if (open == std::string::npos) break;
+    const std::size_t close = page.find("</script>", open);
+    ASSERT_NE(close, std::string::npos);
+    at = close + 9;
+  }
+  EXPECT_EQ(markup.find("http://"), std::string::npos);
+  EXPECT_EQ(markup.find("https://"), std::string::npos);
+#ifdef MCDPR_WITH_REPLAY
+  EXPECT_NE(page.find("<div id=\"mcdpr-replay\">"), std::string::npos);
+  EXPECT_EQ(Count(page, "<script"), 4u);  // the scene, three.js, its orbit controls, the viewer
+#else
+  EXPECT_EQ(Count(page, "<script"), 0u);
+#endif
 }
 
 TEST(CliFigures, NoPlotsWritesTheReportWithoutFiguresAndRemovesEarlierOnes) {
@@ -705,6 +721,7 @@ TEST(CliFigures, NoPlotsWritesTheReportWithoutFiguresAndRemovesEarlierOnes) {
   const std::string page = Slurp(out + "/report.html");
   EXPECT_NE(page.find("<th>status</th>"), std::string::npos);
   EXPECT_EQ(page.find("<img"), std::string::npos);
+  EXPECT_EQ(page.find("<script"), std::string::npos);  // no replay either
 }
 
 TEST(CliFigures, CompareDrawsTheComparisonAndLinksEachPlansPage) {

@@ -6,6 +6,9 @@
 #include <stdexcept>
 
 #include "mcdpr/io/file_error.h"
+#ifdef MCDPR_WITH_REPLAY
+#include "replay_assets.h"
+#endif
 
 namespace mcdpr::io {
 namespace {
@@ -46,9 +49,31 @@ table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #ccc;paddin
 td.num{text-align:right;font-variant-numeric:tabular-nums}
 .good{color:#17752d;font-weight:bold}.bad{color:#b01c1c;font-weight:bold}
 figure{margin:1em 0}figure img{max-width:100%;border:1px solid #ddd}figcaption{color:#555}
-ul.notes li{color:#b01c1c})";
+ul.notes li{color:#b01c1c}
+.replay-view canvas{display:block;width:100%;border:1px solid #ddd}
+.replay-controls{display:flex;gap:0.8em;align-items:center;margin:0.5em 0}
+.replay-controls input[type=range]{flex:1}.replay-legend{color:#555;font-size:0.9em})";
+
+// The replay: three.js, its orbit controls and the viewer, inlined after the scene they read.
+void WriteReplay([[maybe_unused]] std::ostringstream& h,
+                 [[maybe_unused]] const std::string& scene) {
+#ifdef MCDPR_WITH_REPLAY
+  h << "<h2>Replay</h2>\n<div id=\"mcdpr-replay\"></div>\n"
+    << "<script type=\"application/json\" id=\"mcdpr-replay-scene\">" << scene << "</script>\n"
+    << "<script>" << replay::ThreeJs() << "</script>\n<script>" << replay::OrbitControlsJs()
+    << "</script>\n<script>" << replay::ViewerJs() << "</script>\n";
+#endif
+}
 
 }  // namespace
+
+bool ReplayAvailable() {
+#ifdef MCDPR_WITH_REPLAY
+  return true;
+#else
+  return false;
+#endif
+}
 
 std::string Base64(const std::string& bytes) {
   static constexpr char kAlphabet[] =
@@ -109,6 +134,7 @@ std::string ReportHtml(const Report& r) {
     }
     h << "</p>\n";
   }
+  if (!r.replay_scene.empty()) WriteReplay(h, r.replay_scene);
   if (!r.figures.empty()) h << "<h2>Figures</h2>\n";
   for (const ReportFigure& f : r.figures) {
     h << "<figure><img alt=\"" << Escape(f.caption) << "\" src=\"data:image/png;base64,"

@@ -5,6 +5,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "mcdpr/model/configuration.h"
+#include "mcdpr/wrench/wrench_model.h"
+
 namespace mcdpr::sim {
 
 std::string SimulationCsv(const Scenario& s, const SimulationResult& r) {
@@ -80,6 +83,31 @@ std::string SummaryJson(const Scenario& s, const SimulationSummary& sum, const S
   j["wall_time_s"] = sum.wall_time_s;
   j["real_time_factor"] = sum.real_time_factor;
   return j.dump(1) + "\n";
+}
+
+ReplayTrack SimulatedTrack(const Scenario& scenario, const SimulationResult& result, double rate) {
+  const WrenchModel model = WrenchModelOf(scenario);
+  WrenchWorkspace ws = model.MakeWorkspace();
+  const int p = scenario.robot.num_bases();
+  std::vector<double> times;
+  times.reserve(result.samples.size());
+  for (const SimulationSample& s : result.samples) times.push_back(s.t);
+  ReplayTrack track{"simulated", {}};
+  for (const std::size_t k : ReplayIndices(times, rate)) {
+    const SimulationSample& s = result.samples[k];
+    ReplayFrame f;
+    f.t = s.t;
+    f.x.resize(Config::Size(p));
+    Config::PlatformOf(f.x) = s.platform;
+    for (int j = 0; j < p; ++j) {
+      Config::BaseOf(f.x, j) = s.bases[j].position;
+      f.x(Config::Heading(j)) = s.bases[j].heading;
+    }
+    f.tensions = s.tensions;
+    f.capacity_margin = f.x.allFinite() ? model.CapacityMarginValue(f.x, ws) : std::nan("");
+    track.frames.push_back(std::move(f));
+  }
+  return track;
 }
 
 }  // namespace mcdpr::sim

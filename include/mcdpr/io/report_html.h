@@ -1,5 +1,6 @@
 // report.html: one self-contained page per output folder (no network: the PNG figures are
-// embedded as data URIs, the SVG files beside the page are linked) with the run's summary.
+// embedded as data URIs, the SVG files beside the page are linked, three.js and the replay's
+// viewer are inlined) with the run's summary and, where the build has it, the 3D replay.
 #pragma once
 
 #include <string>
@@ -24,7 +25,12 @@ struct Report {
   std::vector<std::string> notes;                          // violations, failed checks
   std::vector<std::pair<std::string, std::string>> links;  // text, relative href
   std::vector<ReportFigure> figures;
+  // The 3D replay's scene (io/replay.h's ReplaySceneJson); empty: no replay.
+  std::string replay_scene;
 };
+
+// False when mcdpr was built without three.js (Debian's libjs-three): the page has no replay.
+bool ReplayAvailable();
 
 // The page. Throws std::runtime_error naming the PNG that cannot be read.
 std::string ReportHtml(const Report& report);
