@@ -7,6 +7,7 @@ import os
 import pathlib
 import re
 import subprocess
+import time
 
 import pytest
 from PIL import Image, ImageChops, ImageStat
@@ -14,7 +15,7 @@ from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
-from selenium.webdriver.support.ui import WebDriverWait
+from selenium.webdriver.support.ui import Select, WebDriverWait
 
 MCDPR = os.environ["MCDPR_BINARY"]
 SCENARIO = pathlib.Path(os.environ["MCDPR_EXAMPLES_DIR"]) / "mopick_scenario1.yaml"
@@ -157,3 +158,21 @@ def test_the_comparison_page_shows_every_planner(browser, folders):
     assert errors(browser) == []
     names = [e.text for e in browser.find_elements(By.CSS_SELECTOR, "#replay-readout td:nth-child(2)")]
     assert sorted(names) == ["drive", "greedy", "paper"]
+
+
+def test_play_runs_the_clock_at_the_chosen_speed_and_pause_stops_it(browser, folders):
+    open_page(browser, folders["plan"] / "report.html")
+    Select(browser.find_element(By.ID, "replay-speed")).select_by_value("4")
+    play = browser.find_element(By.ID, "replay-play")
+    start = browser.execute_script("return window.mcdprReplay.time()")
+    play.click()
+    assert play.text == "Pause"
+    time.sleep(1.0)
+    play.click()
+    assert play.text == "Play"
+    stopped = browser.execute_script("return window.mcdprReplay.time()")
+    # About 4 s of motion in 1 s of wall time (frames are capped at 0.1 s each: a slow software
+    # renderer may fall behind, never ahead).
+    assert 1.0 < stopped - start <= 4.0 * 1.5
+    time.sleep(0.3)
+    assert browser.execute_script("return window.mcdprReplay.time()") == stopped
