@@ -73,9 +73,17 @@ inline DerivativeReport CheckDerivatives(const nlp::Component& c, const std::vec
           std::max(report.jacobian_error, std::abs(jac(r, i) - fd) / std::max(1.0, std::abs(fd)));
       if (std::abs(fd) > 1e-7 && !pattern(r, i)) ++report.outside_pattern;
     }
+    // The Hessian column from the exact gradients by a fourth-order central difference: the
+    // second-order one's error h^2 g''' / 6 reaches 1e-5 in the sharp soft minima (logsumexp
+    // with k = 50 over 30 cm discs: third derivatives near 1e6).
+    std::vector<double> xpp = xp, xmm = xm;
+    xpp[i] += h;
+    xmm[i] -= h;
     const Eigen::VectorXd dp = DenseJacobian(c, n, xp).transpose() * w;
     const Eigen::VectorXd dm = DenseJacobian(c, n, xm).transpose() * w;
-    const Eigen::VectorXd column = (dp - dm) / (2 * h);
+    const Eigen::VectorXd dpp = DenseJacobian(c, n, xpp).transpose() * w;
+    const Eigen::VectorXd dmm = DenseJacobian(c, n, xmm).transpose() * w;
+    const Eigen::VectorXd column = (8 * (dp - dm) - (dpp - dmm)) / (12 * h);
     for (int k = 0; k < n; ++k) {
       report.hessian_error = std::max(report.hessian_error, std::abs(hess(k, i) - column[k]) /
                                                                 std::max(1.0, std::abs(column[k])));

@@ -5,9 +5,11 @@
 #include <random>
 
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/model/geometry.h"
 #include "mcdpr/model/resample.h"
 #include "mcdpr/planning/drive_transcription.h"
 #include "mcdpr/planning/initial_guess.h"
+#include "mcdpr/planning/plan_check.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/solvers/ipopt_solver.h"
 #include "mcdpr/trajectory/drive_kinematics.h"
@@ -118,14 +120,15 @@ TEST(DriveKinematics, HermiteEndsDerivativesAndIntegral) {
   }
 }
 
-// Every block of the drive NLP (the paper's pose blocks at its points included): the exact
+// Every block of the drive NLP (the paper's pose blocks at its points included, with a person
+// and a cart crossing the bases): the exact
 // Jacobian and Hessian against central differences, inside the declared pattern.
 class EveryDriveBlock : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(EveryDriveBlock, DerivativesMatchFiniteDifferencesAndPattern) {
   for (const Eigen::Vector3d& disturbance :
        {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.5, 0.3, 1)}) {
-    Scenario s = Resampled(Load(GetParam()), 5);
+    Scenario s = testing::WithCrossingObstacles(Resampled(Load(GetParam()), 5));
     s.task.disturbance = disturbance;
     const WrenchModel model = WrenchModelOf(s);
     DriveLayout layout;
@@ -148,8 +151,9 @@ TEST_P(EveryDriveBlock, DerivativesMatchFiniteDifferencesAndPattern) {
       }
     }
     // platform_c2, platform_end_acceleration, platform_speed, platform_interior, base_path,
-    // wheel_bounds, the 5 pose blocks, cable_clearance; margin, base_motion and wheel_effort.
-    EXPECT_EQ(checked, 15);
+    // wheel_bounds, the 5 pose blocks, moving_clearance, cable_clearance (moving obstacles
+    // included); margin, base_motion and wheel_effort.
+    EXPECT_EQ(checked, 16);
   }
 }
 
@@ -220,6 +224,55 @@ TEST(DriveProfile, PassesThroughItsNodesWithinItsWheelBounds) {
       EXPECT_LE(Config::BaseOf(m.v, j).norm(), s.planner.max_speed_base + 1e-6) << t;
     }
   }
+}
+
+}  // namespace
+}  // namespace mcdpr
+
+namespace mcdpr {
+namespace {
+
+// The smallest clearance of the bases' planned positions to the inflated moving obstacles over
+// the motion's samples (m; negative: inside one).
+double LeastMovingClearance(const MotionPlan& m, const Scenario& with_obstacles) {
+  double least = std::numeric_limits<double>::infinity();
+  for (const MotionSample& x : m.samples) {
+    for (int j = 0; j < with_obstacles.robot.num_bases(); ++j) {
+      least = std::min(least, MovingClearance(Config::BaseOf(x.x, j), x.t,
+                                              Inflation(with_obstacles.robot.bases[j],
+                                                        with_obstacles.environment),
+                                              with_obstacles.environment));
+    }
+  }
+  return least;
+}
+
+// A cart (0.3 m, 0.6 m high) crosses scenario 1's floor from south to north between table T1
+// and crate_a while the bases pass there. Unaware of it, the plan drives a base into it; knowing
+// its motion, the plan lets it through, at every sample of the motion.
+TEST(MovingObstacles, APlanThatKnowsTheCrossingAvoidsIt) {
+  const Scenario still = Load("mopick_scenario1.yaml");
+  Scenario crossing = still;
+  crossing.environment.moving_obstacles.push_back(
+      {"cart", 0.3, 0.6, {{6.0, Eigen::Vector2d(3.3, -0.5)}, {18.0, Eigen::Vector2d(3.3, 5.5)}}});
+  const TranscriptionPlanner planner(SolveWithIpopt);
+  PlannerOptions options;
+  const MotionPlan unaware = PlanMotion(planner, still, options);
+  ASSERT_TRUE(Planned(unaware.plan.status));
+  EXPECT_LT(LeastMovingClearance(unaware, crossing), -0.1);
+  const MotionPlan aware = PlanMotion(planner, crossing, options);
+  ASSERT_TRUE(Planned(aware.plan.status)) << ToString(aware.plan.status);
+  EXPECT_TRUE(aware.plan.motion_violations.empty());
+  EXPECT_GE(LeastMovingClearance(aware, crossing), -kCheckTolerance);
+  // The independent check of every node knows the obstacle too.
+  const std::vector<Violation> at_nodes =
+      CheckNodes(crossing, WrenchModelOf(crossing), aware.plan.nodes);
+  EXPECT_TRUE(at_nodes.empty()) << at_nodes.front().message;
+  // and finds the unaware plan's collision.
+  bool found = false;
+  for (const Violation& v : CheckNodes(crossing, WrenchModelOf(crossing), unaware.plan.nodes))
+    found = found || v.message.find("moving obstacle cart") != std::string::npos;
+  EXPECT_TRUE(found);
 }
 
 }  // namespace

@@ -103,6 +103,8 @@ TEST_F(ReplayOfScenarioOne, APlannedTrackShowsTheCommandedPoses) {
 TEST_F(ReplayOfScenarioOne, TheSceneHoldsTheFurnitureTheRobotAndEveryFrame) {
   Scenario s = *scenario_;
   s.robot.bases[1].name = "</script><b>M2";  // YAML allows it; the page must not end early
+  s.environment.moving_obstacles.push_back(
+      {"cart", 0.3, 0.6, {{6.0, Eigen::Vector2d(3.3, -0.5)}, {18.0, Eigen::Vector2d(3.3, 5.5)}}});
   ReplayTrack track = PlannedTrack("plan", *motion_);
   track.frames[1].tensions.resize(0);              // no feasible tension: null
   track.frames[2].capacity_margin = std::nan("");  // unknown: null
@@ -125,6 +127,10 @@ TEST_F(ReplayOfScenarioOne, TheSceneHoldsTheFurnitureTheRobotAndEveryFrame) {
     const double dy = outline[k + 1].get<double>() - o.center.y();
     EXPECT_NEAR(std::hypot(dx, dy), r, 2e-4);
   }
+  ASSERT_EQ(scene["moving_obstacles"].size(), 1u);
+  EXPECT_EQ(scene["moving_obstacles"][0]["path"],
+            nlohmann::json::parse("[6.0, 3.3, -0.5, 18.0, 3.3, 5.5]"));
+  EXPECT_DOUBLE_EQ(scene["moving_obstacles"][0]["height"].get<double>(), 0.6);
   ASSERT_EQ(scene["tracks"].size(), 2u);
   const nlohmann::json& t = scene["tracks"][0];
   const std::size_t n = track.frames.size(), p = 4;

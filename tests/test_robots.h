@@ -80,6 +80,24 @@ inline Scenario WithRingOfBases(Scenario s, int count, double radius) {
 
 // Scenario 1 with P2 lowered and the cables shortened so that P2 is out of every cable's reach
 // (0.7 m below the exit points, length_max 0.6 m).
+// Two moving obstacles crossing the start's bases slowly: a person taller than the exit points
+// (the whole cable below its top) and a low cart.
+inline Scenario WithCrossingObstacles(Scenario s) {
+  const Eigen::Vector2d a = s.robot.bases[0].start, b = s.robot.bases[1].start;
+  const double end = (s.task.steps - 1) * s.task.dt;
+  s.environment.moving_obstacles.push_back(
+      {"person",
+       0.25,
+       1.8,
+       {{0.0, a + Eigen::Vector2d(0.2, -0.8)}, {end, a + Eigen::Vector2d(0.4, 1.5)}}});
+  s.environment.moving_obstacles.push_back(
+      {"cart",
+       0.3,
+       0.5,
+       {{0.0, b + Eigen::Vector2d(0.9, 0.1)}, {end, b + Eigen::Vector2d(-0.6, 1.0)}}});
+  return s;
+}
+
 inline Scenario WithUnreachableWaypoint(Scenario s) {
   s.robot.cables.length_max = 0.6;
   s.task.waypoints[1].position.z() = 0.5;

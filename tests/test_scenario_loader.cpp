@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/model/geometry.h"
 
 namespace mcdpr::io {
 namespace {
@@ -60,6 +61,32 @@ TEST(ScenarioLoader, LoadsBothReferenceScenarios) {
   const Scenario s2 = LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario2.yaml");
   EXPECT_EQ(s2.task.steps, 81);
   EXPECT_EQ(s2.robot.bases[0].footprint.size(), 4u);
+}
+
+TEST(ScenarioLoader, ReadsMovingObstaclesAndTheirPaths) {
+  const Scenario s = LoadScenarioText(
+      Mutated(
+          "\ntask:",
+          "\n  moving_obstacles:\n    - {name: cart, radius: 0.3, height: 0.6, path: [[6, 3.3, "
+          "-0.5], [18, 3.3, 5.5]]}\n    - {radius: 0.2, height: 1.7, path: [[0, 1, 1]]}\ntask:"),
+      "x");
+  ASSERT_EQ(s.environment.moving_obstacles.size(), 2u);
+  const MovingObstacle& cart = s.environment.moving_obstacles[0];
+  EXPECT_EQ(cart.name, "cart");
+  EXPECT_DOUBLE_EQ(cart.radius, 0.3);
+  ASSERT_EQ(cart.path.size(), 2u);
+  EXPECT_DOUBLE_EQ(cart.path[1].t, 18.0);
+  EXPECT_EQ(cart.path[1].position, Eigen::Vector2d(3.3, 5.5));
+  EXPECT_EQ(s.environment.moving_obstacles[1].name, "MO2");
+  // Held at the first point before it, linear between, held at the last after.
+  EXPECT_EQ(CenterAt(cart, 0.0), Eigen::Vector2d(3.3, -0.5));
+  EXPECT_TRUE(CenterAt(cart, 12.0).isApprox(Eigen::Vector2d(3.3, 2.5)));
+  EXPECT_EQ(CenterAt(cart, 30.0), Eigen::Vector2d(3.3, 5.5));
+  EXPECT_DOUBLE_EQ(MaxSpeed(cart), 0.5);
+  EXPECT_EQ(MaxSpeed(s.environment.moving_obstacles[1]), 0.0);
+  int nearest = -1;
+  EXPECT_NEAR(MovingClearance({3.3, 2.5}, 12.0, 0.3, s.environment, &nearest), -0.6, 1e-12);
+  EXPECT_EQ(nearest, 0);
 }
 
 TEST(ScenarioLoader, BaseEntryOverridesDefaults) {
@@ -128,6 +155,31 @@ INSTANTIATE_TEST_SUITE_P(
                 "finite"},
         BadCase{"unknown_key", "  safety_margin: 0.05", "  safety_margn: 0.05",
                 "environment.safety_margn", "did you mean 'safety_margin'"},
+        BadCase{
+            "moving_times_decrease", "\ntask:",
+            "\n  moving_obstacles:\n    - {name: cart, radius: 0.3, height: 0.6, path: [[6, 3.3, "
+            "0], [4, 3.3, 5]]}\ntask:",
+            "environment.moving_obstacles[0].path[1].t", "times must increase"},
+        BadCase{
+            "moving_empty_path", "\ntask:",
+            "\n  moving_obstacles:\n    - {name: cart, radius: 0.3, height: 0.6, path: []}\ntask:",
+            "environment.moving_obstacles[0].path", "needs 1..10000 points (got 0)"},
+        BadCase{"moving_nan", "\ntask:",
+                "\n  moving_obstacles:\n    - {name: cart, radius: 0.3, height: 0.6, path: [[.nan, "
+                "3.3, 0]]}\ntask:",
+                "environment.moving_obstacles[0].path[0][0]", "finite"},
+        BadCase{"moving_point_shape", "\ntask:",
+                "\n  moving_obstacles:\n    - {name: cart, radius: 0.3, height: 0.6, path: [[1, "
+                "3.3]]}\ntask:",
+                "environment.moving_obstacles[0].path[0]", "list of 3 numbers"},
+        BadCase{"moving_radius", "\ntask:",
+                "\n  moving_obstacles:\n    - {name: cart, radius: 0, height: 0.6, path: [[1, 3.3, "
+                "0]]}\ntask:",
+                "environment.moving_obstacles[0].radius", "must be > 0"},
+        BadCase{"moving_name_clash", "\ntask:",
+                "\n  moving_obstacles:\n    - {name: T1, radius: 0.3, height: 0.6, path: [[1, 3.3, "
+                "0]]}\ntask:",
+                "environment.moving_obstacles[0].name", "duplicate table or obstacle name 'T1'"},
         BadCase{"unknown_top_key", "planner:", "planer:", "planer", "did you mean 'planner'"},
         BadCase{"bad_format", "format: mcdpr-scenario/1", "format: mcdpr-scenario/9", "format",
                 "must be 'mcdpr-scenario/1'"},

@@ -55,7 +55,7 @@ class EveryBlock : public ::testing::TestWithParam<const char*> {};
 TEST_P(EveryBlock, DerivativesMatchFiniteDifferencesAndPattern) {
   for (const Eigen::Vector3d& disturbance :
        {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.5, 0.3, 1)}) {
-    const Built b = Build(Small(GetParam(), disturbance));
+    const Built b = Build(testing::WithCrossingObstacles(Small(GetParam(), disturbance)));
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> weight(-1.0, 1.0);
     int checked = 0;
@@ -70,7 +70,7 @@ TEST_P(EveryBlock, DerivativesMatchFiniteDifferencesAndPattern) {
         ++checked;
       }
     }
-    EXPECT_EQ(checked, 8);  // 6 constraint blocks and 2 cost terms
+    EXPECT_EQ(checked, 9);  // 7 constraint blocks (moving_clearance included) and 2 cost terms
   }
 }
 

@@ -85,6 +85,19 @@ std::string ReplaySceneJson(const Scenario& scenario, const std::vector<ReplayTr
                                   {"radius", Rounded(o.radius, kMetre)},
                                   {"height", Rounded(o.height, kMetre)}});
   }
+  scene["moving_obstacles"] = json::array();
+  for (const MovingObstacle& o : env.moving_obstacles) {
+    json path = json::array();
+    for (const ObstacleWaypoint& w : o.path) {
+      path.push_back(Rounded(w.t, kSecond));
+      path.push_back(Rounded(w.position.x(), kMetre));
+      path.push_back(Rounded(w.position.y(), kMetre));
+    }
+    scene["moving_obstacles"].push_back({{"name", o.name},
+                                         {"radius", Rounded(o.radius, kMetre)},
+                                         {"height", Rounded(o.height, kMetre)},
+                                         {"path", path}});
+  }
   // The regions the bases' reference points keep out of (Eq. 18), for the widest base.
   double inflation = 0;
   for (const BaseSpec& b : robot.bases) inflation = std::max(inflation, Inflation(b, env));

@@ -318,7 +318,7 @@ Robot ReadRobot(Reader& r, const YAML::Node& node) {
 
 Environment ReadEnvironment(Reader& r, const YAML::Node& node) {
   const std::string path = "environment";
-  r.ExpectMap(node, path, {"floor", "safety_margin", "tables", "obstacles"});
+  r.ExpectMap(node, path, {"floor", "safety_margin", "tables", "obstacles", "moving_obstacles"});
   Environment env;
   const YAML::Node floor = r.Required(node, path, "floor");
   r.ExpectMap(floor, "environment.floor", {"x", "y"});
@@ -338,6 +338,19 @@ Environment ReadEnvironment(Reader& r, const YAML::Node& node) {
       [&](const YAML::Node& e, const std::string& at, std::size_t i) {
         env.obstacles.push_back(Obstacle{r.NameAt(e, at, "O", i), r.VectorAt<2>(e, at, "center"),
                                          r.NumberAt(e, at, "radius"), r.NumberAt(e, at, "height")});
+      });
+  r.Entries(
+      node, path, "moving_obstacles", {"name", "radius", "height", "path"},
+      [&](const YAML::Node& e, const std::string& at, std::size_t i) {
+        MovingObstacle o{
+            r.NameAt(e, at, "MO", i), r.NumberAt(e, at, "radius"), r.NumberAt(e, at, "height"), {}};
+        const std::string where = Reader::Join(at, "path");
+        const YAML::Node points = r.Sequence(r.Required(e, at, "path"), where);
+        for (std::size_t k = 0; k < points.size(); ++k) {
+          const Eigen::Vector3d txy = r.Vector<3>(points[k], Reader::Index(where, k));
+          o.path.push_back({txy[0], txy.tail<2>()});
+        }
+        env.moving_obstacles.push_back(std::move(o));
       });
   return env;
 }

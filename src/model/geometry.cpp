@@ -34,6 +34,42 @@ double InflatedClearance(const Eigen::Vector2d& q, double inflation, const Envir
   return best;
 }
 
+Eigen::Vector2d CenterAt(const MovingObstacle& obstacle, double t) {
+  const std::vector<ObstacleWaypoint>& path = obstacle.path;
+  if (path.empty()) return Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  if (!(t > path.front().t)) return path.front().position;  // NaN t: the first point
+  if (t >= path.back().t) return path.back().position;
+  const auto after = std::upper_bound(path.begin(), path.end(), t,
+                                      [](double s, const ObstacleWaypoint& w) { return s < w.t; });
+  const ObstacleWaypoint& b = *after;
+  const ObstacleWaypoint& a = *(after - 1);
+  const double w = (t - a.t) / (b.t - a.t);
+  return a.position + w * (b.position - a.position);
+}
+
+double MaxSpeed(const MovingObstacle& obstacle) {
+  double fastest = 0;
+  for (std::size_t k = 1; k < obstacle.path.size(); ++k) {
+    const ObstacleWaypoint &a = obstacle.path[k - 1], &b = obstacle.path[k];
+    fastest = std::max(fastest, (b.position - a.position).norm() / (b.t - a.t));
+  }
+  return fastest;
+}
+
+double MovingClearance(const Eigen::Vector2d& q, double t, double inflation, const Environment& env,
+                       int* nearest) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t m = 0; m < env.moving_obstacles.size(); ++m) {
+    const MovingObstacle& o = env.moving_obstacles[m];
+    const double clearance = (q - CenterAt(o, t)).norm() - o.radius - inflation;
+    if (clearance < best) {
+      best = clearance;
+      if (nearest) *nearest = static_cast<int>(m);
+    }
+  }
+  return best;
+}
+
 std::string ObstacleName(const Environment& env, int index) {
   const int tables = static_cast<int>(env.tables.size());
   if (index < 0) return "none";

@@ -226,6 +226,31 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
     c.AtMost(env.obstacles[i].height, kMaxLength, path + ".height");
     unique_name(env.obstacles[i].name, path);
   }
+  c.Require(env.moving_obstacles.size() <= kMaxMovingObstacles, "environment.moving_obstacles",
+            std::to_string(env.moving_obstacles.size()) + " moving obstacles, above the limit of " +
+                std::to_string(kMaxMovingObstacles));
+  for (int i = 0; i < static_cast<int>(env.moving_obstacles.size()); ++i) {
+    const MovingObstacle& o = env.moving_obstacles[i];
+    const std::string path = "environment.moving_obstacles[" + std::to_string(i) + "]";
+    c.Positive(o.radius, path + ".radius");
+    c.Positive(o.height, path + ".height");
+    c.AtMost(o.radius, kMaxLength, path + ".radius");
+    c.AtMost(o.height, kMaxLength, path + ".height");
+    unique_name(o.name, path);
+    c.Require(!o.path.empty() && o.path.size() <= kMaxObstaclePathPoints, path + ".path",
+              "needs 1.." + std::to_string(kMaxObstaclePathPoints) + " points (got " +
+                  std::to_string(o.path.size()) + ")");
+    for (std::size_t k = 0; k < o.path.size(); ++k) {
+      const std::string at = path + ".path[" + std::to_string(k) + "]";
+      c.InRange(o.path[k].t, -kMaxDuration, kMaxDuration, at + ".t");
+      c.AtMost(o.path[k].position, kMaxLength, at);
+      if (k > 0) {
+        c.Require(o.path[k].t > o.path[k - 1].t, at + ".t",
+                  "times must increase (" + Fmt(o.path[k].t) + " s after " + Fmt(o.path[k - 1].t) +
+                      " s)");
+      }
+    }
+  }
 
   const Task& t = s.task;
   const PlannerSettings& pl = s.planner;

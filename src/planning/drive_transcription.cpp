@@ -169,6 +169,14 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
     return sagitta[j] +
            (tight.clearance_margin.empty() ? 0.0 : tight.clearance_margin[NodeOfPoint(l, q)][j]);
   });
+  // A moving obstacle closes in too: the chord between two points is the base's travel plus the
+  // obstacle's, relative to each other.
+  detail::AddMovingClearance(*problem, s, l, [&](int q, int j, int m) {
+    const double relative = chord + MaxSpeed(env.moving_obstacles[m]) * spec.dt / (l.interior + 1);
+    const double radius = env.moving_obstacles[m].radius + Inflation(s.robot.bases[j], env);
+    return relative * relative / (8 * radius) +
+           (tight.clearance_margin.empty() ? 0.0 : tight.clearance_margin[NodeOfPoint(l, q)][j]);
+  });
 
   detail::CableClearanceElement<DriveLayout> cables;
   cables.layout = l;
@@ -181,7 +189,16 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
     cables.volumes.push_back({footprints[f], table ? env.tables[f].height
                                                    : env.obstacles[f - env.tables.size()].height});
   }
-  if (!cables.volumes.empty()) problem->AddConstraint(Block("cable_clearance", std::move(cables)));
+  cables.moving_per_point = static_cast<int>(env.moving_obstacles.size());
+  for (int q = 0; q < l.num_points(); ++q) {
+    for (const MovingObstacle& o : env.moving_obstacles) {
+      const double r = o.radius + env.safety_margin;
+      cables.moving.push_back(
+          {KeepOutRegion{o.name, CenterAt(o, l.PointTime(q)), Eigen::Vector2d(r, r), 2}, o.height});
+    }
+  }
+  if (!cables.volumes.empty() || !cables.moving.empty())
+    problem->AddConstraint(Block("cable_clearance", std::move(cables)));
 
   problem->AddCost(Block("margin",
                          detail::MarginCostElement<DriveLayout>{l, n - 1, spec.weight_margin},

@@ -21,6 +21,8 @@ constexpr double kRouteResolution = 0.05;
 // cells, so that the grid's size and the time to build it stay bounded (a 10 km floor included).
 constexpr double kMaxRouteCells = 250'000;
 
+constexpr double kGuessClearance = 0.05;  // m beyond a moving obstacle's inflated edge
+
 double RouteResolution(const Environment& env) {
   const Eigen::Vector2d extent = env.floor_max - env.floor_min;
   return std::max(kRouteResolution, std::sqrt(extent.x() * extent.y() / kMaxRouteCells));
@@ -151,6 +153,22 @@ InitialGuess RoutedGuess(const Scenario& s, const WrenchModel& model, const NlpS
   for (int i = keys.back().first + 1; i < s.task.steps; ++i) {
     guess.nodes[i].tail(Config::Size(p) - Config::kPlatformSize) =
         previous.tail(Config::Size(p) - Config::kPlatformSize);
+  }
+  // The routes know the furniture, not who crosses the floor: a base that the guess puts inside a
+  // moving obstacle at the node's time is pushed out past its inflated edge, so that the solve
+  // starts where the clearance has a gradient (at the obstacle's centre it has none).
+  for (int i = 1; i < s.task.steps; ++i) {
+    for (const MovingObstacle& o : s.environment.moving_obstacles) {
+      const Eigen::Vector2d c = CenterAt(o, i * s.task.dt);
+      for (int j = 0; j < p; ++j) {
+        const double reach =
+            o.radius + Inflation(s.robot.bases[j], s.environment) + kGuessClearance;
+        Eigen::Vector2d d = Config::BaseOf(guess.nodes[i], j) - c;
+        if (d.norm() >= reach) continue;
+        if (d.norm() < 1e-9) d = Eigen::Vector2d::UnitY();
+        Config::BaseOf(guess.nodes[i], j) = c + reach * d.normalized();
+      }
+    }
   }
   return guess;
 }

@@ -104,6 +104,16 @@ std::vector<Violation> CheckPose(const Scenario& s, const WrenchModel& model,
     c.Lower(ViolationKind::kClearance,
             "base " + name + " clearance to the inflated " + ObstacleName(env, nearest), clearance,
             "zero", 0.0, " m", Config::Base(j));
+    if (!env.moving_obstacles.empty()) {
+      // At a node (time < 0) the obstacles are where they are at the node's time.
+      const double at = time >= 0 ? time : (step - 1) * s.task.dt;
+      int moving = -1;
+      const double gap = MovingClearance(b, at, Inflation(s.robot.bases[j], env), env, &moving);
+      c.Lower(ViolationKind::kClearance,
+              "base " + name + " clearance to the inflated moving obstacle " +
+                  env.moving_obstacles[moving].name,
+              gap, "zero", 0.0, " m", Config::Base(j));
+    }
     if (e.cables[j].interval.empty()) {
       c.Add(ViolationKind::kTipping, 1.0, "base " + name + " tips whatever its cable tension");
     }

@@ -42,6 +42,7 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
   TranscriptionLayout layout;
   layout.num_nodes = n;
   layout.num_bases = p;
+  layout.dt = spec.dt;
   const int size = layout.state_size();
   layout.states = problem->AddVariables("states", n * size);
   layout.velocities = problem->AddVariables("velocities", (n - 1) * size);
@@ -91,6 +92,9 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
       *problem, s, model, layout, detail::FixedHeadings(spec.start, p), 0.0, [&](int q, int j) {
         return tight.clearance_margin.empty() ? 0.0 : tight.clearance_margin[q + 1][j];
       });
+  detail::AddMovingClearance(*problem, s, layout, [&](int q, int j, int) {
+    return tight.clearance_margin.empty() ? 0.0 : tight.clearance_margin[q + 1][j];
+  });
 
   problem->AddCost(Block("margin",
                          detail::MarginCostElement<Layout>{layout, n - 1, spec.weight_margin},

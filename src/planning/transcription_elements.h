@@ -198,6 +198,41 @@ struct ClearanceElement : PerPointBase<L> {
   }
 };
 
+// A base clear of every moving obstacle where the obstacle is at the point's time (beyond the
+// paper): |b_j - c_m(t_q)|^2 / R^2 >= lower, R = r_m + the base's inflation. The centre c_m(t_q)
+// is a constant of the row (the points' times are fixed), so a row is a quadratic in the base's
+// position; one row per point, base and moving obstacle.
+template <PointLayout L>
+struct MovingClearanceElement {
+  static constexpr int kVars = 2;
+  L layout;
+  std::vector<std::string> names;       // per obstacle
+  std::vector<Eigen::Vector2d> center;  // per (point, obstacle): c_m(t_q)
+  std::vector<double> radius;           // per (base, obstacle): R
+  std::vector<double> lower;            // per element
+  int obstacles() const { return static_cast<int>(names.size()); }
+  int num_elements() const { return layout.num_points() * layout.bases() * obstacles(); }
+  int rows_per_element() const { return 1; }
+  int Point(int e) const { return e / (layout.bases() * obstacles()); }
+  int Base(int e) const { return (e / obstacles()) % layout.bases(); }
+  int Obstacle(int e) const { return e % obstacles(); }
+  void Variables(int e, int* index) const {
+    for (int a = 0; a < 2; ++a) index[a] = layout.BaseVar(Point(e), Base(e), a);
+  }
+  void RowBounds(int e, int, double* lo, double* hi) const { *lo = lower[e], *hi = nlp::kInfinity; }
+  template <class T>
+  void Evaluate(int e, const T* v, T* out) const {
+    const Eigen::Vector2d& c = center[Point(e) * obstacles() + Obstacle(e)];
+    const double r = radius[Base(e) * obstacles() + Obstacle(e)];
+    const T dx = (v[0] - c.x()) * (1.0 / r), dy = (v[1] - c.y()) * (1.0 / r);
+    out[0] = dx * dx + dy * dy;
+  }
+  std::string Label(int e, int) const {
+    return layout.PointName(Point(e)) + ": base " + std::to_string(Base(e) + 1) +
+           " clear of moving obstacle " + names[Obstacle(e)];
+  }
+};
+
 // Cable j clear of every table and obstacle volume (beyond the paper, which only asks it of the
 // bases; CASPR and WireX check it), one row per point and cable. Along the cable from the
 // platform P to its exit point A, the part below a volume's top H is the first
@@ -211,6 +246,9 @@ struct CableClearanceElement : PerPointBase<L> {
   using PerPointBase<L>::layout, PerPointBase<L>::Point, PerPointBase<L>::Base;
   static constexpr int kVars = 5;
   static constexpr int kSamples = 4;
+  // A moving obstacle may be as tall as the cable (a person): 16 samples along a 2.5 m cable are
+  // 16 cm apart, and a cable passing between two of them enters a 30 cm disc by under 1 cm.
+  static constexpr int kMovingSamples = 16;
   static constexpr double kSharpness = 50;  // k
   static constexpr double kSmoothing = 1e-3;
   struct Volume {
@@ -218,6 +256,9 @@ struct CableClearanceElement : PerPointBase<L> {
     double height;
   };
   std::vector<Volume> volumes;
+  // The moving obstacles where they are at each point's time: per (point, obstacle).
+  std::vector<Volume> moving;
+  int moving_per_point = 0;
   std::vector<double> exit_height;  // per base
   int rows_per_element() const { return 1; }
   void Variables(int e, int* index) const {
@@ -233,13 +274,19 @@ struct CableClearanceElement : PerPointBase<L> {
     const double az = exit_height[Base(e)];
     const T dx = v[3] - v[0], dy = v[4] - v[1], dz = T(az) - v[2];
     std::vector<T> g;
-    for (const Volume& f : volumes) {
+    auto clear_of = [&](const Volume& f, int samples) {
       // The smooth upper bound 0.5 (c + sqrt(c^2 + eps^2)) of max(c, 0).
       const T c = (T(f.height) - v[2]) / dz;
-      const T lambda = 0.5 * (c + sqrt(c * c + kSmoothing * kSmoothing));
+      T lambda = 0.5 * (c + sqrt(c * c + kSmoothing * kSmoothing));
+      if (f.height >= az) {
+        // A volume as tall as the exit point (a person) covers the whole cable: the samples stop
+        // at A (a smooth min(lambda, 1)), not past it.
+        const T over = lambda - 1.0;
+        lambda = 0.5 * (lambda + 1.0 - sqrt(over * over + kSmoothing * kSmoothing));
+      }
       const double scale = f.footprint.semi_axes.minCoeff();
-      for (int m = 0; m <= kSamples; ++m) {
-        const T at = lambda * (static_cast<double>(m) / kSamples);
+      for (int m = 0; m <= samples; ++m) {
+        const T at = lambda * (static_cast<double>(m) / samples);
         const T x = v[0] + at * dx, y = v[1] + at * dy, z = v[2] + at * dz;
         // (rho^q - 1) / q: the sign of rho - 1 and its slope at the boundary, smooth everywhere.
         const T outside = (f.footprint.RadiusPower(x, y) - 1.0) * (1.0 / f.footprint.exponent);
@@ -247,7 +294,10 @@ struct CableClearanceElement : PerPointBase<L> {
         const T d = outside - above;
         g.push_back(0.5 * (outside + above + sqrt(d * d + kSmoothing * kSmoothing) - kSmoothing));
       }
-    }
+    };
+    for (const Volume& f : volumes) clear_of(f, kSamples);
+    for (int m = 0; m < moving_per_point; ++m)
+      clear_of(moving[Point(e) * moving_per_point + m], kMovingSamples);
     // Shifted by the smallest term, which leaves the value and its derivatives as they are and
     // keeps exp from underflowing to a zero sum.
     const T low = *std::min_element(
@@ -258,7 +308,8 @@ struct CableClearanceElement : PerPointBase<L> {
   }
   std::string Label(int e, int) const {
     return layout.PointName(Point(e)) + ": cable " + std::to_string(Base(e) + 1) +
-           " clear of every table and obstacle";
+           " clear of every table and obstacle" +
+           (moving_per_point ? ", moving ones included" : "");
   }
 };
 
@@ -428,6 +479,32 @@ inline std::vector<HeadingDirection<double>> FixedHeadings(const Eigen::VectorXd
   std::vector<HeadingDirection<double>> out;
   for (int j = 0; j < p; ++j) out.push_back(DirectionOf(config[Config::Heading(j)]));
   return out;
+}
+
+// The moving_clearance block of a layout whose points have times (PointTime), with
+// margin(q, j, m) m of extra distance; nothing when the scenario has no moving obstacle.
+template <PointLayout L, class Margin>
+void AddMovingClearance(nlp::Problem& problem, const Scenario& s, const L& layout,
+                        Margin&& margin) {
+  const Environment& env = s.environment;
+  if (env.moving_obstacles.empty()) return;
+  MovingClearanceElement<L> e;
+  e.layout = layout;
+  for (const MovingObstacle& o : env.moving_obstacles) e.names.push_back(o.name);
+  for (int q = 0; q < layout.num_points(); ++q) {
+    for (const MovingObstacle& o : env.moving_obstacles)
+      e.center.push_back(CenterAt(o, layout.PointTime(q)));
+  }
+  for (const BaseSpec& b : s.robot.bases) {
+    for (const MovingObstacle& o : env.moving_obstacles)
+      e.radius.push_back(o.radius + Inflation(b, env));
+  }
+  for (int k = 0; k < e.num_elements(); ++k) {
+    const double r = e.radius[e.Base(k) * e.obstacles() + e.Obstacle(k)];
+    const double grown = 1.0 + margin(e.Point(k), e.Base(k), e.Obstacle(k)) / r;
+    e.lower.push_back(grown * grown);
+  }
+  problem.AddConstraint(Block("moving_clearance", std::move(e)));
 }
 
 // The paper's pose constraints at every point of the layout (Eqs. 5-8, 16-18): cable_length

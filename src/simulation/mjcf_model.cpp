@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "mcdpr/model/configuration.h"
+#include "mcdpr/model/geometry.h"
 
 namespace mcdpr::sim {
 namespace {
@@ -144,6 +145,15 @@ std::string BuildMjcf(const Scenario& s, const Eigen::VectorXd& x, const MjcfOpt
         << "\" class=\"furniture\" type=\"cylinder\" pos=\"";
     xml.V(ob.center.x(), ob.center.y(), 0.5 * ob.height) << "\" size=\"";
     xml.V(ob.radius, 0.5 * ob.height) << "\"/>\n";
+  }
+  for (const MovingObstacle& ob : env.moving_obstacles) {
+    const Eigen::Vector2d c = CenterAt(ob, 0.0);
+    xml << "    <body name=\"" << MjcfNames::Moving(ob) << "\" mocap=\"true\" pos=\"";
+    xml.V(c.x(), c.y(), 0.5 * ob.height) << "\">\n";
+    xml << "      <geom name=\"" << MjcfNames::Moving(ob)
+        << "\" class=\"furniture\" type=\"cylinder\" rgba=\"0.75 0.22 0.17 1\" size=\"";
+    xml.V(ob.radius, 0.5 * ob.height) << "\"/>\n";
+    xml << "    </body>\n";
   }
   for (int j = 0; j < p; ++j) {
     Base(xml, robot, j, Config::BaseOf(x, j), x[Config::Heading(j)], o);

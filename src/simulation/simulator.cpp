@@ -11,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "mcdpr/model/geometry.h"
 #include "mcdpr/wrench/traction.h"
 #include "mcdpr/wrench/wrench_model.h"
 
@@ -91,6 +92,7 @@ class Run {
     SetWheels(std::vector<BaseCommand>(p_));
     while (d->time < o_.settle_time) {
       SetWinches(0, 0.0);
+      MoveObstacles(0.0);
       mj_step(m, d);
     }
     const double t0 = d->time;
@@ -134,6 +136,7 @@ class Run {
       const double t1 = samples_[k + 1].t, ta = samples_[k].t;
       while (d->time - t0 < t1 - 0.5 * m->opt.timestep) {
         SetWinches(k, (d->time - t0 - ta) / (t1 - ta));
+        MoveObstacles(d->time - t0);
         mj_step(m, d);
         Watch(d->time - t0, sum);
       }
@@ -148,6 +151,15 @@ class Run {
   }
 
  private:
+  // The moving obstacles where their paths put them at time t (s after the plan's start).
+  void MoveObstacles(double t) {
+    for (std::size_t k = 0; k < mocap_.size(); ++k) {
+      const Eigen::Vector2d c = CenterAt(s_.environment.moving_obstacles[k], t);
+      data_->mocap_pos[3 * mocap_[k]] = c.x();
+      data_->mocap_pos[3 * mocap_[k] + 1] = c.y();
+    }
+  }
+
   void StartTraction(SimulationSummary& sum) const {
     const Eigen::VectorXd& x = samples_.front().x;
     sum.start_headings = headings_;
@@ -170,6 +182,10 @@ class Run {
     }
     for (const Obstacle& ob : s_.environment.obstacles) {
       geoms_[Id(m, mjOBJ_GEOM, MjcfNames::Obstacle(ob))].furniture = "obstacle " + ob.name;
+    }
+    for (const MovingObstacle& ob : s_.environment.moving_obstacles) {
+      geoms_[Id(m, mjOBJ_GEOM, MjcfNames::Moving(ob))].furniture = "moving obstacle " + ob.name;
+      mocap_.push_back(m->body_mocapid[Id(m, mjOBJ_BODY, MjcfNames::Moving(ob))]);
     }
     for (int j = 0; j < p_; ++j) {
       const BaseSpec& b = s_.robot.bases[j];
@@ -306,6 +322,7 @@ class Run {
   std::unique_ptr<mjModel, ModelDeleter> model_;
   std::unique_ptr<mjData, DataDeleter> data_;
   std::vector<GeomRole> geoms_;
+  std::vector<int> mocap_;  // per moving obstacle, its mocap index
   std::vector<int> base_body_, wheel_left_, wheel_right_, winch_, tendon_, exit_;
   std::vector<std::vector<int>> casters_;
   int platform_body_ = -1;

@@ -112,6 +112,11 @@ MotionCheck CheckMotion(const Scenario& s, const WrenchModel& model,
           add(crossings, ViolationKind::kCableCrossing, 0,
               "cable " + std::to_string(j + 1) + " passes through obstacle " + o.name);
       }
+      for (const MovingObstacle& o : s.environment.moving_obstacles) {
+        if (SegmentHitsObstacle(pos, a, Obstacle{o.name, CenterAt(o, m.t), o.radius, o.height}))
+          add(crossings, ViolationKind::kCableCrossing, 0,
+              "cable " + std::to_string(j + 1) + " passes through moving obstacle " + o.name);
+      }
     }
   }
   result.violations = Grouped(all);

@@ -23,6 +23,18 @@ double InflatedClearance(const Eigen::Vector2d& q, double inflation, const Envir
 // Name of the table or obstacle with the index returned by InflatedClearance.
 std::string ObstacleName(const Environment& env, int index);
 
+// Centre of a moving obstacle at time t (s): linear between its path's points, its first point
+// before them, its last after them.
+Eigen::Vector2d CenterAt(const MovingObstacle& obstacle, double t);
+
+// The fastest the obstacle moves along its path, m/s (0 for a single point).
+double MaxSpeed(const MovingObstacle& obstacle);
+
+// Clearance of a base reference point q at time t from the nearest moving obstacle inflated by
+// `inflation`, m (negative inside; +inf without moving obstacles), and which one (its index).
+double MovingClearance(const Eigen::Vector2d& q, double t, double inflation, const Environment& env,
+                       int* nearest = nullptr);
+
 // Does the straight segment a-b (F0, m) pass through the table's box (footprint x [0, height])
 // or the obstacle's cylinder? Used to report cables that cross furniture.
 bool SegmentHitsTable(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Table& table);

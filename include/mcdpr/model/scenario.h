@@ -64,12 +64,28 @@ struct Obstacle {
   double height = 0;                                 // m
 };
 
+// A person, cart or robot crossing the floor: a vertical cylinder whose centre follows a
+// piecewise-linear path of (t, x, y) points, held at its first point before it and at its last
+// after it (geometry.h: CenterAt).
+struct ObstacleWaypoint {
+  double t = 0;                                        // s from the task's start
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // centre, F0, m
+};
+
+struct MovingObstacle {
+  std::string name;
+  double radius = 0;                   // m
+  double height = 0;                   // m
+  std::vector<ObstacleWaypoint> path;  // t strictly increasing, at least one point
+};
+
 struct Environment {
   Eigen::Vector2d floor_min = Eigen::Vector2d::Zero();  // m
   Eigen::Vector2d floor_max = Eigen::Vector2d::Zero();  // m
   double safety_margin = 0;                             // m, added to every inflation
   std::vector<Table> tables;
   std::vector<Obstacle> obstacles;
+  std::vector<MovingObstacle> moving_obstacles;
 };
 
 struct Waypoint {

@@ -20,7 +20,9 @@ struct ValidationIssue {
 inline constexpr int kMaxSteps = 5000;
 inline constexpr int kMaxBases = 64;
 inline constexpr int kMaxFootprintPoints = 64;
-inline constexpr int kMaxFurniture = 1000;         // tables and obstacles together
+inline constexpr int kMaxFurniture = 1000;              // tables and obstacles together
+inline constexpr std::size_t kMaxMovingObstacles = 16;  // each adds a row per point and base
+inline constexpr std::size_t kMaxObstaclePathPoints = 10000;
 inline constexpr std::size_t kMaxNameLength = 64;  // names of bases, tables, obstacles, waypoints
 // Magnitudes beyond any MCDPR, refused so that no computation overflows or loses every digit:
 // lengths and coordinates (m), masses (kg), gravity (m/s^2), tensions (N), speeds (m/s, rad/s),

@@ -17,7 +17,8 @@ std::vector<Violation> CheckNodes(const Scenario& scenario, const WrenchModel& m
                                   double tolerance = kCheckTolerance);
 
 // Checks of one configuration x (F0) against the per-pose constraints: floor, platform_z, cable
-// lengths, base distances, clearances, tipping, capacity margin, tensions. `where` prefixes the
+// lengths, base distances, clearances (to the moving obstacles at `time`, or at the node's time
+// (step - 1) dt when time < 0), tipping, capacity margin, tensions. `where` prefixes the
 // messages ("step 17", "t = 12.34 s"); violations get `step` and `time` as given.
 std::vector<Violation> CheckPose(const Scenario& scenario, const WrenchModel& model,
                                  const Eigen::VectorXd& x, const std::string& where, int step,

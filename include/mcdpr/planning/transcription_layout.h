@@ -17,6 +17,7 @@ namespace mcdpr {
 struct TranscriptionLayout {
   int num_nodes = 0;
   int num_bases = 0;
+  double dt = 0;                                                // s
   int states = 0, velocities = 0, margins = 0, capacities = 0;  // offsets of the variable sets
 
   int state_size() const { return 3 + 2 * num_bases; }
@@ -35,6 +36,7 @@ struct TranscriptionLayout {
   int CapacityVar(int q, int j) const { return Capacity(q + 1, j); }
   int MarginVar(int q) const { return Margin(q + 1); }
   std::string PointName(int q) const { return "step " + std::to_string(q + 2); }
+  double PointTime(int q) const { return (q + 1) * dt; }
   int bases() const { return num_bases; }
 
   // The configuration component (model/configuration.h) of state component c.

@@ -48,6 +48,8 @@ struct MjcfNames {
   static std::string Winch(int j) { return "winch_" + std::to_string(j + 1); }
   static std::string Table(const Table& t) { return "table_" + t.name; }
   static std::string Obstacle(const Obstacle& o) { return "obstacle_" + o.name; }
+  // A moving obstacle: a mocap body (moved by the simulator along its path) and its geom.
+  static std::string Moving(const MovingObstacle& o) { return "moving_" + o.name; }
 };
 
 // MJCF of the scenario with the robot at configuration x (model/configuration.h: the bases at

@@ -109,6 +109,29 @@
     c.position.y = o.center[1];
     scene.add(c);
   });
+  // Moving obstacles: linear between their path's points, held before and after (CenterAt).
+  var movingMaterial = material('#c0392b', 0.85);
+  var moving = (data.moving_obstacles || []).map(function (o) {
+    var c = verticalCylinder(o.radius, o.height, movingMaterial);
+    var holder = new THREE.Group();
+    holder.add(c);
+    scene.add(holder);
+    var trace = [];
+    for (var i = 0; i < o.path.length; i += 3) trace.push(o.path[i + 1], o.path[i + 2], 0.004);
+    if (trace.length > 3) scene.add(polyline(trace, '#c0392b', 0.5, false));
+    return {path: o.path, holder: holder};
+  });
+  function centerAt(path, s) {
+    var n = path.length / 3;
+    if (n === 0) return [0, 0];
+    if (s <= path[0]) return [path[1], path[2]];
+    if (s >= path[3 * (n - 1)]) return [path[3 * (n - 1) + 1], path[3 * (n - 1) + 2]];
+    var k = 1;
+    while (path[3 * k] < s) ++k;
+    var a = 3 * (k - 1), b = 3 * k, w = (s - path[a]) / (path[b] - path[a]);
+    return [path[a + 1] + w * (path[b + 1] - path[a + 1]), path[a + 2] + w * (path[b + 2] - path[a + 2])];
+  }
+
   // The keep-out regions the bases' reference points must stay out of, faintly.
   data.keep_out.forEach(function (k) {
     var pts = [];
@@ -341,6 +364,10 @@
   function show(s) {
     time = Math.min(Math.max(s, 0), api.duration);
     clock.textContent = 't = ' + time.toFixed(2) + ' s / ' + api.duration.toFixed(2) + ' s';
+    moving.forEach(function (m) {
+      var c = centerAt(m.path, time);
+      m.holder.position.set(c[0], c[1], 0);
+    });
     robots.forEach(function (r, k) {
       var x = pose(r, time);
       var end = r.track.t.length ? r.track.t[r.track.t.length - 1] : 0;
