@@ -187,6 +187,17 @@ if(MCDPR_BUILD_PLOTS)
   target_compile_options(mcdpr_plot PRIVATE ${MCDPR_WARNINGS})
 endif()
 
+# Report: the output folder of a plan (files, figures, report.html) for the CLI and Python.
+add_library(mcdpr_report src/report/plan_folder.cpp)
+add_library(mcdpr::report ALIAS mcdpr_report)
+set_target_properties(mcdpr_report PROPERTIES EXPORT_NAME report)
+target_link_libraries(mcdpr_report PUBLIC mcdpr::core mcdpr::io)
+target_compile_options(mcdpr_report PRIVATE ${MCDPR_WARNINGS})
+if(MCDPR_BUILD_PLOTS)
+  target_link_libraries(mcdpr_report PRIVATE mcdpr::plot)
+  target_compile_definitions(mcdpr_report PRIVATE MCDPR_WITH_PLOTS=1)
+endif()
+
 # The command-line program: a thin layer over the libraries.
 add_executable(mcdpr
   apps/main.cpp
@@ -199,7 +210,7 @@ add_executable(mcdpr
   apps/report_run.cpp
   apps/output_folder.cpp
 )
-target_link_libraries(mcdpr PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt CLI11::CLI11)
+target_link_libraries(mcdpr PRIVATE mcdpr::core mcdpr::io mcdpr::report mcdpr::ipopt CLI11::CLI11)
 target_compile_options(mcdpr PRIVATE ${MCDPR_WARNINGS})
 if(MCDPR_BUILD_SIMULATION)
   target_sources(mcdpr PRIVATE apps/simulate_command.cpp)
@@ -226,7 +237,7 @@ if(MCDPR_BUILD_PYTHON)
 endif()
 
 include(GNUInstallDirs)
-install(TARGETS mcdpr_core mcdpr_io mcdpr_ipopt EXPORT mcdprTargets)
+install(TARGETS mcdpr_core mcdpr_io mcdpr_ipopt mcdpr_report EXPORT mcdprTargets)
 if(MCDPR_BUILD_SIMULATION)
   install(TARGETS mcdpr_sim EXPORT mcdprTargets)
 endif()

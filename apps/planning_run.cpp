@@ -167,49 +167,8 @@ PlanningRun RunPlanning(const Planner& planner, const Scenario& task, PlannerOpt
 
 bool WritePlanFolder(const std::string& outdir, const PlanningRun& run,
                      const std::string& scenario_file, bool plots) {
-  const MotionPlan& motion = run.motion;
-  std::ifstream in(scenario_file, std::ios::binary);
-  if (!in) throw io::FileError(scenario_file + ": cannot read the scenario file again");
-  const std::string scenario((std::istreambuf_iterator<char>(in)),
-                             std::istreambuf_iterator<char>());
-  const bool made = std::filesystem::create_directories(outdir);
-  const std::filesystem::path dir(outdir);
-  // The plan file first (a folder without one is incomplete), and the simulation of the plan
-  // it held, which no longer matches.
-  std::vector<std::string> earlier = {"plan.json", "sim.json", "sim.csv", "model.xml", kReportFile};
-  for (const auto* stems : {&kPlanFigures, &kSimulationFigures}) {
-    for (const std::string& f : FigureFiles(*stems)) earlier.push_back(f);
-  }
-  io::RemoveEarlierRun(outdir, earlier);
-  std::vector<std::string> written = {"scenario.yaml"};
-  written.insert(written.end(), io::kMotionFiles.begin(), io::kMotionFiles.end());
-  written.insert(written.end(), earlier.begin() + 1, earlier.end());
-  io::WriteFileAtomically((dir / "scenario.yaml").string(), scenario);
-  // plan.json last: a folder with a plan.json holds the whole run.
-  io::WriteMotionFiles(outdir, motion);
-  io::Report report;
-  report.title = motion.scenario.name + ": plan (" + motion.plan.planner + ")";
-  report.status = ToString(motion.plan.status);
-  report.good = Planned(motion.plan.status);
-  report.summary = PlanSummaryRows(motion, run.wall_time_s);
-  report.notes = PlanNotes(motion);
-  report.links = {{"plan.json", "plan.json"},
-                  {"trajectory.csv", "trajectory.csv"},
-                  {"wheels.csv", "wheels.csv"},
-                  {"cables.csv", "cables.csv"},
-                  {"scenario.yaml", "scenario.yaml"}};
-  report.figures = DrawPlanFigures(outdir, motion, plots);
-  report.replay_scene = ReplayScene(motion.scenario, {PlannedTrack("plan", motion)}, plots);
-  WriteReport(outdir, report);
-  // The commit point: interrupted while writing, the run takes its files back.
-  if (Interrupted()) {
-    io::RemoveEarlierRun(outdir, written);
-    std::error_code ec;
-    if (made) std::filesystem::remove(dir, ec);  // only if empty
-    return false;
-  }
-  io::WritePlanJson((dir / "plan.json").string(), motion.scenario, motion.plan);
-  return true;
+  return report::WritePlanFolder(outdir, run.motion, io::ReadScenarioFile(scenario_file),
+                                 {plots, run.wall_time_s, [] { return !Interrupted(); }});
 }
 
 void PrintPlanSummary(const MotionPlan& motion, const std::string& label) {

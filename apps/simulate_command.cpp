@@ -72,7 +72,7 @@ io::Report SimulationReport(const std::string& dir, const Scenario& task, const 
                            Number(has, 3));
   }
   report.links = {{"sim.json", "sim.json"}, {"sim.csv", "sim.csv"}, {"model.xml", "model.xml"}};
-  report.figures = DrawPlanFigures(dir, motion, plots);
+  report.figures = DrawPlanFigures(dir, motion, plots, [] { return !Interrupted(); });
   // The simulated robot solid, the planned one beside it, faint.
   report.replay_scene =
       ReplayScene(task, {sim::SimulatedTrack(task, r), PlannedTrack("planned", motion)}, plots);

@@ -1,7 +1,7 @@
 # The Python module `mcdpr` (pybind11), built into build/python with its type stubs; its tests
 # run with pytest under ctest.
 add_library(mcdpr_python MODULE mcdpr_python.cpp)
-target_link_libraries(mcdpr_python PRIVATE pybind11::module mcdpr::core mcdpr::io mcdpr::ipopt)
+target_link_libraries(mcdpr_python PRIVATE pybind11::module mcdpr::core mcdpr::io mcdpr::report mcdpr::ipopt)
 set_target_properties(mcdpr_python PROPERTIES OUTPUT_NAME mcdpr PREFIX ""
   SUFFIX "${PYTHON_MODULE_EXTENSION}" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   CXX_VISIBILITY_PRESET hidden)
@@ -16,5 +16,5 @@ if(MCDPR_BUILD_TESTS)
   add_test(NAME Python.pytest
     COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(Python.pytest PROPERTIES ENVIRONMENT
-    "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};MCDPR_EXAMPLES_DIR=${CMAKE_SOURCE_DIR}/examples")
+    "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};MCDPR_EXAMPLES_DIR=${CMAKE_SOURCE_DIR}/examples;MCDPR_BINARY=$<TARGET_FILE:mcdpr>")
 endif()

@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -19,6 +20,7 @@
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/planning/greedy_planner.h"
 #include "mcdpr/planning/transcription_planner.h"
+#include "mcdpr/report/plan_folder.h"
 #include "mcdpr/solvers/ipopt_solver.h"
 #include "mcdpr/trajectory/motion_planning.h"
 #include "mcdpr/wrench/wrench_model.h"
@@ -34,10 +36,24 @@ namespace {
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-Scenario ScenarioFromDict(const py::dict& d) {
+// A validated scenario with the text it was read from (a file's, or a dict's JSON), which a plan
+// folder keeps as its scenario.yaml.
+struct PyScenario {
+  Scenario scenario;
+  std::string text;
+};
+
+PyScenario LoadScenario(const std::string& path) {
+  std::string text = io::ReadScenarioFile(path);
+  Scenario s = io::LoadScenarioText(text, path);
+  return {std::move(s), std::move(text)};
+}
+
+PyScenario ScenarioFromDict(const py::dict& d) {
   // JSON is YAML: the dict goes through the loader and its validation as a file's text would.
-  const std::string text = py::module_::import("json").attr("dumps")(d).cast<std::string>();
-  return io::LoadScenarioText(text, "<dict>");
+  std::string text = py::module_::import("json").attr("dumps")(d).cast<std::string>();
+  Scenario s = io::LoadScenarioText(text, "<dict>");
+  return {std::move(s), std::move(text)};
 }
 
 std::string Shape(const py::array& a) {
@@ -90,8 +106,9 @@ class Configurations {
   const std::optional<Array>& headings_;
 };
 
-py::array_t<double> CapacityMargins(const Scenario& s, const Array& platform, const Array& bases,
+py::array_t<double> CapacityMargins(const PyScenario& ps, const Array& platform, const Array& bases,
                                     const std::optional<Array>& headings) {
+  const Scenario& s = ps.scenario;
   const Configurations configurations(s, platform, bases, headings);
   py::array_t<double> mu(configurations.size());
   double* out = mu.mutable_data();
@@ -108,8 +125,9 @@ py::array_t<double> CapacityMargins(const Scenario& s, const Array& platform, co
   return mu;
 }
 
-py::dict Evaluate(const Scenario& s, const Array& platform, const Array& bases,
+py::dict Evaluate(const PyScenario& ps, const Array& platform, const Array& bases,
                   const std::optional<Array>& headings) {
+  const Scenario& s = ps.scenario;
   const Configurations configurations(s, platform, bases, headings);
   const py::ssize_t n = configurations.size();
   const py::ssize_t p = s.robot.num_bases();
@@ -175,9 +193,11 @@ class Stop {
   bool requested_ = false;
 };
 
-// A plan and its motion, as `mcdpr plan` makes them.
+// A plan and its motion, as `mcdpr plan` makes them, with the scenario's text for its folder.
 struct PyPlan {
   MotionPlan motion;
+  std::string scenario_text;
+  double wall_time_s = 0;  // the whole planning run
 };
 
 // Node or sample states as arrays: platform (n, 3), bases (n, p, 2), headings (n, p).
@@ -270,10 +290,11 @@ void Require(bool ok, const std::string& name, T value, const std::string& expec
                           " is out of range (" + expected + ")");
 }
 
-PyPlan PlanScenario(const Scenario& s, const std::string& planner, const std::string& formulation,
-                    int starts, int threads, double time_limit, int max_iterations,
-                    double tolerance, int repairs, int refinements, double rate,
+PyPlan PlanScenario(const PyScenario& ps, const std::string& planner,
+                    const std::string& formulation, int starts, int threads, double time_limit,
+                    int max_iterations, double tolerance, int repairs, int refinements, double rate,
                     const std::optional<py::function>& progress) {
+  const Scenario& s = ps.scenario;
   if (planner != "transcription" && planner != "greedy")
     throw py::value_error("planner: '" + planner + "' is not 'transcription' or 'greedy'");
   if (formulation != "drive" && formulation != "paper")
@@ -320,20 +341,27 @@ PyPlan PlanScenario(const Scenario& s, const std::string& planner, const std::st
     };
   }
   PyPlan out;
+  out.scenario_text = ps.text;
   {
     const py::gil_scoped_release release;
+    const auto begin = std::chrono::steady_clock::now();
     out.motion = PlanMotion(*p, s, options, rate, refinements, repairs);
+    out.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   }
   stop.RaiseIfAny();
   return out;
 }
 
-void WritePlan(const PyPlan& plan, const std::string& dir) {
-  std::filesystem::create_directories(dir);
-  io::WriteMotionFiles(dir, plan.motion);
-  // Last, as `mcdpr plan` does: a folder with a plan.json holds the whole plan.
-  io::WritePlanJson((std::filesystem::path(dir) / "plan.json").string(), plan.motion.scenario,
-                    plan.motion.plan);
+// The plan folder `mcdpr plan` writes; Ctrl-C while it draws takes back what it wrote.
+void WritePlan(const PyPlan& plan, const std::string& dir, bool plots) {
+  Stop stop;
+  {
+    const py::gil_scoped_release release;
+    report::WritePlanFolder(dir, plan.motion, plan.scenario_text,
+                            {plots, plan.wall_time_s, [&stop] { return stop.KeepGoing(); }});
+  }
+  stop.RaiseIfAny();
 }
 
 #if MCDPR_WITH_SIMULATION
@@ -400,28 +428,32 @@ PYBIND11_MODULE(mcdpr, m) {
       "al., IROS 2019. SI units; frames and symbols of the paper.";
   py::register_exception<io::ScenarioError>(m, "ScenarioError", PyExc_ValueError);
 
-  py::class_<Scenario>(m, "Scenario", "A validated scenario (mcdpr-scenario/1).")
-      .def_property_readonly("name", [](const Scenario& s) { return s.name; })
-      .def_property_readonly("num_bases", [](const Scenario& s) { return s.robot.num_bases(); })
+  py::class_<PyScenario>(m, "Scenario", "A validated scenario (mcdpr-scenario/1).")
+      .def_property_readonly("name", [](const PyScenario& s) { return s.scenario.name; })
+      .def_property_readonly("num_bases",
+                             [](const PyScenario& s) { return s.scenario.robot.num_bases(); })
       .def_property_readonly(
-          "steps", [](const Scenario& s) { return s.task.steps; }, "N, the number of nodes")
+          "steps", [](const PyScenario& s) { return s.scenario.task.steps; },
+          "N, the number of nodes")
       .def_property_readonly(
-          "dt", [](const Scenario& s) { return s.task.dt; }, "s between nodes")
+          "dt", [](const PyScenario& s) { return s.scenario.task.dt; }, "s between nodes")
       .def_property_readonly(
           "start",
-          [](const Scenario& s) {
+          [](const PyScenario& ps) {
+            const Scenario& s = ps.scenario;
             py::dict d = States({StartState(s)}, s.robot.num_bases());
             for (const char* key : {"platform", "bases", "headings"})
               d[key] = d[key].attr("__getitem__")(0);
             return d;
           },
           "the start configuration: platform (3,) m, bases (p, 2) m, headings (p,) rad")
-      .def("__repr__", [](const Scenario& s) {
+      .def("__repr__", [](const PyScenario& ps) {
+        const Scenario& s = ps.scenario;
         return "<mcdpr.Scenario '" + s.name + "': " + std::to_string(s.robot.num_bases()) +
                " bases, N = " + std::to_string(s.task.steps) + ">";
       });
 
-  m.def("load_scenario", &io::LoadScenarioFile, py::arg("path"),
+  m.def("load_scenario", &LoadScenario, py::arg("path"),
         "Loads and validates a scenario file; raises ScenarioError (a ValueError) naming the "
         "file and the key path.");
   m.def("scenario_from_dict", &ScenarioFromDict, py::arg("scenario"),
@@ -490,8 +522,11 @@ PYBIND11_MODULE(mcdpr, m) {
           "the sampled motion: t (S,) s, platform (S, 3), bases (S, p, 2), headings (S, p), mu "
           "(S,) N, wheel_speeds (S, p, 2) rad/s (left, right), cable_lengths (S, p) m, "
           "cable_rates (S, p) m/s")
-      .def("write", &WritePlan, py::arg("dir"),
-           "Writes plan.json, trajectory.csv, wheels.csv and cables.csv into dir.");
+      .def("write", &WritePlan, py::arg("dir"), py::arg("plots") = true,
+           "Writes the plan folder `mcdpr plan` writes into dir (created): trajectory.csv, "
+           "wheels.csv, cables.csv, scenario.yaml (the text the scenario was read from), the "
+           "figures and report.html with its 3D replay (when plots), and plan.json last; "
+           "`mcdpr simulate dir` runs it. Ctrl-C leaves nothing of it.");
 
 #if MCDPR_WITH_SIMULATION
   m.def("simulate", &SimulatePlan, py::arg("plan"),

@@ -2,6 +2,7 @@
 import json
 import os
 import signal
+import subprocess
 import threading
 
 import numpy as np
@@ -159,7 +160,7 @@ def test_a_progress_callback_can_stop_the_solve(scenario):
 
 
 @pytest.mark.skipif(not hasattr(mcdpr, "simulate"), reason="built without MuJoCo")
-def test_the_drive_plan_of_scenario_one_validates_in_mujoco(scenario):
+def test_the_drive_plan_of_scenario_one_validates_in_mujoco(scenario, tmp_path):
     plan = mcdpr.plan(scenario, formulation="drive", starts=1)
     assert plan.status == "optimal"
     run = mcdpr.simulate(plan)
@@ -169,3 +170,32 @@ def test_the_drive_plan_of_scenario_one_validates_in_mujoco(scenario):
     assert run["platform"].shape == (n, 3) and run["tensions"].shape == (n, 4)
     assert run["t"][-1] == pytest.approx(plan.motion["t"][-1])
     assert run["contacts"] == [] and run["tipped"] == []
+    # Its folder is the one `mcdpr plan` writes: `mcdpr simulate` runs it as it stands.
+    out = tmp_path / "drive"
+    plan.write(str(out))
+    with open(SCENARIO1) as f:
+        assert (out / "scenario.yaml").read_text() == f.read()
+    for name in ("plan.json", "trajectory.csv", "wheels.csv", "cables.csv", "report.html",
+                 "paths.png", "velocities.svg", "margin.png"):
+        assert (out / name).stat().st_size > 0, name
+    page = (out / "report.html").read_text()
+    assert "<h2>Summary</h2>" in page and 'src="data:image/png;base64,' in page
+    if "MCDPR_BINARY" in os.environ:
+        done = subprocess.run([os.environ["MCDPR_BINARY"], "simulate", str(out), "-q"],
+                              capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+        assert json.loads((out / "sim.json").read_text())["failures"] == []
+
+
+def test_the_paper_formulation_plans_scenario_two_and_writes_without_plots(tmp_path):
+    s2 = mcdpr.load_scenario(os.path.join(EXAMPLES, "mopick_scenario2.yaml"))
+    plan = mcdpr.plan(s2, formulation="paper")
+    assert plan.status == "optimal"
+    assert plan.violations == [] and plan.motion_violations == []
+    assert plan.nodes["platform"].shape == (81, 3) and plan.tensions.shape == (81, 4)
+    assert plan.solver["starts"] and len(plan.solver["starts"]) == 3
+    plan.write(str(tmp_path / "paper"), plots=False)
+    names = sorted(p.name for p in (tmp_path / "paper").iterdir())
+    assert names == ["cables.csv", "plan.json", "report.html", "scenario.yaml", "trajectory.csv",
+                     "wheels.csv"]
+    assert "<img" not in (tmp_path / "paper" / "report.html").read_text()

@@ -500,8 +500,12 @@ Scenario LoadScenarioText(const std::string& text, const std::string& source) {
   }
 }
 
+std::string ReadScenarioFile(const std::string& path) {
+  return ReadInputFile(path, "scenario", kMaxFileBytes);
+}
+
 Scenario LoadScenarioFile(const std::string& path) {
-  return LoadScenarioText(ReadInputFile(path, "scenario", kMaxFileBytes), path);
+  return LoadScenarioText(ReadScenarioFile(path), path);
 }
 
 }  // namespace mcdpr::io

@@ -19,6 +19,10 @@ class ScenarioError : public std::runtime_error {
 // Loads and validates a scenario file. Throws ScenarioError on any problem.
 Scenario LoadScenarioFile(const std::string& path);
 
+// A scenario file's text, with the loader's refusals (missing, a directory, above its size limit,
+// unreadable); LoadScenarioText validates it.
+std::string ReadScenarioFile(const std::string& path);
+
 // Same, from text; `source` names it in messages.
 Scenario LoadScenarioText(const std::string& text, const std::string& source);
 
