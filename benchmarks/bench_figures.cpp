@@ -1,9 +1,13 @@
-// The workspace map (issue 7's target: a 200 x 200 grid under 1 s) and the drawing of figures.
+// The workspace map (issue 7's target: a 200 x 200 grid under 1 s), the drawing of figures and
+// the replay of report.html.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
+#include "mcdpr/io/replay.h"
+#include "mcdpr/io/report_html.h"
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/planning/initial_guess.h"
 #include "mcdpr/wrench/workspace_map.h"
 #ifdef MCDPR_WITH_PLOTS
 #include "mcdpr/plotting/figures.h"
@@ -44,5 +48,24 @@ void BM_PlotWorkspace200x200(benchmark::State& state) {
 }
 BENCHMARK(BM_PlotWorkspace200x200)->Unit(benchmark::kMillisecond);
 #endif
+
+// The replay's part of a plan page of scenario 1 (47 nodes, 34.5 s at 100 Hz: 3451 samples, 864
+// frames kept): the planned track, the scene's JSON and the page with three.js inlined.
+void BM_ReplayPageScenarioOne(benchmark::State& state) {
+  const Scenario& s = ScenarioOne();
+  const MotionPlan motion =
+      ProfilePlan(s, MakePlan(s, WrenchModelOf(s), StraightFormationGuess(s).nodes), 100.0);
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    io::Report report;
+    report.title = s.name;
+    report.replay_scene = io::ReplaySceneJson(s, {PlannedTrack("plan", motion)});
+    const std::string page = io::ReportHtml(report);
+    bytes = page.size();
+    benchmark::DoNotOptimize(page.data());
+  }
+  state.counters["page_bytes"] = static_cast<double>(bytes);
+}
+BENCHMARK(BM_ReplayPageScenarioOne)->Unit(benchmark::kMillisecond);
 
 }  // namespace

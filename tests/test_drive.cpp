@@ -247,14 +247,12 @@ double LeastMovingClearance(const MotionPlan& m, const Scenario& with_obstacles)
   return least;
 }
 
-// A cart (0.3 m, 0.6 m high) crosses scenario 1's floor from south to north between table T1
-// and crate_a while the bases pass there. Unaware of it, the plan drives a base into it; knowing
-// its motion, the plan lets it through, at every sample of the motion.
+// The cart of WithCrossingCart crosses scenario 1's floor while the bases pass. Unaware of it, the
+// plan drives a base into it; knowing its motion, the plan lets it through, at every sample of the
+// motion.
 TEST(MovingObstacles, APlanThatKnowsTheCrossingAvoidsIt) {
   const Scenario still = Load("mopick_scenario1.yaml");
-  Scenario crossing = still;
-  crossing.environment.moving_obstacles.push_back(
-      {"cart", 0.3, 0.6, {{6.0, Eigen::Vector2d(3.3, -0.5)}, {18.0, Eigen::Vector2d(3.3, 5.5)}}});
+  const Scenario crossing = testing::WithCrossingCart(still);
   const TranscriptionPlanner planner(SolveWithIpopt);
   PlannerOptions options;
   const MotionPlan unaware = PlanMotion(planner, still, options);

@@ -80,6 +80,14 @@ inline Scenario WithRingOfBases(Scenario s, int count, double radius) {
 
 // Scenario 1 with P2 lowered and the cables shortened so that P2 is out of every cable's reach
 // (0.7 m below the exit points, length_max 0.6 m).
+// Scenario 1's cart: 0.3 m, 0.6 m high, crossing the floor from south to north between table T1
+// and crate_a (x = 3.3 m) from t = 6 s to 18 s, while the bases pass there.
+inline Scenario WithCrossingCart(Scenario s) {
+  s.environment.moving_obstacles.push_back(
+      {"cart", 0.3, 0.6, {{6.0, Eigen::Vector2d(3.3, -0.5)}, {18.0, Eigen::Vector2d(3.3, 5.5)}}});
+  return s;
+}
+
 // Two moving obstacles crossing the start's bases slowly: a person taller than the exit points
 // (the whole cable below its top) and a low cart.
 inline Scenario WithCrossingObstacles(Scenario s) {

@@ -245,5 +245,29 @@ TEST_P(BundledSimulation, ValidatesThePlan) {
 INSTANTIATE_TEST_SUITE_P(Examples, BundledSimulation,
                          ::testing::Values("mopick_scenario1.yaml", "mopick_scenario2.yaml"));
 
+// MuJoCo moves the cart of WithCrossingCart as a mocap body: the plan made without it drives a
+// base into it; the plan that knows its motion lets it pass and validates.
+TEST(MovingObstacleSimulation, TheCartHitsTheUnawarePlanAndPassesTheAwareOne) {
+  const Scenario still = Load("mopick_scenario1.yaml");
+  const Scenario crossing = testing::WithCrossingCart(still);
+  const TranscriptionPlanner planner(SolveWithIpopt);
+  MotionPlan unaware = PlanMotion(planner, still, {});
+  ASSERT_TRUE(Planned(unaware.plan.status));
+  unaware.scenario = crossing;  // the same robot and grid in the world as it is
+  const sim::SimulationResult hit = sim::Simulate(unaware);
+  EXPECT_NE(hit.mjcf.find("<body name=\"moving_cart\" mocap=\"true\""), std::string::npos);
+  bool touched = false;
+  for (const sim::Contact& c : hit.summary.contacts) {
+    touched = touched ||
+              (c.what.find("moving obstacle cart") != std::string::npos && c.t > 6.0 && c.t < 18.0);
+  }
+  EXPECT_TRUE(touched);
+  const MotionPlan aware = PlanMotion(planner, crossing, {});
+  ASSERT_TRUE(Planned(aware.plan.status));
+  const sim::SimulationResult passed = sim::Simulate(aware);
+  for (const std::string& f : sim::Failures(crossing, passed.summary)) ADD_FAILURE() << f;
+  EXPECT_TRUE(passed.summary.contacts.empty());
+}
+
 }  // namespace
 }  // namespace mcdpr

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "canvas.h"
@@ -175,6 +176,34 @@ void DrawFurniture(Canvas& c, const Environment& env, double inflation, bool fil
   }
 }
 
+// Moving obstacles: the path of the centre (dashed) with the cylinder's outline where the path
+// starts and ends, named with the times it moves between.
+void DrawMovingObstacles(Canvas& c, const Environment& env) {
+  plstream& pl = c.pl();
+  std::vector<double> x, y;
+  for (const MovingObstacle& o : env.moving_obstacles) {
+    std::vector<double> px, py;
+    for (const ObstacleWaypoint& w : o.path) {
+      px.push_back(w.position.x());
+      py.push_back(w.position.y());
+    }
+    c.Line(px, py, kRed, kDashed, 1.2);
+    for (const ObstacleWaypoint* w : {&o.path.front(), &o.path.back()}) {
+      Circle(w->position, o.radius, x, y);
+      c.Line(x, y, kRed, kSolid, 1.2);
+    }
+    char label[96];
+    std::snprintf(label, sizeof label, "%s (%.4g-%.4g s)", o.name.c_str(), o.path.front().t,
+                  o.path.back().t);
+    pl.col0(kRed);
+    pl.schr(0, 0.7);
+    // Named halfway along its path, which the floor shows when the ends are off it.
+    const Eigen::Vector2d at = 0.5 * (o.path.front().position + o.path.back().position);
+    pl.ptex(at.x() + 0.05, at.y(), 1, 0, 0, label);
+    pl.schr(0, 1.0);
+  }
+}
+
 void DrawFloor(Canvas& c, const Environment& env) {
   std::vector<double> x, y;
   const Eigen::Vector2d center = (env.floor_min + env.floor_max) / 2;
@@ -237,6 +266,7 @@ std::vector<std::string> PlotPaths(const Scenario& s, const Plan& plan,
     TopView(c, xr, yr, s.name + ": paths, top view");
     DrawFloor(c, s.environment);
     DrawFurniture(c, s.environment, LargestInflation(s), true);
+    DrawMovingObstacles(c, s.environment);
     // The formation at the start and at every waypoint's node.
     std::vector<int> formation_nodes;
     if (!plan.nodes.empty()) formation_nodes.push_back(0);
@@ -290,6 +320,8 @@ std::vector<std::string> PlotPaths(const Scenario& s, const Plan& plan,
     legend.push_back({"formation", kGrey, kDotted, 1.2, ""});
     legend.push_back({"cables", kGrey, kSolid, 0.8, ""});
     legend.push_back({"keep-out (inflated)", kGrey, kDashed, 1.0, ""});
+    if (!s.environment.moving_obstacles.empty())
+      legend.push_back({"moving obstacle path", kRed, kDashed, 1.2, ""});
     c.Legend(legend, true);
   });
 }
