@@ -1,5 +1,6 @@
 #include "mcdpr/planning/plan_check.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "../common/format.h"
@@ -109,9 +110,10 @@ std::vector<Violation> CheckPose(const Scenario& s, const WrenchModel& model,
       const double at = time >= 0 ? time : (step - 1) * s.task.dt;
       int moving = -1;
       const double gap = MovingClearance(b, at, Inflation(s.robot.bases[j], env), env, &moving);
+      // A non-finite position is nearest to none: its message names the first obstacle.
       c.Lower(ViolationKind::kClearance,
               "base " + name + " clearance to the inflated moving obstacle " +
-                  env.moving_obstacles[moving].name,
+                  env.moving_obstacles[std::max(moving, 0)].name,
               gap, "zero", 0.0, " m", Config::Base(j));
     }
     if (e.cables[j].interval.empty()) {
