@@ -73,6 +73,14 @@ inline DerivativeReport CheckDerivatives(const nlp::Component& c, const std::vec
           std::max(report.jacobian_error, std::abs(jac(r, i) - fd) / std::max(1.0, std::abs(fd)));
       if (std::abs(fd) > 1e-7 && !pattern(r, i)) ++report.outside_pattern;
     }
+    // A variable no row depends on (its values' differences above found none outside the
+    // pattern) has a zero Hessian column: the declared one must be zero there, and the costly
+    // differences of the Jacobian are skipped.
+    if (pattern.col(i).sum() == 0) {
+      for (int k = 0; k < n; ++k)
+        report.hessian_error = std::max(report.hessian_error, std::abs(hess(k, i)));
+      continue;
+    }
     // The Hessian column from the exact gradients by a fourth-order central difference: the
     // second-order one's error h^2 g''' / 6 reaches 1e-5 in the sharp soft minima (logsumexp
     // with k = 50 over 30 cm discs: third derivatives near 1e6).

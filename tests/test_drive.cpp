@@ -2,6 +2,7 @@
 // bounds, every block's exact derivatives against finite differences, and the plans it makes.
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <random>
 
 #include "mcdpr/io/scenario_loader.h"
@@ -123,12 +124,21 @@ TEST(DriveKinematics, HermiteEndsDerivativesAndIntegral) {
 // Every block of the drive NLP (the paper's pose blocks at its points included, with a person
 // and a cart crossing the bases): the exact
 // Jacobian and Hessian against central differences, inside the declared pattern.
-class EveryDriveBlock : public ::testing::TestWithParam<const char*> {};
+struct DriveBlocksCase {
+  const char* file;
+  bool crossing;  // with WithCrossingObstacles: the moving_clearance block, moving cable volumes
+};
+void PrintTo(const DriveBlocksCase& c, std::ostream* os) {
+  *os << c.file << (c.crossing ? " with crossing obstacles" : "");
+}
+
+class EveryDriveBlock : public ::testing::TestWithParam<DriveBlocksCase> {};
 
 TEST_P(EveryDriveBlock, DerivativesMatchFiniteDifferencesAndPattern) {
   for (const Eigen::Vector3d& disturbance :
        {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.5, 0.3, 1)}) {
-    Scenario s = testing::WithCrossingObstacles(Resampled(Load(GetParam()), 5));
+    Scenario s = Resampled(Load(GetParam().file), 5);
+    if (GetParam().crossing) s = testing::WithCrossingObstacles(s);
     s.task.disturbance = disturbance;
     const WrenchModel model = WrenchModelOf(s);
     DriveLayout layout;
@@ -151,14 +161,16 @@ TEST_P(EveryDriveBlock, DerivativesMatchFiniteDifferencesAndPattern) {
       }
     }
     // platform_c2, platform_end_acceleration, platform_speed, platform_interior, base_path,
-    // wheel_bounds, the 5 pose blocks, moving_clearance, cable_clearance (moving obstacles
-    // included); margin, base_motion and wheel_effort.
-    EXPECT_EQ(checked, 16);
+    // wheel_bounds, the 5 pose blocks, moving_clearance (when crossing), cable_clearance;
+    // margin, base_motion and wheel_effort.
+    EXPECT_EQ(checked, GetParam().crossing ? 16 : 15);
   }
 }
 
+// The moving obstacles on one scenario: each case takes about 2 minutes under the sanitizers.
 INSTANTIATE_TEST_SUITE_P(Scenarios, EveryDriveBlock,
-                         ::testing::Values("mopick_scenario1.yaml", "mopick_scenario2.yaml"));
+                         ::testing::Values(DriveBlocksCase{"mopick_scenario1.yaml", true},
+                                           DriveBlocksCase{"mopick_scenario2.yaml", false}));
 
 // No row couples more than one interval: the sparsity stays local (no global spline solve).
 TEST(DriveTranscription, EveryRowTouchesOneIntervalAtMost) {
