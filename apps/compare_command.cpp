@@ -8,6 +8,7 @@
 #include "mcdpr/io/atomic_file.h"
 #include "mcdpr/io/compare_csv.h"
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/planning/greedy_planner.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "output_folder.h"
 #include "planning_run.h"
@@ -101,8 +102,9 @@ int RunCompare(const CompareOptions& o) {
   const Scenario scenario = LoadTask(o.scenario, o.planning);
   CheckOutputFolder(o.outdir, "-o");
   const PlannerOptions options = MakePlannerOptions(o.planning);
-  if (const std::optional<Refusal> refusal = TranscriptionRefusal(scenario)) {
-    throw io::ScenarioError(o.scenario + ": " + refusal->message);
+  for (const std::optional<Refusal>& refusal :
+       {TranscriptionRefusal(scenario), GreedyRefusal(scenario)}) {
+    if (refusal) throw io::ScenarioError(o.scenario + ": " + refusal->message);
   }
   std::vector<PlanningRun> runs;
   for (const ComparedPlanner& c : kComparedPlanners) {

@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/planning/greedy_planner.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "output_folder.h"
 #include "planning_run.h"
@@ -41,6 +42,8 @@ int RunPlan(const PlanOptions& o) {
     if (const std::optional<Refusal> refusal = TranscriptionRefusal(scenario, formulation)) {
       throw io::ScenarioError(o.scenario + ": " + refusal->message);
     }
+  } else if (const std::optional<Refusal> refusal = GreedyRefusal(scenario)) {
+    throw io::ScenarioError(o.scenario + ": " + refusal->message);
   }
   const std::unique_ptr<Planner> planner = MakePlanner(o.planner, o.planning.formulation);
   const PlanningRun run = RunPlanning(*planner, scenario, options, o.planning);

@@ -506,6 +506,44 @@ TEST(CliCompare, WritesTheTableTheFigureDataAndEveryPlan) {
 
 // Every bad scenario of tests/data/bad/expected.tsv is refused by plan and evaluate with exit 2,
 // its expected message, and nothing written.
+// Fifty bases on a ring around the start is a valid scenario, but its greedy walk would take
+// minutes: it is refused before any work, naming the keys and the limit, with nothing written.
+TEST(CliBadInput, AGreedyWalkAboveItsWorkLimitIsRefusedAtOnce) {
+  std::string text = Slurp(kExamples + "/mopick_scenario1.yaml");
+  const std::size_t from = text.find("    - {name: M1,");
+  const std::size_t to = text.find("  min_base_distance: 0.7");
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  std::string ring;
+  for (int j = 0; j < 50; ++j) {
+    const double a = 2 * M_PI * j / 50;
+    char entry[96];
+    std::snprintf(entry, sizeof entry, "    - {name: R%d, start: [%.4f, %.4f]}\n", j + 1,
+                  1.2 + 0.9 * std::cos(a), 2.0 + 0.9 * std::sin(a));
+    ring += entry;
+  }
+  text.replace(from, to - from, ring);
+  text.replace(text.find("  min_base_distance: 0.7"), 24, "  min_base_distance: 0.1");
+  const std::string scenario = ::testing::TempDir() + "/fifty_bases.yaml";
+  WriteText(scenario, text);
+  const std::string out = ::testing::TempDir() + "/fifty_bases_plan";
+  std::filesystem::remove_all(out);
+  // compare is refused by the transcription's limit first, and names the greedy walk's.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"plan --planner greedy",
+       ": task.steps, robot.bases: a greedy walk of N = 47 steps with 50 bases (N p^2 = 117500) "
+       "is above its limit of 12032"},
+      {"compare",
+       ": robot.bases: 50 bases, the direct transcription plans at most 8 (the greedy "
+       "planner walks more, up to N p^2 = 12032)"}};
+  for (const auto& [command, message] : cases) {
+    const Result r = RunCli(command + " " + scenario + " -o " + out + " -q");
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find(scenario + message), std::string::npos) << command << ": " << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out)) << command;
+  }
+}
+
 TEST(CliBadInput, EveryFileOfTheCorpusIsRefusedWithItsMessageAndNothingWritten) {
   const std::string dir = std::string(MCDPR_TEST_DATA_DIR) + "/bad";
   std::istringstream golden(Slurp(dir + "/expected.tsv"));

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <stdexcept>
 
@@ -211,6 +212,19 @@ Plan GreedyPlanner::Solve(const Scenario& s, const PlannerOptions& options) cons
     plan.status = plan.violations.empty() ? PlanStatus::kFeasible : PlanStatus::kInfeasible;
   }
   return plan;
+}
+
+std::optional<Refusal> GreedyRefusal(const Scenario& s) {
+  const double p = s.robot.num_bases();
+  const double work = static_cast<double>(s.task.steps) * p * p;
+  if (work <= kMaxGreedyWork) return std::nullopt;
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "task.steps, robot.bases: a greedy walk of N = %d steps with %d bases (N p^2 = "
+                "%.0f) is above its limit of %.0f (about 20 s); plan fewer steps or bases, or "
+                "with the transcription",
+                s.task.steps, s.robot.num_bases(), work, kMaxGreedyWork);
+  return Refusal{RefusalReason::kTooMuchWork, text};
 }
 
 }  // namespace mcdpr

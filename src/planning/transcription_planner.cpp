@@ -8,6 +8,7 @@
 
 #include "../common/format.h"
 #include "mcdpr/planning/drive_transcription.h"
+#include "mcdpr/planning/greedy_planner.h"
 #include "mcdpr/planning/initial_guess.h"
 #include "mcdpr/planning/transcription.h"
 
@@ -64,7 +65,8 @@ std::optional<Refusal> TranscriptionRefusal(const Scenario& s, Formulation formu
     return Refusal{
         RefusalReason::kTooManyBases,
         "robot.bases: " + std::to_string(p) + " bases, the direct transcription plans at most " +
-            std::to_string(kMaxPlannerBases) + " (the greedy planner has no such limit)"};
+            std::to_string(kMaxPlannerBases) + " (the greedy planner walks more, up to N p^2 = " +
+            std::to_string(static_cast<long>(kMaxGreedyWork)) + ")"};
   }
   const TranscriptionSize size = MeasureTranscription(s, WrenchModelOf(s), formulation);
   if (size.jacobian_nonzeros > kMaxJacobianNonzeros) {

@@ -11,9 +11,20 @@
 // `feasible`: it is a local choice at each step, never a converged optimum.
 #pragma once
 
+#include <optional>
+
 #include "mcdpr/planning/planner.h"
 
 namespace mcdpr {
+
+// The most work a greedy walk is given, as N p^2: its steps times its candidate checks, which
+// grow as the bases squared (each base's moves are checked against every other base). Measured
+// on the 2-core machine of docs/benchmarks.md with scenario 1's 47 steps: 8 bases 5.1 s, 16
+// bases 22 s (the bound); 50 bases would take minutes.
+inline constexpr double kMaxGreedyWork = 47.0 * 16 * 16;
+
+// The refusal of the scenario's greedy walk above kMaxGreedyWork, or none.
+std::optional<Refusal> GreedyRefusal(const Scenario& scenario);
 
 struct GreedySettings {
   // Candidate moves per axis of a base: `levels` values evenly spaced over

@@ -24,6 +24,18 @@ struct Tightening {
   }
 };
 
+// Why a planner refuses a task before planning, and the scenario key that decides it.
+enum class RefusalReason {
+  kTooManyBases,  // the transcription: more than kMaxPlannerBases (robot.bases)
+  kTooLarge,      // the transcription: an NLP above kMaxJacobianNonzeros (task.steps)
+  kTooMuchWork,   // the greedy walk: N p^2 above kMaxGreedyWork (task.steps, robot.bases)
+};
+
+struct Refusal {
+  RefusalReason reason;
+  std::string message;  // "task.steps: N = 5000 with 4 bases makes an NLP of ..."
+};
+
 struct PlannerOptions {
   SolverOptions solver;
   Tightening tightening;

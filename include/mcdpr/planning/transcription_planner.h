@@ -54,17 +54,6 @@ TranscriptionSize MeasureTranscription(const Scenario& scenario, const WrenchMod
 // per iteration already, so a bigger task is refused up front instead of running out of memory.
 inline constexpr long long kMaxJacobianNonzeros = 5'000'000;
 
-// Why a transcription is refused before planning, and the scenario key that decides it.
-enum class RefusalReason {
-  kTooManyBases,  // more than kMaxPlannerBases (robot.bases)
-  kTooLarge,      // an NLP above kMaxJacobianNonzeros (task.steps)
-};
-
-struct Refusal {
-  RefusalReason reason;
-  std::string message;  // "task.steps: N = 5000 with 4 bases makes an NLP of ..."
-};
-
 // The refusal of the scenario's transcription, or none when it can be planned.
 std::optional<Refusal> TranscriptionRefusal(const Scenario& scenario,
                                             Formulation formulation = Formulation::kDrive);
