@@ -8,8 +8,6 @@
 #include "mcdpr/io/atomic_file.h"
 #include "mcdpr/io/compare_csv.h"
 #include "mcdpr/io/scenario_loader.h"
-#include "mcdpr/planning/greedy_planner.h"
-#include "mcdpr/planning/transcription_planner.h"
 #include "output_folder.h"
 #include "planning_run.h"
 #include "report_run.h"
@@ -102,14 +100,18 @@ int RunCompare(const CompareOptions& o) {
   const Scenario scenario = LoadTask(o.scenario, o.planning);
   CheckOutputFolder(o.outdir, "-o");
   const PlannerOptions options = MakePlannerOptions(o.planning);
-  for (const std::optional<Refusal>& refusal :
-       {TranscriptionRefusal(scenario), GreedyRefusal(scenario)}) {
-    if (refusal) throw io::ScenarioError(o.scenario + ": " + refusal->message);
+  // Every planner's refusal before any of them plans.
+  std::vector<std::unique_ptr<Planner>> planners;
+  for (const ComparedPlanner& c : kComparedPlanners) {
+    planners.push_back(MakePlanner(c.planner, c.formulation));
+    if (const std::optional<Refusal> refusal = planners.back()->RefusalOf(scenario)) {
+      throw io::ScenarioError(o.scenario + ": " + refusal->message);
+    }
   }
   std::vector<PlanningRun> runs;
-  for (const ComparedPlanner& c : kComparedPlanners) {
-    const std::unique_ptr<Planner> planner = MakePlanner(c.planner, c.formulation);
-    runs.push_back(RunPlanning(*planner, scenario, options, o.planning, c.name));
+  for (std::size_t k = 0; k < planners.size(); ++k) {
+    const ComparedPlanner& c = kComparedPlanners[k];
+    runs.push_back(RunPlanning(*planners[k], scenario, options, o.planning, c.name));
     if (runs.back().interrupted) {
       std::cerr << "interrupted: nothing written\n";
       return kExitInterrupted;

@@ -5,8 +5,6 @@
 #include "commands.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
-#include "mcdpr/planning/greedy_planner.h"
-#include "mcdpr/planning/transcription_planner.h"
 #include "output_folder.h"
 #include "planning_run.h"
 
@@ -36,16 +34,10 @@ int RunPlan(const PlanOptions& o) {
                               " nodes, the task has N = " + std::to_string(scenario.task.steps));
     }
   }
-  if (o.planner == "transcription") {
-    const Formulation formulation =
-        o.planning.formulation == "paper" ? Formulation::kPaper : Formulation::kDrive;
-    if (const std::optional<Refusal> refusal = TranscriptionRefusal(scenario, formulation)) {
-      throw io::ScenarioError(o.scenario + ": " + refusal->message);
-    }
-  } else if (const std::optional<Refusal> refusal = GreedyRefusal(scenario)) {
+  const std::unique_ptr<Planner> planner = MakePlanner(o.planner, o.planning.formulation);
+  if (const std::optional<Refusal> refusal = planner->RefusalOf(scenario)) {
     throw io::ScenarioError(o.scenario + ": " + refusal->message);
   }
-  const std::unique_ptr<Planner> planner = MakePlanner(o.planner, o.planning.formulation);
   const PlanningRun run = RunPlanning(*planner, scenario, options, o.planning);
   if (run.interrupted) {
     std::cerr << "interrupted: no plan written\n";

@@ -308,15 +308,14 @@ PyPlan PlanScenario(const PyScenario& ps, const std::string& planner,
   Require(refinements >= 0 && refinements <= 4, "refinements", refinements, "0 .. 4");
   Require(std::isfinite(rate) && rate >= 1 && rate <= 10000, "rate", rate, "1 .. 10000 Hz");
   const Formulation f = formulation == "paper" ? Formulation::kPaper : Formulation::kDrive;
-  const std::optional<Refusal> refusal =
-      planner == "transcription" ? TranscriptionRefusal(s, f) : GreedyRefusal(s);
-  if (refusal) throw py::value_error(refusal->message);
   std::unique_ptr<Planner> p;
   if (planner == "greedy") {
     p = std::make_unique<GreedyPlanner>();
   } else {
     p = std::make_unique<TranscriptionPlanner>(SolveWithIpopt, f);
   }
+  if (const std::optional<Refusal> refusal = p->RefusalOf(s))
+    throw py::value_error(refusal->message);
   PlannerOptions options;
   options.solver.tolerance = tolerance;
   options.solver.max_iterations = max_iterations;

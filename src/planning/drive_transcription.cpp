@@ -162,9 +162,10 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   // chord of that length dips into a round keep-out region of radius R by at most its sagitta
   // chord^2 / (8 R), R at least the base's inflation. Every point keeps that much more clearance.
   const double chord = spec.max_speed_base * spec.dt / (l.interior + 1);
+  const auto sagitta_of = [](double c, double radius) { return c * c / (8 * radius); };
   std::vector<double> sagitta;
   for (const BaseSpec& b : s.robot.bases)
-    sagitta.push_back(chord * chord / (8 * std::max(Inflation(b, env), 1e-3)));
+    sagitta.push_back(sagitta_of(chord, std::max(Inflation(b, env), 1e-3)));
   detail::AddPoseConstraints(*problem, s, model, l, {}, kCableLengthMargin, [&](int q, int j) {
     return sagitta[j] +
            (tight.clearance_margin.empty() ? 0.0 : tight.clearance_margin[NodeOfPoint(l, q)][j]);
@@ -173,8 +174,7 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   // obstacle's, relative to each other.
   detail::AddMovingClearance(*problem, s, l, [&](int q, int j, int m) {
     const double relative = chord + MaxSpeed(env.moving_obstacles[m]) * spec.dt / (l.interior + 1);
-    const double radius = env.moving_obstacles[m].radius + Inflation(s.robot.bases[j], env);
-    return relative * relative / (8 * radius) +
+    return sagitta_of(relative, env.moving_obstacles[m].radius + Inflation(s.robot.bases[j], env)) +
            (tight.clearance_margin.empty() ? 0.0 : tight.clearance_margin[NodeOfPoint(l, q)][j]);
   });
 

@@ -227,4 +227,8 @@ std::optional<Refusal> GreedyRefusal(const Scenario& s) {
   return Refusal{RefusalReason::kTooMuchWork, text};
 }
 
+std::optional<Refusal> GreedyPlanner::RefusalOf(const Scenario& scenario) const {
+  return GreedyRefusal(scenario);
+}
+
 }  // namespace mcdpr

@@ -239,4 +239,8 @@ Plan TranscriptionPlanner::SolveStart(const Scenario& s, const WrenchModel& mode
   return plan;
 }
 
+std::optional<Refusal> TranscriptionPlanner::RefusalOf(const Scenario& scenario) const {
+  return TranscriptionRefusal(scenario, formulation_);
+}
+
 }  // namespace mcdpr

@@ -88,6 +88,9 @@ MotionCheck CheckMotion(const Scenario& s, const WrenchModel& model,
     };
     const std::vector<Violation> speed = CheckSpeeds(s, m.v, where, step, m.t);
     all.insert(all.end(), speed.begin(), speed.end());
+    std::vector<Obstacle> moving;  // where the moving obstacles are at the sample
+    for (const MovingObstacle& o : s.environment.moving_obstacles)
+      moving.push_back({o.name, CenterAt(o, m.t), o.radius, o.height});
     for (int j = 0; j < p; ++j) {
       const BaseSpec& base = s.robot.bases[j];
       const BaseCommand& cmd = commands[k].bases[j];
@@ -112,8 +115,8 @@ MotionCheck CheckMotion(const Scenario& s, const WrenchModel& model,
           add(crossings, ViolationKind::kCableCrossing, 0,
               "cable " + std::to_string(j + 1) + " passes through obstacle " + o.name);
       }
-      for (const MovingObstacle& o : s.environment.moving_obstacles) {
-        if (SegmentHitsObstacle(pos, a, Obstacle{o.name, CenterAt(o, m.t), o.radius, o.height}))
+      for (const Obstacle& o : moving) {
+        if (SegmentHitsObstacle(pos, a, o))
           add(crossings, ViolationKind::kCableCrossing, 0,
               "cable " + std::to_string(j + 1) + " passes through moving obstacle " + o.name);
       }

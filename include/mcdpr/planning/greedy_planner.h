@@ -40,6 +40,8 @@ class GreedyPlanner : public Planner {
  public:
   explicit GreedyPlanner(GreedySettings settings = {});
   std::string name() const override { return "greedy"; }
+  // GreedyRefusal.
+  std::optional<Refusal> RefusalOf(const Scenario& scenario) const override;
   // Honours options.tightening (speed scales, floor and clearance margins) and
   // options.on_iteration (once per step); the warm start and the solver options do not apply.
   Plan Solve(const Scenario& scenario, const PlannerOptions& options) const override;

@@ -71,6 +71,8 @@ class Planner {
   // Whether its plans constrain the motion between the nodes (Plan::drive), so that no end ramp
   // is needed before the first repair.
   virtual bool PlansTheMotion() const { return false; }
+  // Why it will not plan the scenario (a size above its limits), before any work; none: it will.
+  virtual std::optional<Refusal> RefusalOf(const Scenario&) const { return std::nullopt; }
   // Plans the scenario's task. Never throws for an infeasible task: the status says so.
   virtual Plan Solve(const Scenario& scenario, const PlannerOptions& options) const = 0;
 };

@@ -31,6 +31,8 @@ class TranscriptionPlanner : public Planner {
   std::string name() const override { return "transcription"; }
   Formulation formulation() const { return formulation_; }
   bool PlansTheMotion() const override { return formulation_ == Formulation::kDrive; }
+  // TranscriptionRefusal of its formulation.
+  std::optional<Refusal> RefusalOf(const Scenario& scenario) const override;
   Plan Solve(const Scenario& scenario, const PlannerOptions& options) const override;
 
  private:
