@@ -92,9 +92,11 @@ add_library(mcdpr_core
   src/planning/greedy_planner.cpp
   src/planning/plan_metrics.cpp
   src/planning/transcription_planner.cpp
+  src/planning/replanner.cpp
   src/trajectory/cubic_spline.cpp
   src/trajectory/motion_profile.cpp
   src/trajectory/drive_profile.cpp
+  src/trajectory/drive_motion.cpp
   src/trajectory/robot_commands.cpp
   src/trajectory/motion_check.cpp
   src/trajectory/motion_planning.cpp
@@ -170,6 +172,7 @@ if(MCDPR_BUILD_SIMULATION)
   # MuJoCo's CMake config looks for OpenGL (libgl-dev) even though mj_step needs no display.
   find_package(mujoco 2.2 REQUIRED)
   add_library(mcdpr_sim src/simulation/mjcf_model.cpp src/simulation/simulator.cpp
+    src/simulation/closed_loop.cpp
     src/simulation/report.cpp)
   add_library(mcdpr::sim ALIAS mcdpr_sim)
   set_target_properties(mcdpr_sim PROPERTIES EXPORT_NAME sim)
@@ -210,7 +213,8 @@ add_executable(mcdpr
   apps/report_run.cpp
   apps/output_folder.cpp
 )
-target_link_libraries(mcdpr PRIVATE mcdpr::core mcdpr::io mcdpr::report mcdpr::ipopt CLI11::CLI11)
+target_link_libraries(mcdpr PRIVATE mcdpr::core mcdpr::io mcdpr::report mcdpr::ipopt CLI11::CLI11
+  nlohmann_json::nlohmann_json)
 target_compile_options(mcdpr PRIVATE ${MCDPR_WARNINGS})
 if(MCDPR_BUILD_SIMULATION)
   target_sources(mcdpr PRIVATE apps/simulate_command.cpp)

@@ -1,5 +1,8 @@
 // mcdpr simulate: runs a planned trajectory in MuJoCo and checks it against the physics.
+#include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -13,7 +16,9 @@
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/resample.h"
 #include "mcdpr/model/validation.h"
+#include "mcdpr/simulation/closed_loop.h"
 #include "mcdpr/simulation/report.h"
+#include "mcdpr/solvers/ipopt_solver.h"
 #include "mcdpr/trajectory/motion_planning.h"
 #include "output_folder.h"
 #include "report_run.h"
@@ -32,14 +37,62 @@ struct SimulateOptions {
   sim::SimulationOptions sim;
   bool quiet = false;
   bool no_plots = false;
+  bool replan = false;
+  ReplannerOptions replanner;
+  std::string actual;  // a scenario file whose moving obstacles move as they really do
 };
+
+// replans.csv: one row per replan of a closed-loop run.
+std::string ReplansCsv(const std::vector<ReplanRecord>& replans) {
+  std::string out =
+      "t_s,outcome,solver_status,iterations,solve_time_s,horizon_nodes,warm_start,"
+      "stop_keeps_wrench,reason\n";
+  for (const ReplanRecord& r : replans) {
+    std::string reason = r.reason;
+    std::replace(reason.begin(), reason.end(), '"', '\'');
+    out += Number(r.time, 6) + "," + ToString(r.outcome) + "," + ToString(r.status) + "," +
+           std::to_string(r.iterations) + "," + Number(r.solve_time_s, 6) + "," +
+           std::to_string(r.horizon_nodes) + "," + (r.warm_start ? "1" : "0") + "," +
+           (r.stop_keeps_wrench ? "1" : "0") + ",\"" + reason + "\"\n";
+  }
+  return out;
+}
+
+// The replans' figures of merit for the page and sim.json.
+struct ReplanSummary {
+  int count = 0, replanned = 0, kept = 0, stopping = 0;
+  double median_s = 0, worst_s = 0;
+  int median_iterations = 0, worst_iterations = 0;
+};
+ReplanSummary Summarize(const std::vector<ReplanRecord>& replans) {
+  ReplanSummary s;
+  std::vector<double> times;
+  std::vector<int> iterations;
+  for (const ReplanRecord& r : replans) {
+    ++s.count;
+    s.replanned += r.outcome == ReplanOutcome::kReplanned;
+    s.kept += r.outcome == ReplanOutcome::kKeptPrevious;
+    s.stopping += r.outcome == ReplanOutcome::kStopping;
+    times.push_back(r.solve_time_s);
+    iterations.push_back(r.iterations);
+  }
+  if (times.empty()) return s;
+  std::sort(times.begin(), times.end());
+  std::sort(iterations.begin(), iterations.end());
+  s.median_s = times[times.size() / 2];
+  s.worst_s = times.back();
+  s.median_iterations = iterations[iterations.size() / 2];
+  s.worst_iterations = iterations.back();
+  return s;
+}
 
 // The page of a simulated plan: the plan as read, the simulation's figures of merit and failed
 // checks, the plan's figures and the tracking figure (Fig. 6).
 io::Report SimulationReport(const std::string& dir, const Scenario& task, const io::PlanFile& file,
                             const MotionPlan& motion, const sim::SimulationResult& r,
                             const std::vector<std::string>& failures,
-                            const sim::SimulationOptions& options, bool plots) {
+                            const sim::SimulationOptions& options, bool plots,
+                            const std::vector<ReplanRecord>* replans) {
   const sim::SimulationSummary& s = r.summary;
   io::Report report;
   report.title = task.name + ": simulated in MuJoCo";
@@ -72,6 +125,21 @@ io::Report SimulationReport(const std::string& dir, const Scenario& task, const 
                            Number(has, 3));
   }
   report.links = {{"sim.json", "sim.json"}, {"sim.csv", "sim.csv"}, {"model.xml", "model.xml"}};
+  if (replans) {
+    const ReplanSummary rs = Summarize(*replans);
+    report.summary.push_back({"replans (replanned / kept / stopping)",
+                              std::to_string(rs.count) + " (" + std::to_string(rs.replanned) +
+                                  " / " + std::to_string(rs.kept) + " / " +
+                                  std::to_string(rs.stopping) + ")"});
+    report.summary.push_back({"replan time, median / worst (s)",
+                              Number(rs.median_s, 3) + " / " + Number(rs.worst_s, 3)});
+    report.links.push_back({"replans.csv", "replans.csv"});
+    for (const ReplanRecord& r : *replans) {
+      if (r.outcome != ReplanOutcome::kReplanned)
+        report.notes.push_back("replan at t = " + Number(r.time, 2) + " s: " + ToString(r.outcome) +
+                               " (" + r.reason + ")");
+    }
+  }
   report.figures = DrawPlanFigures(dir, motion, plots, [] { return !Interrupted(); });
   // The simulated robot solid, the planned one beside it, faint.
   report.replay_scene =
@@ -140,7 +208,33 @@ int RunSimulate(const SimulateOptions& o) {
   }
   sim::SimulationOptions options = o.sim;
   options.keep_going = [] { return !Interrupted(); };
-  const sim::SimulationResult r = sim::Simulate(motion, options);
+  // The obstacles as they really move: the scenario's prediction unless --actual-obstacles says
+  // otherwise.
+  std::vector<MovingObstacle> actual = task.environment.moving_obstacles;
+  if (!o.actual.empty()) actual = io::LoadScenarioFile(o.actual).environment.moving_obstacles;
+  Scenario world = task;
+  world.environment.moving_obstacles = actual;
+  sim::SimulationResult r;
+  std::optional<sim::ClosedLoopResult> loop;
+  if (o.replan) {
+    if (file.drive.empty()) {
+      throw UsageError("--replan: " + (plandir / "plan.json").string() +
+                       " is no differential-drive plan (it has no wheel rates): plan it with "
+                       "--formulation drive");
+    }
+    if (const std::string bad = o.replanner.Validate(); !bad.empty())
+      throw UsageError("--period/--horizon/--deadline: " + bad);
+    try {
+      loop = sim::SimulateClosedLoop(task, motion.plan, actual, SolveWithIpopt, o.replanner,
+                                     o.rate, options);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--period: ") + e.what());
+    }
+    r = loop->simulation;
+  } else {
+    options.base_motion = motion.base_motion;
+    r = sim::Simulate(world, motion.samples, motion.commands, options);
+  }
   if (r.summary.interrupted) {
     std::cerr << "interrupted: nothing written\n";
     return kExitInterrupted;
@@ -148,16 +242,33 @@ int RunSimulate(const SimulateOptions& o) {
   const std::filesystem::path dir(o.outdir.empty() ? o.plandir : o.outdir);
   std::filesystem::create_directories(dir);
   std::vector<std::string> earlier = FigureFiles(kSimulationFigures);
-  earlier.insert(earlier.begin(), "sim.json");
+  earlier.insert(earlier.begin(), {"sim.json", "replans.csv"});
   io::RemoveEarlierRun(dir.string(), earlier);
   io::WriteFileAtomically((dir / "model.xml").string(), r.mjcf);
   io::WriteFileAtomically((dir / "sim.csv").string(), sim::SimulationCsv(task, r));
-  const std::vector<std::string> failures = sim::Failures(task, r.summary);
+  std::vector<std::string> failures = sim::Failures(world, r.summary);
+  if (loop && loop->stopped) failures.push_back("a replan stopped the robot: the task was not completed");
+  if (loop) io::WriteFileAtomically((dir / "replans.csv").string(), ReplansCsv(loop->replans));
   WriteReport(dir.string(), SimulationReport(dir.string(), task, file, motion, r, failures, options,
-                                             !o.no_plots));
+                                             !o.no_plots, loop ? &loop->replans : nullptr));
   // sim.json last: a folder with a sim.json holds the whole run.
-  io::WriteFileAtomically((dir / "sim.json").string(),
-                          sim::SummaryJson(task, r.summary, options, failures));
+  nlohmann::json summary = nlohmann::json::parse(sim::SummaryJson(world, r.summary, options, failures));
+  if (loop) {
+    const ReplanSummary rs = Summarize(loop->replans);
+    summary["replans"] = {{"count", rs.count},
+                          {"replanned", rs.replanned},
+                          {"kept_previous", rs.kept},
+                          {"stopping", rs.stopping},
+                          {"median_time_s", rs.median_s},
+                          {"worst_time_s", rs.worst_s},
+                          {"median_iterations", rs.median_iterations},
+                          {"worst_iterations", rs.worst_iterations},
+                          {"period_s", o.replanner.period_s},
+                          {"horizon_s", o.replanner.horizon_s},
+                          {"deadline_s", o.replanner.deadline_s},
+                          {"stopped", loop->stopped}};
+  }
+  io::WriteFileAtomically((dir / "sim.json").string(), summary.dump(2) + "\n");
   const sim::SimulationSummary& s = r.summary;
   std::printf(
       "%s: platform error max %.4f m (t = %.2f s), rms %.4f m; max tension %.3f N; max tilt "
@@ -188,6 +299,22 @@ void AddSimulateCommand(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--settle", o->sim.settle_time, "Time held at the start before t = 0, s")
       ->check(kFiniteNumber)
       ->check(CLI::Range(0.0, 10.0));
+  cmd->add_flag("--replan", o->replan,
+                "Closed loop: replan the next --horizon every --period from the simulated state "
+                "(a drive plan; replans.csv)");
+  cmd->add_option("--period", o->replanner.period_s, "Time between replans, s (default 0.5)")
+      ->check(kFiniteNumber)
+      ->check(CLI::Range(0.05, 10.0));
+  cmd->add_option("--horizon", o->replanner.horizon_s, "Replanning horizon, s (default 3)")
+      ->check(kFiniteNumber)
+      ->check(CLI::Range(0.1, 20.0));
+  cmd->add_option("--deadline", o->replanner.deadline_s,
+                  "Wall-clock budget of a replan, s (default 0.4; 0: none, deterministic)")
+      ->check(kFiniteNumber)
+      ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--actual-obstacles", o->actual,
+                  "Scenario file whose moving obstacles move as they really do (default: as "
+                  "the plan's scenario predicts)");
   cmd->add_flag("-q,--quiet", o->quiet, "No verdict line on stderr when the run passes");
   AddNoPlotsFlag(*cmd, o->no_plots);
   cmd->callback([o, &run] { run = [o] { return RunSimulate(*o); }; });

@@ -115,3 +115,8 @@ if(MCDPR_THREE_JS AND MCDPR_ORBIT_CONTROLS_JS AND MCDPR_BUILD_SIMULATION AND MCD
       "python3-pil missing; scripts/setup.sh installs them)")
   endif()
 endif()
+
+if(MCDPR_BUILD_SIMULATION)
+  mcdpr_test(test_replanner test_replanner.cpp)
+  target_link_libraries(test_replanner PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt mcdpr::sim)
+endif()

@@ -47,6 +47,17 @@ Eigen::Vector2d CenterAt(const MovingObstacle& obstacle, double t) {
   return a.position + w * (b.position - a.position);
 }
 
+Eigen::Vector2d VelocityAt(const MovingObstacle& obstacle, double t) {
+  const std::vector<ObstacleWaypoint>& path = obstacle.path;
+  if (path.size() < 2 || !(t >= path.front().t) || t >= path.back().t)
+    return Eigen::Vector2d::Zero();
+  const auto after = std::upper_bound(path.begin(), path.end(), t,
+                                      [](double s, const ObstacleWaypoint& w) { return s < w.t; });
+  const ObstacleWaypoint& b = *after;
+  const ObstacleWaypoint& a = *(after - 1);
+  return (b.position - a.position) / (b.t - a.t);
+}
+
 double MaxSpeed(const MovingObstacle& obstacle) {
   double fastest = 0;
   for (std::size_t k = 1; k < obstacle.path.size(); ++k) {

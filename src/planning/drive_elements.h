@@ -55,23 +55,27 @@ struct PlatformC2Element {
   }
 };
 
-// Zero platform acceleration at the start and at the end (elements: end 0/1 times 3 axes).
+// The platform acceleration at the start and at the end: zero for a motion from rest to rest,
+// the measured or the reference one for a replan's (elements: end 0/1 times 3 axes).
 struct PlatformEndAccelerationElement {
   static constexpr int kVars = 4;
   static constexpr bool kLinear = true;
   DriveLayout layout;
+  Eigen::Vector3d start = Eigen::Vector3d::Zero(), end = Eigen::Vector3d::Zero();  // m/s^2
   int num_elements() const { return 6; }
   int rows_per_element() const { return 1; }
   int Interval(int e) const { return e < 3 ? 0 : layout.num_nodes - 2; }
   void Variables(int e, int* index) const { PlatformEnds(layout, Interval(e), e % 3, index); }
-  void RowBounds(int, int, double* lo, double* hi) const { *lo = *hi = 0; }
+  void RowBounds(int e, int, double* lo, double* hi) const {
+    *lo = *hi = e < 3 ? start[e] : end[e - 3];
+  }
   template <class T>
   void Evaluate(int e, const T* v, T* out) const {
     out[0] = drive::HermiteAcceleration(Ends(v), layout.dt, e < 3 ? 0.0 : 1.0);
   }
   std::string Label(int e, int) const {
     return std::string(e < 3 ? "start" : "end") + ": platform acceleration along " +
-           AxisName(e % 3) + " zero";
+           AxisName(e % 3);
   }
 };
 
@@ -246,6 +250,43 @@ struct DriveBaseMotionCostElement {
   }
   std::string Label(int e, int) const {
     return "step " + std::to_string(Node(e) + 1) + ": base motion cost";
+  }
+};
+
+// A replan's cost (replanner.h): weight |P_i - P_ref,i|^2 + weight sum_j |b_j,i - b_ref,j,i|^2 at
+// every node i >= 1: the horizon keeps to the plan it revises and leaves it where it must.
+// Element (node i >= 1, c): c = 0 the platform, c = 1 + j base j.
+struct ReferenceTrackingCostElement {
+  static constexpr int kVars = 3;
+  DriveLayout layout;
+  double weight;
+  std::vector<Eigen::VectorXd> reference;  // per node, model/configuration.h
+  int num_elements() const { return (layout.num_nodes - 1) * (1 + layout.num_bases); }
+  int rows_per_element() const { return 1; }
+  int Node(int e) const { return 1 + e / (1 + layout.num_bases); }
+  int Part(int e) const { return e % (1 + layout.num_bases); }
+  void Variables(int e, int* index) const {
+    const int i = Node(e), c = Part(e);
+    for (int a = 0; a < 3; ++a) {
+      // A base has two coordinates: its third variable is a repeat with zero weight.
+      index[a] = c == 0 ? layout.Position(i, a) : layout.Pose(i, c - 1, std::min(a, 1));
+    }
+  }
+  void RowBounds(int, int, double*, double*) const {}
+  template <class T>
+  void Evaluate(int e, const T* v, T* out) const {
+    const int i = Node(e), c = Part(e);
+    const Eigen::VectorXd& r = reference[i];
+    if (c == 0) {
+      const T dx = v[0] - r[0], dy = v[1] - r[1], dz = v[2] - r[2];
+      out[0] = weight * (dx * dx + dy * dy + dz * dz);
+    } else {
+      const T dx = v[0] - r[Config::Base(c - 1, 0)], dy = v[1] - r[Config::Base(c - 1, 1)];
+      out[0] = weight * (dx * dx + dy * dy);
+    }
+  }
+  std::string Label(int e, int) const {
+    return "step " + std::to_string(Node(e) + 1) + ": tracking cost";
   }
 };
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "../common/format.h"
+#include "mcdpr/common/throw.h"
 #include "drive_elements.h"
 #include "transcription_elements.h"
 
@@ -39,12 +40,21 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   const int p = s.robot.num_bases();
   const int n = spec.num_nodes;
   detail::CheckTranscriptionInput(p, spec);
+  for (const std::optional<DriveState>* m : {&spec.start_motion, &spec.end_motion}) {
+    if (!*m) continue;
+    MCDPR_THROW_UNLESS((*m)->config.size() == Config::Size(p) &&
+                           static_cast<int>((*m)->rates.wheels.size()) == p,
+                       (*m)->config.size(), (*m)->rates.wheels.size(), p);
+  }
+  MCDPR_THROW_UNLESS(spec.reference.empty() || static_cast<int>(spec.reference.size()) == n,
+                     spec.reference.size(), n);
   const Tightening& tight = spec.tightening;
   auto problem = std::make_unique<nlp::Problem>();
   DriveLayout l;
   l.num_nodes = n;
   l.num_bases = p;
   l.dt = spec.dt;
+  l.start_time = spec.start_time;
   l.platform = problem->AddVariables("platform", n * DriveLayout::kPlatformPerNode);
   for (const BaseSpec& b : s.robot.bases)
     l.base_sets.push_back(problem->AddVariables("base " + b.name, n * DriveLayout::kBasePerNode));
@@ -71,17 +81,29 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
     }
     bound(v, low, high);
   };
+  // A given motion at an end fixes that node's configuration and rates; without one, the paper's
+  // zero velocity and acceleration at both ends are the platform's and the wheels' rest.
+  const auto motion_at = [&](int i) -> const DriveState* {
+    if (i == 0 && spec.start_motion) return &*spec.start_motion;
+    if (i == n - 1 && spec.end_motion) return &*spec.end_motion;
+    return nullptr;
+  };
   for (int i = 0; i < n; ++i) {
     const bool end = i == 0 || i == n - 1;
+    const DriveState* given = motion_at(i);
     for (int a = 0; a < 3; ++a) {
       const double vmax =
           spec.max_speed_platform * (tight.speed_scale.empty() ? 1.0 : tight.speed_scale[i][a]);
-      if (end) {
+      if (given) {
+        fix(l.Velocity(i, a), given->rates.platform_velocity[a]);
+      } else if (end) {
         fix(l.Velocity(i, a), 0.0);
       } else {
         bound(l.Velocity(i, a), -vmax, vmax);
       }
-      if (i == 0) {
+      if (given) {
+        fix(l.Position(i, a), given->config[Config::Platform(a)]);
+      } else if (i == 0) {
         fix(l.Position(i, a), spec.start[Config::Platform(a)]);
       } else {
         position_bounds(i - 1, Config::Platform(a), l.Position(i, a));
@@ -91,17 +113,22 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
       const BaseSpec& b = s.robot.bases[j];
       for (int c = 0; c < 3; ++c) {
         const int k = c < 2 ? Config::Base(j, c) : Config::Heading(j);
-        if (i == 0) {
+        if (given) {
+          fix(l.Pose(i, j, c), given->config[k]);
+        } else if (i == 0) {
           fix(l.Pose(i, j, c), spec.start[k]);
         } else if (c < 2) {
           position_bounds(i - 1, k, l.Pose(i, j, c));
         }
       }
-      // The paper's zero velocity and acceleration at both ends are the wheels' rest.
       for (int w = 0; w < 4; ++w) {
         const int v = l.WheelVar(i, j, DriveLayout::Wheel(w));
         const double limit = w < 2 ? b.max_wheel_speed : b.max_wheel_acceleration;
-        if (end) {
+        if (given) {
+          const WheelState& ws = given->rates.wheels[j];
+          const double value[4] = {ws.left, ws.right, ws.left_acceleration, ws.right_acceleration};
+          fix(v, value[w]);
+        } else if (end) {
           fix(v, 0.0);
         } else {
           bound(v, -limit, limit);
@@ -125,8 +152,10 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   }
 
   problem->AddConstraint(Block("platform_c2", detail::PlatformC2Element{l}));
-  problem->AddConstraint(
-      Block("platform_end_acceleration", detail::PlatformEndAccelerationElement{l}));
+  detail::PlatformEndAccelerationElement ends{l};
+  if (spec.start_motion) ends.start = spec.start_motion->platform_acceleration;
+  if (spec.end_motion) ends.end = spec.end_motion->platform_acceleration;
+  problem->AddConstraint(Block("platform_end_acceleration", std::move(ends)));
   detail::PlatformSpeedElement speed{l, {}};
   for (int k = 0; k + 1 < n; ++k) {
     for (int a = 0; a < 3; ++a) {
@@ -200,12 +229,18 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   if (!cables.volumes.empty() || !cables.moving.empty())
     problem->AddConstraint(Block("cable_clearance", std::move(cables)));
 
-  problem->AddCost(Block("margin",
-                         detail::MarginCostElement<DriveLayout>{l, n - 1, spec.weight_margin},
-                         nlp::Sum::kYes));
-  problem->AddCost(Block("base_motion",
-                         detail::DriveBaseMotionCostElement{l, spec.weight_base_motion},
-                         nlp::Sum::kYes));
+  if (spec.reference.empty()) {
+    problem->AddCost(Block("margin",
+                           detail::MarginCostElement<DriveLayout>{l, n - 1, spec.weight_margin},
+                           nlp::Sum::kYes));
+    problem->AddCost(Block("base_motion",
+                           detail::DriveBaseMotionCostElement{l, spec.weight_base_motion},
+                           nlp::Sum::kYes));
+  } else {
+    problem->AddCost(Block(
+        "tracking", detail::ReferenceTrackingCostElement{l, spec.weight_tracking, spec.reference},
+        nlp::Sum::kYes));
+  }
   problem->AddCost(
       Block("wheel_effort", detail::WheelEffortCostElement{l, kWheelEffortWeight}, nlp::Sum::kYes));
   if (layout_out) *layout_out = l;

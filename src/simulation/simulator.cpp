@@ -61,14 +61,21 @@ struct GeomRole {
 
 class Run {
  public:
-  Run(const Scenario& s, const std::vector<MotionSample>& samples,
-      const std::vector<CommandSample>& commands, const SimulationOptions& o)
-      : s_(s), samples_(samples), commands_(commands), o_(o), p_(s.robot.num_bases()) {
-    if (samples.size() < 2 || samples.size() != commands.size()) {
+  Run(const Scenario& s, std::vector<MotionSample> motion, std::vector<CommandSample> sent,
+      const SimulationOptions& o)
+      : s_(s),
+        samples_(std::move(motion)),
+        commands_(std::move(sent)),
+        o_(o),
+        p_(s.robot.num_bases()) {
+    if (samples_.size() < 2 || samples_.size() != commands_.size()) {
       throw std::invalid_argument("Simulate: need >= 2 samples and one command per sample");
     }
+    // The trackers hold samples_ itself: a revision changes what they follow.
     for (int j = 0; j < p_; ++j)
-      trackers_.push_back(MakeWheelController(o.base_motion, s.robot.bases[j], samples, j));
+      trackers_.push_back(MakeWheelController(o.base_motion, s.robot.bases[j], samples_, j));
+    const std::vector<CommandSample>& commands = commands_;
+    const std::vector<MotionSample>& samples = samples_;
     // The bases start at the headings the wheel commands start from, or the configuration's
     // where there are none (a static test).
     Eigen::VectorXd start = samples.front().x;
@@ -127,6 +134,7 @@ class Run {
         sum.interrupted = true;
         break;
       }
+      if (o_.revise && k > 0) Revise(k, out.samples.back());
       if (k + 1 == samples_.size()) break;
       std::vector<BaseCommand> wheels;
       for (int j = 0; j < p_; ++j) {
@@ -151,6 +159,20 @@ class Run {
   }
 
  private:
+  // Splices a revision of the motion in at sample k (its first sample is sample k's time).
+  void Revise(std::size_t k, const SimulationSample& measured) {
+    std::optional<SimulationOptions::Revision> r = o_.revise(k, measured);
+    if (!r) return;
+    if (r->samples.empty() || r->samples.size() != r->commands.size() ||
+        std::abs(r->samples.front().t - samples_[k].t) > 1e-9) {
+      throw std::invalid_argument("Simulate: a revision must start at the sample it revises");
+    }
+    samples_.resize(k);
+    commands_.resize(k);
+    samples_.insert(samples_.end(), r->samples.begin(), r->samples.end());
+    commands_.insert(commands_.end(), r->commands.begin(), r->commands.end());
+  }
+
   // The moving obstacles where their paths put them at time t (s after the plan's start).
   void MoveObstacles(double t) {
     for (std::size_t k = 0; k < mocap_.size(); ++k) {
@@ -255,6 +277,11 @@ class Run {
     r.platform = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * platform_body_);
     r.planned = samples_[k].x.head<3>();
     r.error = (r.platform - r.planned).norm();
+    {
+      mjtNum vel[6];
+      mj_objectVelocity(model_.get(), d, mjOBJ_BODY, platform_body_, vel, 0);
+      r.velocity = Eigen::Vector3d(vel[3], vel[4], vel[5]);
+    }
     r.tensions.resize(p_);
     for (int j = 0; j < p_; ++j) {
       r.tensions[j] = -d->actuator_force[winch_[j]];
@@ -272,6 +299,8 @@ class Run {
     SimulatedBase out;
     out.position = Eigen::Vector2d(d->xpos[3 * b], d->xpos[3 * b + 1]);
     out.heading = std::atan2(R[3], R[0]);
+    out.wheel_left = d->actuator_velocity[wheel_left_[j]];
+    out.wheel_right = d->actuator_velocity[wheel_right_[j]];
     out.tilt = std::acos(std::clamp(R[8], -1.0, 1.0));
     out.lift = -1;
     for (int g : casters_[j]) {
@@ -312,8 +341,8 @@ class Run {
   }
 
   const Scenario& s_;
-  const std::vector<MotionSample>& samples_;
-  const std::vector<CommandSample>& commands_;
+  std::vector<MotionSample> samples_;
+  std::vector<CommandSample> commands_;
   const SimulationOptions& o_;
   const int p_;
   std::vector<std::unique_ptr<WheelController>> trackers_;

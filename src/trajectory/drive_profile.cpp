@@ -67,4 +67,14 @@ WheelState DriveProfile::Wheels(double t, int j) const {
           drive::HermiteRate(b.left, dt_, s), drive::HermiteRate(b.right, dt_, s)};
 }
 
+DriveState DriveProfile::StateAt(double t) const {
+  const MotionSample m = At(t);
+  DriveState out;
+  out.config = m.x;
+  out.rates.platform_velocity = m.v.head<3>();
+  out.platform_acceleration = m.a.head<3>();
+  for (int j = 0; j < static_cast<int>(geometry_.size()); ++j) out.rates.wheels.push_back(Wheels(t, j));
+  return out;
+}
+
 }  // namespace mcdpr

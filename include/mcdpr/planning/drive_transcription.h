@@ -62,6 +62,7 @@ struct DriveLayout {
   int num_nodes = 0, num_bases = 0;
   int interior = kDriveInteriorPoints;  // points per interval
   double dt = 0;
+  double start_time = 0;  // task time of node 0, s
   int platform = 0, interior_configs = 0, capacities = 0, margins = 0;  // set offsets
   std::vector<int> base_sets;                                           // one per base
 
@@ -79,8 +80,8 @@ struct DriveLayout {
   int IntervalOf(int q) const { return (q - (num_nodes - 1)) / interior; }
   double Fraction(int m) const { return (m + 1.0) / (interior + 1); }
   double FractionOf(int q) const { return Fraction((q - (num_nodes - 1)) % interior); }
-  double PointTime(int q) const {
-    return IsNode(q) ? (q + 1) * dt : (IntervalOf(q) + FractionOf(q)) * dt;
+  double PointTime(int q) const {  // task time, s
+    return start_time + (IsNode(q) ? (q + 1) * dt : (IntervalOf(q) + FractionOf(q)) * dt);
   }
   int InteriorConfig(int q, int c) const {
     return interior_configs + (q - (num_nodes - 1)) * Config::Size(num_bases) + c;

@@ -69,6 +69,14 @@ struct DriveNode {
   Eigen::Vector3d platform_velocity = Eigen::Vector3d::Zero();  // F0, m/s
   std::vector<WheelState> wheels;                               // per base
 };
+// The motion state of a differential-drive robot at one instant: where it is, its rates, and
+// the platform's acceleration (which the rates do not hold). A replan starts from one and may end
+// on one.
+struct DriveState {
+  Eigen::VectorXd config;  // model/configuration.h, headings included
+  DriveNode rates;
+  Eigen::Vector3d platform_acceleration = Eigen::Vector3d::Zero();  // m/s^2
+};
 
 struct SolverSummary {
   std::string name;

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -42,6 +43,15 @@ struct TranscriptionSpec {
   double weight_margin = 0;       // k1
   double weight_base_motion = 0;  // k2
   Tightening tightening;          // per-node bounds tighter than the task's
+  // The differential-drive formulation only (a replan's, planning/replanner.h): the motion at
+  // node 0 (default: at rest at `start`) and at node N-1 (default: at rest, its configuration
+  // free), and the task time of node 0, s, the clock of the moving obstacles.
+  std::optional<DriveState> start_motion, end_motion;
+  double start_time = 0;
+  // With one configuration per node: the cost is weight_tracking times the squared distance of
+  // the platform and the bases to it at every node (plus the wheel effort), instead of Eq. 13.
+  std::vector<Eigen::VectorXd> reference;
+  double weight_tracking = 0;  // per m^2 and node
 };
 
 // The spec of the scenario's own task.

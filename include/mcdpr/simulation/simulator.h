@@ -15,6 +15,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@
 #include "mcdpr/trajectory/robot_commands.h"
 
 namespace mcdpr::sim {
+
+struct SimulationSample;
 
 struct SimulationOptions {
   MjcfOptions model;
@@ -36,11 +39,21 @@ struct SimulationOptions {
   BaseMotion base_motion = BaseMotion::kTrackPath;
   // Called once per sample; return false to stop (the result is then marked interrupted).
   std::function<bool()> keep_going;
+  // Closed loop (closed_loop.h): called at every sample k > 0 with what was measured there; a
+  // revision replaces the samples and commands from k on (the first at sample k's time, at the
+  // same rate), and the controllers follow it from then on.
+  struct Revision {
+    std::vector<MotionSample> samples;
+    std::vector<CommandSample> commands;
+  };
+  std::function<std::optional<Revision>(std::size_t k, const SimulationSample& measured)>
+      revise;
 };
 
 struct SimulatedBase {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // O_bj in F0, m
-  double heading = 0;                                  // rad about z
+  double heading = 0;                                  // rad about z, in (-pi, pi]
+  double wheel_left = 0, wheel_right = 0;              // measured wheel speeds, rad/s
   double tilt = 0;                                     // rad between the base's z axis and F0's
   double lift = 0;            // m, highest caster bottom above the floor (<= 0 when all touch)
   double tracking_error = 0;  // m, distance to the planned position at the same time
@@ -49,6 +62,7 @@ struct SimulatedBase {
 struct SimulationSample {
   double t = 0;                                        // s, 0 at the plan's start
   Eigen::Vector3d platform = Eigen::Vector3d::Zero();  // simulated P, F0, m
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // simulated dP/dt, m/s
   Eigen::Vector3d planned = Eigen::Vector3d::Zero();   // planned P at t
   double error = 0;                                    // |platform - planned|, m
   Eigen::VectorXd tensions;                            // N, every cable

@@ -26,6 +26,8 @@ class DriveProfile {
   std::vector<MotionSample> Sample(double rate) const;
   // Base j's wheel speeds at t (rad/s; accelerations in rad/s^2).
   WheelState Wheels(double t, int j) const;
+  // Configuration, rates and platform acceleration at t.
+  DriveState StateAt(double t) const;
 
  private:
   // The interval holding t and the fraction of it.

@@ -1,0 +1,462 @@
+#include "mcdpr/planning/replanner.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <cmath>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "../common/format.h"
+#include "mcdpr/common/throw.h"
+#include "mcdpr/model/geometry.h"
+#include "mcdpr/planning/plan_check.h"
+#include "mcdpr/planning/transcription.h"
+
+namespace mcdpr {
+
+struct Replanner::Solve {
+  double time = 0;
+  DriveLayout layout;
+  std::vector<double> x;
+  Multipliers multipliers;
+  // Every constraint row's key (RowKeys) -> its row.
+  std::unordered_map<std::uint64_t, int> rows;
+};
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Since(Clock::time_point begin) {
+  return std::chrono::duration<double>(Clock::now() - begin).count();
+}
+
+// Weight of the distance to the revised motion, per m^2 and node: against the wheel effort's 1e-4
+// per (rad/s^2)^2 s it makes the horizon keep to the motion wherever the obstacles let it.
+constexpr double kTrackingWeight = 10.0;
+
+// How much wider than predicted an obstacle is kept from where the horizon ends, m, and for how
+// long before that end, s: the revision then has room to come back onto the motion.
+constexpr double kEndClearance = 0.3;
+constexpr double kEndWindow = 1.0;
+
+// How often the motion is checked between the horizon's points, s.
+constexpr double kCheckStep = 0.05;
+
+// A row is known by its block, the variables it touches and how many rows of that block touched
+// the same variables before it: the same constraint in two horizons of the same task has the same
+// key once the variables are mapped from one horizon to the other.
+std::vector<std::uint64_t> RowKeys(const nlp::Problem& problem, const std::vector<int>* to_old) {
+  const int m = problem.num_constraints(), nnz = problem.JacobianNonzeros();
+  std::vector<int> rows(nnz), cols(nnz);
+  problem.JacobianStructure(rows, cols);
+  std::vector<std::vector<int>> vars(m);
+  for (int k = 0; k < nnz; ++k) vars[rows[k]].push_back(to_old ? (*to_old)[cols[k]] : cols[k]);
+  std::vector<std::uint64_t> keys(m);
+  std::unordered_map<std::uint64_t, int> seen;
+  for (int r = 0; r < m; ++r) {
+    int local = 0;
+    const nlp::Component* block = &problem.ConstraintOfRow(r, &local);
+    std::uint64_t h = std::hash<std::string>{}(block->name());
+    std::sort(vars[r].begin(), vars[r].end());
+    for (int v : vars[r]) h = (h ^ static_cast<std::uint64_t>(v + 1)) * 0x100000001b3ULL;
+    keys[r] = h * 31 + seen[h]++;
+  }
+  return keys;
+}
+
+// The variable of the old horizon (started `shift` grid steps earlier) that each variable of the
+// new one continues: the same node, interval or point in task time, or where the new horizon
+// reaches past the old one, the old one's last (its end node for the end node). `exact` tells
+// which are the same in task time.
+std::vector<int> VariableMap(const DriveLayout& old_l, const DriveLayout& new_l, int shift,
+                             std::vector<bool>* exact) {
+  const int p = new_l.num_bases, n_old = old_l.num_nodes, n_new = new_l.num_nodes;
+  std::vector<int> map(new_l.margins + new_l.num_points(), -1);
+  exact->assign(map.size(), false);
+  const auto old_node = [&](int i, bool* same) {
+    *same = i + shift <= n_old - 1 && (i + shift == n_old - 1) == (i == n_new - 1);
+    if (i == n_new - 1) return n_old - 1;
+    return std::min(i + shift, n_old - 2);
+  };
+  const auto old_interval = [&](int k, bool* same) {
+    *same = k + shift <= n_old - 2;
+    return std::min(k + shift, n_old - 2);
+  };
+  bool same = false;
+  for (int i = 0; i < n_new; ++i) {
+    const int o = old_node(i, &same);
+    for (int c = 0; c < DriveLayout::kPlatformPerNode; ++c) {
+      map[new_l.platform + i * DriveLayout::kPlatformPerNode + c] =
+          old_l.platform + o * DriveLayout::kPlatformPerNode + c;
+      (*exact)[new_l.platform + i * DriveLayout::kPlatformPerNode + c] = same;
+    }
+    for (int j = 0; j < p; ++j) {
+      for (int c = 0; c < DriveLayout::kBasePerNode; ++c) {
+        const int v = new_l.base_sets[j] + i * DriveLayout::kBasePerNode + c;
+        map[v] = old_l.base_sets[j] + o * DriveLayout::kBasePerNode + c;
+        (*exact)[v] = same;
+      }
+    }
+  }
+  for (int q = 0; q < new_l.num_points(); ++q) {
+    int old_q = 0;
+    if (new_l.IsNode(q)) {
+      old_q = old_node(q + 1, &same) - 1;
+    } else {
+      const int k = new_l.IntervalOf(q);
+      const int m = q - new_l.InteriorPoint(k, 0);
+      old_q = old_l.InteriorPoint(old_interval(k, &same), m);
+      for (int c = 0; c < Config::Size(p); ++c) {
+        map[new_l.InteriorConfig(q, c)] = old_l.InteriorConfig(old_q, c);
+        (*exact)[new_l.InteriorConfig(q, c)] = same;
+      }
+    }
+    for (int j = 0; j < p; ++j) {
+      map[new_l.CapacityVar(q, j)] = old_l.CapacityVar(old_q, j);
+      (*exact)[new_l.CapacityVar(q, j)] = same;
+    }
+    map[new_l.MarginVar(q)] = old_l.MarginVar(old_q);
+    (*exact)[new_l.MarginVar(q)] = same;
+  }
+  return map;
+}
+
+// The first constraint the motion breaks over (from, to], checked every kCheckStep against the
+// scenario (its moving obstacles included, their cylinders against the cables too), or none.
+std::optional<std::string> FirstViolation(const Scenario& s, const WrenchModel& model,
+                                          const DriveMotion& motion, double from, double to,
+                                          bool wrench_only = false) {
+  const int p = s.robot.num_bases();
+  const int count = std::max(1, static_cast<int>(std::ceil((to - from) / kCheckStep - 1e-9)));
+  for (int k = 1; k <= count; ++k) {
+    const double t = std::min(to, from + k * kCheckStep);
+    const MotionSample m = motion.At(t);
+    const std::string where = "t = " + detail::FormatNumber(t, 4) + " s";
+    const int step = 1 + static_cast<int>(std::lround(t / s.task.dt));
+    for (const Violation& v : CheckPose(s, model, m.x, where, step, t)) {
+      const bool wrench = v.kind == ViolationKind::kTipping ||
+                          v.kind == ViolationKind::kCapacityMargin ||
+                          v.kind == ViolationKind::kTension;
+      if (!wrench_only || wrench) return v.message;
+    }
+    if (wrench_only) continue;
+    for (const MovingObstacle& o : s.environment.moving_obstacles) {
+      const Obstacle here{o.name, CenterAt(o, t), o.radius, o.height};
+      for (int j = 0; j < p; ++j) {
+        if (SegmentHitsObstacle(m.x.head<3>(), ExitPoint(s.robot, m.x, j), here))
+          return where + ": cable " + std::to_string(j + 1) + " passes through moving obstacle " +
+                 o.name;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string ToString(ReplanOutcome outcome) {
+  switch (outcome) {
+    case ReplanOutcome::kReplanned:
+      return "replanned";
+    case ReplanOutcome::kKeptPrevious:
+      return "kept_previous";
+    case ReplanOutcome::kStopping:
+      return "stopping";
+  }
+  return "stopping";
+}
+
+std::string ReplannerOptions::Validate() const {
+  if (!(period_s > 0 && period_s <= 60)) return "period must be in (0, 60] s";
+  if (!(horizon_s >= period_s && horizon_s <= 60)) return "horizon must be in [period, 60] s";
+  if (!(deadline_s >= 0 && deadline_s <= 60)) return "deadline must be in [0, 60] s";
+  if (max_iterations < 1 || max_iterations > 10000) return "max_iterations must be in 1..10000";
+  if (!(tolerance > 0 && tolerance < 1)) return "tolerance must be in (0, 1)";
+  return "";
+}
+
+namespace {
+
+// The stop of ControlledStop over 2 h: wheels and platform as described there.
+DriveProfile StopOver(const Scenario& s, const DriveState& state, double h) {
+  const int p = s.robot.num_bases();
+  const double T = 2 * h;
+  std::vector<Eigen::VectorXd> nodes(3, state.config);
+  std::vector<DriveNode> rates(3);
+  rates[0] = state.rates;
+  // Per platform axis: P1, V1, P2 from the start's acceleration, the acceleration continuous
+  // at the middle node and zero at the end (Hermite accelerations, drive_kinematics.h).
+  Eigen::Matrix3d A;
+  A << 6 / (h * h), -2 / h, 0, 0, 8 / h, -6 / (h * h), 6 / (h * h), 2 / h, -6 / (h * h);
+  const Eigen::PartialPivLU<Eigen::Matrix3d> lu(A);
+  for (int a = 0; a < 3; ++a) {
+    const double P0 = state.config[Config::Platform(a)];
+    const double V0 = state.rates.platform_velocity[a], A0 = state.platform_acceleration[a];
+    const Eigen::Vector3d pv = lu.solve(Eigen::Vector3d(
+        A0 + 6 * P0 / (h * h) + 4 * V0 / h, -6 * P0 / (h * h) - 2 * V0 / h, 0));
+    nodes[1][Config::Platform(a)] = pv[0];
+    rates[1].platform_velocity[a] = pv[1];
+    nodes[2][Config::Platform(a)] = pv[2];
+  }
+  for (int j = 0; j < p; ++j) {
+    const WheelState& w = state.rates.wheels[j];
+    const drive::HermiteEnds<double> left{w.left, w.left_acceleration, 0, 0},
+        right{w.right, w.right_acceleration, 0, 0};
+    rates[1].wheels.push_back({drive::HermiteValue(left, T, 0.5), drive::HermiteValue(right, T, 0.5),
+                               drive::HermiteRate(left, T, 0.5), drive::HermiteRate(right, T, 0.5)});
+    rates[2].wheels.push_back({});
+    for (int i = 1; i < 3; ++i) {
+      const drive::Pose2<double> pose = drive::PoseAt(BaseIntervalOf(nodes, rates, i - 1, j),
+                                                      WheelGeometryOf(s.robot.bases[j]), h, 1.0);
+      nodes[i].segment<3>(Config::Base(j)) << pose.x, pose.y, pose.theta;
+    }
+  }
+  return DriveProfile(s.robot, nodes, rates, h);
+}
+
+// The largest ratio of a wheel speed, wheel acceleration, base speed or platform speed of the
+// profile to its bound, sampled finely.
+double LargestBoundRatio(const Scenario& s, const DriveProfile& profile) {
+  constexpr int kSamples = 64;
+  double worst = 0;
+  for (int k = 0; k <= kSamples; ++k) {
+    const double t = profile.duration() * k / kSamples;
+    const MotionSample m = profile.At(t);
+    for (int a = 0; a < 3; ++a)
+      worst = std::max(worst, std::abs(m.v[Config::Platform(a)]) / s.planner.max_speed_platform);
+    for (int j = 0; j < s.robot.num_bases(); ++j) {
+      const BaseSpec& b = s.robot.bases[j];
+      const WheelState w = profile.Wheels(t, j);
+      worst = std::max({worst, std::abs(w.left) / b.max_wheel_speed,
+                        std::abs(w.right) / b.max_wheel_speed,
+                        std::abs(w.left_acceleration) / b.max_wheel_acceleration,
+                        std::abs(w.right_acceleration) / b.max_wheel_acceleration,
+                        m.v.segment<2>(Config::Base(j)).norm() / s.planner.max_speed_base});
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+DriveProfile ControlledStop(const Scenario& s, const DriveState& state, double step) {
+  // The shortest stop within every bound, else (a state past a bound that no stop cures) the one
+  // of 2 .. 32 steps that exceeds them least.
+  constexpr int kLongest = 32;
+  std::optional<DriveProfile> best;
+  double best_ratio = std::numeric_limits<double>::infinity();
+  for (int steps = 2; steps <= kLongest; ++steps) {
+    DriveProfile stop = StopOver(s, state, 0.5 * steps * step);
+    const double ratio = LargestBoundRatio(s, stop);
+    if (ratio <= 1 + 1e-9) return stop;
+    if (ratio < best_ratio) {
+      best_ratio = ratio;
+      best = std::move(stop);
+    }
+  }
+  return *best;
+}
+
+MovingObstacle ConstantVelocityPrediction(const MovingObstacle& observed, double t, double span) {
+  MovingObstacle out = observed;
+  const Eigen::Vector2d c = CenterAt(observed, t), v = VelocityAt(observed, t);
+  out.path = {{t, c}, {t + span, c + span * v}};
+  return out;
+}
+
+Replanner::Replanner(Scenario scenario, const Plan& plan, NlpSolver solver,
+                     ReplannerOptions options)
+    : scenario_(std::move(scenario)),
+      model_(WrenchModelOf(scenario_)),
+      solver_(std::move(solver)),
+      options_(std::move(options)),
+      motion_(DriveProfile(scenario_.robot, plan.nodes, plan.drive, plan.dt)) {
+  if (const std::string bad = options_.Validate(); !bad.empty())
+    throw std::invalid_argument("replanner: " + bad);
+  // The grid holds every node of the plan (its waypoints) and every replan: dt / m for the least
+  // m that divides the period into whole steps.
+  for (int m = 1; m <= 8 && step_ == 0; ++m) {
+    const double ratio = options_.period_s / (plan.dt / m);
+    if (std::abs(ratio - std::round(ratio)) < 1e-9 * std::max(1.0, ratio)) step_ = plan.dt / m;
+  }
+  if (step_ == 0) {
+    throw std::invalid_argument("replanner: the period " + detail::FormatNumber(options_.period_s, 6) +
+                                " s is no whole multiple of dt / m (m = 1..8) for the plan's dt " +
+                                detail::FormatNumber(plan.dt, 6) + " s");
+  }
+  for (const Waypoint& w : scenario_.task.waypoints)
+    waypoints_.emplace_back((w.step - 1) * plan.dt, w.position);
+}
+
+ReplanRecord Replanner::Replan(double time, const DriveState& measured,
+                               const std::vector<MovingObstacle>& predicted) {
+  const Clock::time_point begin = Clock::now();
+  const int p = scenario_.robot.num_bases();
+  MCDPR_THROW_UNLESS(std::isfinite(time) && time > last_time_ && measured.config.size() ==
+                         Config::Size(p) && static_cast<int>(measured.rates.wheels.size()) == p,
+                     time, last_time_, measured.config.size(), measured.rates.wheels.size());
+  last_time_ = time;
+  ReplanRecord r;
+  r.time = time;
+  const auto finish = [&](ReplanRecord out) {
+    out.solve_time_s = Since(begin);
+    return out;
+  };
+  if (motion_.stopped()) {
+    r.outcome = ReplanOutcome::kStopping;
+    r.reason = "the robot has stopped";
+    return finish(r);
+  }
+  Scenario s = scenario_;
+  s.environment.moving_obstacles = predicted;
+  const double end = motion_.duration();
+  int intervals = static_cast<int>(std::ceil(options_.horizon_s / step_ - 1e-9));
+  // The horizon ends on the motion it revises: where that motion is itself in a predicted
+  // obstacle's way, no revision can end there, so the horizon reaches on (up to twice its length)
+  // to where the motion has kept clear of every obstacle, grown by kEndClearance, for a second.
+  {
+    Scenario wider = s;
+    for (MovingObstacle& o : wider.environment.moving_obstacles) o.radius += kEndClearance;
+    const int longest = 2 * intervals;
+    while (intervals < longest && time + intervals * step_ < end - 1e-9 &&
+           FirstViolation(wider, model_, motion_, time + intervals * step_ - kEndWindow,
+                          time + intervals * step_)) {
+      ++intervals;
+    }
+  }
+  const bool to_end = time + intervals * step_ >= end - 1e-9;
+  if (to_end) intervals = static_cast<int>(std::lround((end - time) / step_));
+  const double horizon_end = time + intervals * step_;
+  r.horizon_nodes = intervals + 1;
+
+  // A measured wheel a little past its bound would make the start infeasible.
+  DriveState start = measured;
+  for (int j = 0; j < p; ++j) {
+    const BaseSpec& b = s.robot.bases[j];
+    WheelState& w = start.rates.wheels[j];
+    w.left = std::clamp(w.left, -b.max_wheel_speed, b.max_wheel_speed);
+    w.right = std::clamp(w.right, -b.max_wheel_speed, b.max_wheel_speed);
+    w.left_acceleration =
+        std::clamp(w.left_acceleration, -b.max_wheel_acceleration, b.max_wheel_acceleration);
+    w.right_acceleration =
+        std::clamp(w.right_acceleration, -b.max_wheel_acceleration, b.max_wheel_acceleration);
+  }
+  bool solved = false;
+  if (intervals >= 2) {
+    TranscriptionSpec spec = TaskSpec(s);
+    spec.num_nodes = intervals + 1;
+    spec.dt = step_;
+    spec.start_time = time;
+    spec.platform_fixed.clear();
+    for (const auto& [t, position] : waypoints_) {
+      if (t > time + 1e-9 && t <= horizon_end + 1e-9)
+        spec.platform_fixed.emplace_back(static_cast<int>(std::lround((t - time) / step_)),
+                                         position);
+    }
+    spec.start = start.config;
+    spec.start_motion = start;
+    for (int i = 0; i <= intervals; ++i) spec.reference.push_back(motion_.At(time + i * step_).x);
+    spec.weight_tracking = kTrackingWeight;
+    if (!to_end) spec.end_motion = motion_.StateAt(horizon_end);
+    auto shared = std::make_shared<Solve>();
+    Solve& now = *shared;
+    now.time = time;
+    const std::unique_ptr<nlp::Problem> problem =
+        BuildDriveTranscription(s, model_, spec, &now.layout);
+
+    std::vector<Eigen::VectorXd> nodes;
+    std::vector<DriveNode> rates;
+    for (int i = 0; i <= intervals; ++i) {
+      const DriveState at = i == 0 ? start : motion_.StateAt(time + i * step_);
+      nodes.push_back(at.config);
+      rates.push_back(at.rates);
+    }
+    std::span<double> x0 = problem->initial_point();
+    FillDriveInitialPoint(s, model_, now.layout, nodes, rates, x0);
+
+    SolverOptions o;
+    o.tolerance = options_.tolerance;
+    o.constraint_tolerance = 1e-7;
+    o.max_iterations = options_.max_iterations;
+    o.hessian = options_.hessian.value_or(Hessian::kExact);
+    o.extra = options_.extra;
+    const int shift = last_ ? static_cast<int>(std::lround((time - last_->time) / step_)) : 0;
+    if (last_ && shift >= 1 && shift < last_->layout.num_nodes - 1 &&
+        last_->layout.num_bases == p) {
+      std::vector<bool> exact;
+      const std::vector<int> map = VariableMap(last_->layout, now.layout, shift, &exact);
+      const int n = problem->num_variables(), m = problem->num_constraints();
+      for (int v = now.layout.interior_configs; v < n; ++v) {
+        if (exact[v]) x0[v] = last_->x[map[v]];
+      }
+      Multipliers warm;
+      warm.lower.resize(n);
+      warm.upper.resize(n);
+      for (int v = 0; v < n; ++v) {
+        warm.lower[v] = last_->multipliers.lower[map[v]];
+        warm.upper[v] = last_->multipliers.upper[map[v]];
+      }
+      warm.constraints.assign(m, 0.0);
+      const std::vector<std::uint64_t> keys = RowKeys(*problem, &map);
+      for (int row = 0; row < m; ++row) {
+        const auto it = last_->rows.find(keys[row]);
+        if (it != last_->rows.end()) warm.constraints[row] = last_->multipliers.constraints[it->second];
+      }
+      o.warm_multipliers = std::move(warm);
+      // A warm start near the optimum: a small barrier parameter keeps it there.
+      o.extra.emplace_back("mu_init", "1e-4");
+      r.warm_start = true;
+    }
+    const double left = options_.deadline_s - Since(begin);
+    if (options_.deadline_s > 0) o.time_limit_s = std::max(1e-3, left);
+    const SolverResult result = solver_(*problem, o);
+    r.status = result.status;
+    r.iterations = result.iterations;
+    r.objective = result.objective;
+    const bool usable = Converged(result.status) || result.status == SolverStatus::kIterationLimit ||
+                        result.status == SolverStatus::kTimeLimit;
+    if (result.x.empty() || !usable) {
+      r.reason = "the horizon solve ended " + ToString(result.status);
+    } else {
+      DriveMotion candidate = motion_;
+      candidate.Override(time, DriveProfile(s.robot, DriveNodesOf(now.layout, result.x.data()),
+                                            DriveRatesOf(now.layout, result.x.data()), step_));
+      if (const auto broken = FirstViolation(s, model_, candidate, time, horizon_end)) {
+        r.reason = "the horizon solve ended " + ToString(result.status) + " on a motion that breaks " +
+                   *broken;
+      } else if (options_.deadline_s > 0 && Since(begin) > options_.deadline_s) {
+        r.reason = "the deadline passed";
+      } else {
+        motion_ = std::move(candidate);
+        now.x = result.x;
+        now.multipliers = result.multipliers;
+        const std::vector<std::uint64_t> keys = RowKeys(*problem, nullptr);
+        for (int row = 0; row < static_cast<int>(keys.size()); ++row) now.rows.emplace(keys[row], row);
+        last_ = std::move(shared);
+        solved = true;
+      }
+    }
+  } else {
+    r.reason = "the task ends within two grid steps";
+  }
+  if (solved) {
+    r.outcome = ReplanOutcome::kReplanned;
+    return finish(r);
+  }
+  if (!FirstViolation(s, model_, motion_, time, horizon_end)) {
+    r.outcome = ReplanOutcome::kKeptPrevious;
+    return finish(r);
+  }
+  DriveProfile stop = ControlledStop(s, start, step_);
+  const double stop_end = time + stop.duration();
+  motion_.Override(time, std::move(stop), true);
+  r.stop_keeps_wrench = !FirstViolation(s, model_, motion_, time, stop_end, true);
+  r.outcome = ReplanOutcome::kStopping;
+  last_.reset();
+  return finish(r);
+}
+
+}  // namespace mcdpr
