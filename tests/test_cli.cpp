@@ -693,6 +693,19 @@ TEST(CliSimulate, WritesTheRunAndItsVerdictBesideThePlan) {
             std::string::npos);
 }
 
+// Replanning needs a differential-drive plan: a greedy plan's folder is refused, naming the flag.
+TEST(CliSimulate, ReplanningAPlanWithoutWheelRatesExitsTwoAndWritesNothing) {
+  const std::string plan = ::testing::TempDir() + "/replan_greedy";
+  ASSERT_EQ(PlanGreedyScenarioTwo(plan).code, kGreedyExit);
+  const std::string out = ::testing::TempDir() + "/replan_greedy_out";
+  const Result r = RunCli("simulate " + plan + " --replan -o " + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("--replan: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no differential-drive plan"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(out + "/sim.json"));
+  EXPECT_FALSE(std::filesystem::exists(out + "/replans.csv"));
+}
+
 TEST(CliSimulate, AMissingPlanFolderExitsTwoAndWritesNothing) {
   const std::string out = ::testing::TempDir() + "/sim_missing_out";
   const Result r = RunCli("simulate /nonexistent_plan -o " + out);

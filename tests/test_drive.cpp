@@ -127,9 +127,21 @@ TEST(DriveKinematics, HermiteEndsDerivativesAndIntegral) {
 struct DriveBlocksCase {
   const char* file;
   bool crossing;  // with WithCrossingObstacles: the moving_clearance block, moving cable volumes
+  // A replan's NLP (replanner.h): given start and end motions, a start time, the tracking cost.
+  bool replan = false;
 };
 void PrintTo(const DriveBlocksCase& c, std::ostream* os) {
-  *os << c.file << (c.crossing ? " with crossing obstacles" : "");
+  *os << c.file << (c.crossing ? " with crossing obstacles" : "") << (c.replan ? ", a replan" : "");
+}
+
+// A motion state off rest: every rate and the platform's acceleration nonzero.
+DriveState MovingState(const Eigen::VectorXd& config, int p, double sign) {
+  DriveState m;
+  m.config = config;
+  m.rates.platform_velocity = sign * Eigen::Vector3d(0.1, -0.05, 0.02);
+  m.platform_acceleration = sign * Eigen::Vector3d(0.03, 0.02, -0.01);
+  for (int j = 0; j < p; ++j) m.rates.wheels.push_back({2.0 + j, 1.5 - j, 0.5 * sign, -0.3});
+  return m;
 }
 
 class EveryDriveBlock : public ::testing::TestWithParam<DriveBlocksCase> {};
@@ -142,9 +154,19 @@ TEST_P(EveryDriveBlock, DerivativesMatchFiniteDifferencesAndPattern) {
     s.task.disturbance = disturbance;
     const WrenchModel model = WrenchModelOf(s);
     DriveLayout layout;
-    const auto problem = BuildDriveTranscription(s, model, TaskSpec(s), &layout);
+    TranscriptionSpec spec = TaskSpec(s);
+    const std::vector<Eigen::VectorXd> guess = StraightFormationGuess(s).nodes;
+    if (GetParam().replan) {
+      const int p = s.robot.num_bases();
+      spec.start_motion = MovingState(guess.front(), p, 1);
+      spec.end_motion = MovingState(guess.back(), p, -1);
+      spec.start_time = 10;
+      for (const Eigen::VectorXd& g : guess) spec.reference.push_back(g.array() + 0.1);
+      spec.weight_tracking = 10;
+    }
+    const auto problem = BuildDriveTranscription(s, model, spec, &layout);
     std::vector<double> x(problem->initial_point().begin(), problem->initial_point().end());
-    FillDriveInitialPoint(s, model, layout, StraightFormationGuess(s).nodes, {}, x);
+    FillDriveInitialPoint(s, model, layout, guess, {}, x);
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> jitter(-0.05, 0.05), weight(-1.0, 1.0);
     for (double& v : x) v += jitter(rng);
@@ -162,15 +184,16 @@ TEST_P(EveryDriveBlock, DerivativesMatchFiniteDifferencesAndPattern) {
     }
     // platform_c2, platform_end_acceleration, platform_speed, platform_interior, base_path,
     // wheel_bounds, the 5 pose blocks, moving_clearance (when crossing), cable_clearance;
-    // margin, base_motion and wheel_effort.
-    EXPECT_EQ(checked, GetParam().crossing ? 16 : 15);
+    // margin, base_motion and wheel_effort (a replan: tracking and wheel_effort).
+    EXPECT_EQ(checked, (GetParam().crossing ? 16 : 15) - (GetParam().replan ? 1 : 0));
   }
 }
 
 // The moving obstacles on one scenario: each case takes about 2 minutes under the sanitizers.
 INSTANTIATE_TEST_SUITE_P(Scenarios, EveryDriveBlock,
                          ::testing::Values(DriveBlocksCase{"mopick_scenario1.yaml", true},
-                                           DriveBlocksCase{"mopick_scenario2.yaml", false}));
+                                           DriveBlocksCase{"mopick_scenario2.yaml", false},
+                                           DriveBlocksCase{"mopick_scenario2.yaml", false, true}));
 
 // No row couples more than one interval: the sparsity stays local (no global spline solve).
 TEST(DriveTranscription, EveryRowTouchesOneIntervalAtMost) {

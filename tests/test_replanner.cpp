@@ -1,8 +1,7 @@
 // The receding-horizon replanner (planning/replanner.h) and its closed loop in MuJoCo
-// (simulation/closed_loop.h).
+// (simulation/closed_loop.h), on scenario 1's drive plan and the person of
+// examples/crossing_actual.yaml, who crosses M3's way at t = 16-28 s.
 #include <gtest/gtest.h>
-
-#include <cstdio>
 
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/geometry.h"
@@ -11,7 +10,6 @@
 #include "mcdpr/simulation/closed_loop.h"
 #include "mcdpr/solvers/ipopt_solver.h"
 #include "mcdpr/trajectory/motion_planning.h"
-#include "test_robots.h"
 
 namespace mcdpr {
 namespace {
@@ -20,71 +18,156 @@ Scenario Load(const std::string& file) {
   return io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/" + file);
 }
 
-TEST(ReplannerExperiment, Scenario1Cart) {
-  const Scenario still = Load("mopick_scenario1.yaml");
-  const TranscriptionPlanner planner(SolveWithIpopt);
-  const MotionPlan motion = PlanMotion(planner, still, PlannerOptions{});
-  ASSERT_TRUE(Planned(motion.plan.status));
-  Scenario actual = still;
-  actual.environment.moving_obstacles.push_back(
-      {"person", 0.25, 1.8, {{16.0, Eigen::Vector2d(6.7, 5.5)}, {28.0, Eigen::Vector2d(6.7, -0.5)}}});
-  ReplannerOptions o;
-  o.deadline_s = 0;
-  o.max_iterations = 100;
-  const sim::SimulationResult open = sim::Simulate(actual, motion.samples, motion.commands, [] { sim::SimulationOptions so; so.base_motion = BaseMotion::kDrive; return so; }());
-  for (const std::string& f : sim::Failures(actual, open.summary))
-    std::printf("open-loop failure: %s\n", f.c_str());
-  const sim::ClosedLoopResult r = sim::SimulateClosedLoop(
-      still, motion.plan, actual.environment.moving_obstacles, SolveWithIpopt, o, 100);
-  for (const ReplanRecord& rec : r.replans) {
-    std::printf("t %.2f %s %s it %d %.1f ms warm %d nodes %d %s\n", rec.time,
-                ToString(rec.outcome).c_str(), ToString(rec.status).c_str(), rec.iterations,
-                rec.solve_time_s * 1e3, rec.warm_start, rec.horizon_nodes, rec.reason.c_str());
-  }
-  for (const std::string& f : sim::Failures(actual, r.simulation.summary))
-    std::printf("failure: %s\n", f.c_str());
+// Scenario 1's default plan, made once for the whole suite.
+const MotionPlan& ScenarioOnePlan() {
+  static const MotionPlan plan = PlanMotion(TranscriptionPlanner(SolveWithIpopt),
+                                            Load("mopick_scenario1.yaml"), PlannerOptions{});
+  return plan;
 }
 
-}  // namespace
-}  // namespace mcdpr
-namespace mcdpr {
-namespace {
-TEST(ReplannerExperiment, Stop) {
-  const Scenario s = Load("mopick_scenario1.yaml");
-  const TranscriptionPlanner planner(SolveWithIpopt);
-  const MotionPlan motion = PlanMotion(planner, s, PlannerOptions{});
-  const DriveProfile profile(s.robot, motion.plan.nodes, motion.plan.drive, motion.plan.dt);
-  for (double t : {2.0, 6.0, 10.0}) {
-    const DriveState st = profile.StateAt(t);
-    std::printf("t %.1f v %.3f %.3f a %.3f %.3f w %.2f %.2f a %.2f %.2f\n", t, st.rates.platform_velocity.x(), st.rates.platform_velocity.y(), st.platform_acceleration.x(), st.platform_acceleration.y(), st.rates.wheels[0].left, st.rates.wheels[0].right, st.rates.wheels[0].left_acceleration, st.rates.wheels[0].right_acceleration);
-    const DriveProfile stop = ControlledStop(s, st, 0.25);
-    std::printf("  duration %.2f\n", stop.duration());
-  }
+std::vector<MovingObstacle> Person() {
+  return Load("crossing_actual.yaml").environment.moving_obstacles;
 }
-}  // namespace
-}  // namespace mcdpr
-namespace mcdpr {
-namespace {
-TEST(ReplannerExperiment, Latency) {
-  const Scenario s = Load("mopick_scenario1.yaml");
-  const TranscriptionPlanner planner(SolveWithIpopt);
-  const MotionPlan motion = PlanMotion(planner, s, PlannerOptions{});
-  const char* h = std::getenv("HESS");
-  const char* hz = std::getenv("HORIZON");
+
+ReplannerOptions Deterministic() {
   ReplannerOptions o;
   o.deadline_s = 0;
-  if (h && std::string(h) == "lbfgs") o.hessian = Hessian::kLimitedMemory;
-  if (hz) o.horizon_s = std::atof(hz);
-  if (std::getenv("TOL")) o.tolerance = std::atof(std::getenv("TOL"));
-  if (std::getenv("PERIOD")) o.period_s = std::atof(std::getenv("PERIOD"));
-  Replanner r(s, motion.plan, SolveWithIpopt, o);
-  for (int k = 1; k <= 12; ++k) {
-    const double t = o.period_s * k;
-    const ReplanRecord rec = r.Replan(t, r.motion().StateAt(t), {});
-    std::printf("t %.2f %s %s it %d %.1f ms warm %d nodes %d obj %.4f %s\n", rec.time,
-                ToString(rec.outcome).c_str(), ToString(rec.status).c_str(), rec.iterations,
-                rec.solve_time_s * 1e3, rec.warm_start, rec.horizon_nodes, rec.objective, rec.reason.c_str());
+  return o;
+}
+
+TEST(Replanner, ReplansFromTheMeasuredStateContinuously) {
+  const MotionPlan& plan = ScenarioOnePlan();
+  ASSERT_TRUE(Planned(plan.plan.status));
+  Replanner replanner(plan.scenario, plan.plan, SolveWithIpopt, Deterministic());
+  EXPECT_DOUBLE_EQ(replanner.grid_step(), 0.25);  // 0.75 / 3 holds the period 0.5
+  // A measured state 2 cm and 0.02 rad off the plan.
+  DriveState measured = replanner.motion().StateAt(2.0);
+  const DriveState planned = measured;
+  measured.config[Config::Base(1, 0)] += 0.02;
+  measured.config[Config::Heading(2)] += 0.02;
+  const ReplanRecord r = replanner.Replan(2.0, measured, {});
+  ASSERT_EQ(r.outcome, ReplanOutcome::kReplanned) << r.reason;
+  EXPECT_EQ(r.horizon_nodes, 13);
+  // It starts where the robot is, with its rates, and ends on the plan with the plan's rates.
+  const DriveState start = replanner.motion().StateAt(2.0);
+  EXPECT_NEAR((start.config - measured.config).norm(), 0, 1e-9);
+  EXPECT_NEAR(start.rates.wheels[1].left, measured.rates.wheels[1].left, 1e-9);
+  EXPECT_NEAR((start.platform_acceleration - planned.platform_acceleration).norm(), 0, 1e-6);
+  const DriveProfile original(plan.scenario.robot, plan.plan.nodes, plan.plan.drive, plan.plan.dt);
+  const DriveState end = replanner.motion().StateAt(5.0), reference = original.StateAt(5.0);
+  EXPECT_NEAR((end.config - reference.config).norm(), 0, 1e-6);
+  EXPECT_NEAR(end.rates.wheels[2].right, reference.rates.wheels[2].right, 1e-6);
+  EXPECT_NEAR((end.platform_acceleration - reference.platform_acceleration).norm(), 0, 1e-5);
+  // The next replan starts from the previous one, multipliers included.
+  const ReplanRecord next = replanner.Replan(2.5, replanner.motion().StateAt(2.5), {});
+  EXPECT_EQ(next.outcome, ReplanOutcome::kReplanned) << next.reason;
+  EXPECT_TRUE(next.warm_start);
+}
+
+TEST(Replanner, RefusesAPeriodOffEveryGridOfTheStep) {
+  const MotionPlan& plan = ScenarioOnePlan();
+  ReplannerOptions o;
+  o.period_s = 0.7;  // no dt / m (m = 1..8) of 0.75 s divides it
+  EXPECT_THROW(Replanner(plan.scenario, plan.plan, SolveWithIpopt, o), std::invalid_argument);
+  Plan points = plan.plan;
+  points.drive.clear();
+  EXPECT_THROW(Replanner(plan.scenario, points, SolveWithIpopt, {}), std::invalid_argument);
+}
+
+TEST(Replanner, IsDeterministic) {
+  const MotionPlan& plan = ScenarioOnePlan();
+  const auto run = [&] {
+    Replanner replanner(plan.scenario, plan.plan, SolveWithIpopt, Deterministic());
+    std::vector<int> iterations;
+    for (double t : {16.5, 17.0, 17.5}) {
+      std::vector<MovingObstacle> seen;
+      for (const MovingObstacle& o : Person()) seen.push_back(ConstantVelocityPrediction(o, t, 4));
+      iterations.push_back(replanner.Replan(t, replanner.motion().StateAt(t), seen).iterations);
+    }
+    return std::make_pair(iterations, replanner.motion().Sample(100, 16.5));
+  };
+  const auto a = run(), b = run();
+  EXPECT_EQ(a.first, b.first);
+  ASSERT_EQ(a.second.size(), b.second.size());
+  for (std::size_t k = 0; k < a.second.size(); ++k) ASSERT_EQ(a.second[k].x, b.second[k].x) << k;
+}
+
+// A replan that cannot meet its deadline takes the fallback: the current motion while it keeps
+// clear of the predicted obstacles, else a stop that keeps the wrench constraints.
+TEST(Replanner, ADeadlineThatCannotBeMetFallsBack) {
+  const MotionPlan& plan = ScenarioOnePlan();
+  ReplannerOptions o;
+  o.deadline_s = 1e-4;
+  Replanner replanner(plan.scenario, plan.plan, SolveWithIpopt, o);
+  const ReplanRecord clear = replanner.Replan(2.0, replanner.motion().StateAt(2.0), {});
+  EXPECT_EQ(clear.outcome, ReplanOutcome::kKeptPrevious);
+  EXPECT_FALSE(clear.reason.empty());
+  // The person as seen at 17 s walks into the current motion's way.
+  std::vector<MovingObstacle> seen;
+  for (const MovingObstacle& p : Person()) seen.push_back(ConstantVelocityPrediction(p, 17.0, 4));
+  const DriveState at = replanner.motion().StateAt(17.0);
+  const ReplanRecord blocked = replanner.Replan(17.0, at, seen);
+  EXPECT_EQ(blocked.outcome, ReplanOutcome::kStopping) << blocked.reason;
+  EXPECT_TRUE(blocked.stop_keeps_wrench);
+  EXPECT_TRUE(replanner.motion().stopped());
+  const DriveState rest = replanner.motion().StateAt(30.0);
+  EXPECT_EQ(rest.rates.platform_velocity.norm(), 0.0);
+  EXPECT_EQ(rest.rates.wheels[0].left, 0.0);
+}
+
+TEST(Replanner, AStopKeepsTheWheelAndSpeedBounds) {
+  const MotionPlan& plan = ScenarioOnePlan();
+  const Scenario& s = plan.scenario;
+  const DriveProfile profile(s.robot, plan.plan.nodes, plan.plan.drive, plan.plan.dt);
+  for (double t : {2.0, 6.0, 10.0, 20.0}) {
+    const DriveState from = profile.StateAt(t);
+    const DriveProfile stop = ControlledStop(s, from, 0.25);
+    EXPECT_LE(stop.duration(), 8.0);
+    const DriveState end = stop.StateAt(stop.duration());
+    EXPECT_NEAR(end.rates.platform_velocity.norm(), 0, 1e-12);
+    EXPECT_NEAR(end.platform_acceleration.norm(), 0, 1e-9);
+    const DriveState begin = stop.StateAt(0);
+    EXPECT_NEAR((begin.platform_acceleration - from.platform_acceleration).norm(), 0, 1e-9);
+    for (int k = 0; k <= 200; ++k) {
+      const double u = stop.duration() * k / 200;
+      for (int j = 0; j < s.robot.num_bases(); ++j) {
+        const BaseSpec& b = s.robot.bases[j];
+        const WheelState w = stop.Wheels(u, j);
+        EXPECT_LE(std::abs(w.left), b.max_wheel_speed + 1e-9);
+        EXPECT_LE(std::abs(w.right_acceleration), b.max_wheel_acceleration + 1e-6) << t << " " << u;
+        EXPECT_LE(std::abs(w.left_acceleration), b.max_wheel_acceleration + 1e-6) << t << " " << u;
+      }
+      EXPECT_LE(stop.At(u).v.head<3>().cwiseAbs().maxCoeff(), s.planner.max_speed_platform + 1e-6);
+    }
   }
 }
+
+// The bundled example: the open-loop plan touches the person; replanned every 0.5 s from the
+// simulated state, the run validates.
+TEST(ClosedLoop, TheReplannedRunLetsThePersonThroughAndTheOpenLoopDoesNot) {
+  const MotionPlan& plan = ScenarioOnePlan();
+  Scenario world = plan.scenario;
+  world.environment.moving_obstacles = Person();
+  sim::SimulationOptions open_options;
+  open_options.base_motion = BaseMotion::kDrive;
+  const sim::SimulationResult open =
+      sim::Simulate(world, plan.samples, plan.commands, open_options);
+  bool touched = false;
+  for (const sim::Contact& c : open.summary.contacts)
+    touched = touched || c.what.find("moving obstacle person") != std::string::npos;
+  EXPECT_TRUE(touched);
+  const sim::ClosedLoopResult loop = sim::SimulateClosedLoop(plan.scenario, plan.plan, Person(),
+                                                             SolveWithIpopt, Deterministic(), 100);
+  const std::vector<std::string> failures = sim::Failures(world, loop.simulation.summary);
+  EXPECT_TRUE(failures.empty()) << failures.front();
+  EXPECT_FALSE(loop.stopped);
+  EXPECT_LE(loop.simulation.summary.max_error, 0.01);
+  EXPECT_NEAR(loop.simulation.summary.duration, 34.5, 0.02);
+  ASSERT_FALSE(loop.replans.empty());
+  int replanned = 0;
+  for (const ReplanRecord& r : loop.replans) replanned += r.outcome == ReplanOutcome::kReplanned;
+  EXPECT_GT(replanned, static_cast<int>(loop.replans.size()) / 2);
+}
+
 }  // namespace
 }  // namespace mcdpr
