@@ -127,7 +127,8 @@ TEST(DriveKinematics, HermiteEndsDerivativesAndIntegral) {
 struct DriveBlocksCase {
   const char* file;
   bool crossing;  // with WithCrossingObstacles: the moving_clearance block, moving cable volumes
-  // A replan's NLP (replanner.h): given start and end motions, a start time, the tracking cost.
+  // A replan's NLP (replanner.h): given start and end motions, a start time, a shorter first
+  // interval, the tracking cost.
   bool replan = false;
 };
 void PrintTo(const DriveBlocksCase& c, std::ostream* os) {
@@ -161,6 +162,7 @@ TEST_P(EveryDriveBlock, DerivativesMatchFiniteDifferencesAndPattern) {
       spec.start_motion = MovingState(guess.front(), p, 1);
       spec.end_motion = MovingState(guess.back(), p, -1);
       spec.start_time = 10;
+      spec.first_dt = 0.4 * spec.dt;  // a replan's first interval, from its time to a plan node
       for (const Eigen::VectorXd& g : guess) spec.reference.push_back(g.array() + 0.1);
       spec.weight_tracking = 10;
     }

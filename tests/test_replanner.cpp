@@ -39,7 +39,7 @@ TEST(Replanner, ReplansFromTheMeasuredStateContinuously) {
   const MotionPlan& plan = ScenarioOnePlan();
   ASSERT_TRUE(Planned(plan.plan.status));
   Replanner replanner(plan.scenario, plan.plan, SolveWithIpopt, Deterministic());
-  EXPECT_DOUBLE_EQ(replanner.grid_step(), 0.25);  // 0.75 / 3 holds the period 0.5
+  EXPECT_DOUBLE_EQ(replanner.grid_step(), 0.75);  // the plan's
   // A measured state 2 cm and 0.02 rad off the plan.
   DriveState measured = replanner.motion().StateAt(2.0);
   const DriveState planned = measured;
@@ -47,14 +47,15 @@ TEST(Replanner, ReplansFromTheMeasuredStateContinuously) {
   measured.config[Config::Heading(2)] += 0.02;
   const ReplanRecord r = replanner.Replan(2.0, measured, {});
   ASSERT_EQ(r.outcome, ReplanOutcome::kReplanned) << r.reason;
-  EXPECT_EQ(r.horizon_nodes, 13);
+  // 2 s, then the plan's nodes at 2.25 .. 5.25 s: at least 3 s.
+  EXPECT_EQ(r.horizon_nodes, 6);
   // It starts where the robot is, with its rates, and ends on the plan with the plan's rates.
   const DriveState start = replanner.motion().StateAt(2.0);
   EXPECT_NEAR((start.config - measured.config).norm(), 0, 1e-9);
   EXPECT_NEAR(start.rates.wheels[1].left, measured.rates.wheels[1].left, 1e-9);
   EXPECT_NEAR((start.platform_acceleration - planned.platform_acceleration).norm(), 0, 1e-6);
   const DriveProfile original(plan.scenario.robot, plan.plan.nodes, plan.plan.drive, plan.plan.dt);
-  const DriveState end = replanner.motion().StateAt(5.0), reference = original.StateAt(5.0);
+  const DriveState end = replanner.motion().StateAt(5.25), reference = original.StateAt(5.25);
   EXPECT_NEAR((end.config - reference.config).norm(), 0, 1e-6);
   EXPECT_NEAR(end.rates.wheels[2].right, reference.rates.wheels[2].right, 1e-6);
   EXPECT_NEAR((end.platform_acceleration - reference.platform_acceleration).norm(), 0, 1e-5);
@@ -64,10 +65,10 @@ TEST(Replanner, ReplansFromTheMeasuredStateContinuously) {
   EXPECT_TRUE(next.warm_start);
 }
 
-TEST(Replanner, RefusesAPeriodOffEveryGridOfTheStep) {
+TEST(Replanner, RefusesBadOptionsAndAPlanWithoutRates) {
   const MotionPlan& plan = ScenarioOnePlan();
   ReplannerOptions o;
-  o.period_s = 0.7;  // no dt / m (m = 1..8) of 0.75 s divides it
+  o.period_s = 0;
   EXPECT_THROW(Replanner(plan.scenario, plan.plan, SolveWithIpopt, o), std::invalid_argument);
   Plan points = plan.plan;
   points.drive.clear();

@@ -44,10 +44,10 @@ struct PlatformC2Element {
   }
   void RowBounds(int, int, double* lo, double* hi) const { *lo = *hi = 0; }
   template <class T>
-  void Evaluate(int, const T* v, T* out) const {
+  void Evaluate(int e, const T* v, T* out) const {
     const drive::HermiteEnds<T> before{v[0], v[1], v[2], v[3]}, after{v[2], v[3], v[4], v[5]};
-    out[0] = drive::HermiteAcceleration(before, layout.dt, 1.0) -
-             drive::HermiteAcceleration(after, layout.dt, 0.0);
+    out[0] = drive::HermiteAcceleration(before, layout.Length(Node(e) - 1), 1.0) -
+             drive::HermiteAcceleration(after, layout.Length(Node(e)), 0.0);
   }
   std::string Label(int e, int) const {
     return "step " + std::to_string(Node(e) + 1) + ": platform acceleration along " +
@@ -71,7 +71,7 @@ struct PlatformEndAccelerationElement {
   }
   template <class T>
   void Evaluate(int e, const T* v, T* out) const {
-    out[0] = drive::HermiteAcceleration(Ends(v), layout.dt, e < 3 ? 0.0 : 1.0);
+    out[0] = drive::HermiteAcceleration(Ends(v), layout.Length(Interval(e)), e < 3 ? 0.0 : 1.0);
   }
   std::string Label(int e, int) const {
     return std::string(e < 3 ? "start" : "end") + ": platform acceleration along " +
@@ -91,8 +91,8 @@ struct PlatformSpeedElement {
   void Variables(int e, int* index) const { PlatformEnds(layout, e / 3, e % 3, index); }
   void RowBounds(int e, int, double* lo, double* hi) const { *lo = -bound[e], *hi = bound[e]; }
   template <class T>
-  void Evaluate(int, const T* v, T* out) const {
-    out[0] = drive::BezierRateMiddle(Ends(v), layout.dt);
+  void Evaluate(int e, const T* v, T* out) const {
+    out[0] = drive::BezierRateMiddle(Ends(v), layout.Length(e / 3));
   }
   std::string Label(int e, int) const {
     return IntervalName(e / 3) + ": platform speed along " + AxisName(e % 3);
@@ -115,7 +115,8 @@ struct PlatformInteriorElement {
   void RowBounds(int, int, double* lo, double* hi) const { *lo = *hi = 0; }
   template <class T>
   void Evaluate(int e, const T* v, T* out) const {
-    out[0] = v[4] - drive::HermiteValue(Ends(v), layout.dt, layout.FractionOf(Point(e)));
+    out[0] = v[4] - drive::HermiteValue(Ends(v), layout.Length(layout.IntervalOf(Point(e))),
+                                        layout.FractionOf(Point(e)));
   }
   std::string Label(int e, int) const {
     return layout.PointName(Point(e)) + ": platform " + AxisName(e % 3) + " on its spline";
@@ -161,7 +162,7 @@ struct BasePathElement {
   template <class T>
   void Evaluate(int e, const T* v, T* out) const {
     const drive::Pose2<T> pose =
-        drive::PoseAt(IntervalFrom(v), geometry[Base(e)], layout.dt, Fraction(e));
+        drive::PoseAt(IntervalFrom(v), geometry[Base(e)], layout.Length(Interval(e)), Fraction(e));
     out[0] = v[11] - pose.x;
     out[1] = v[12] - pose.y;
     out[2] = v[13] - pose.theta;
@@ -205,7 +206,7 @@ struct WheelBoundsElement {
   }
   template <class T>
   void Evaluate(int e, const T* v, T* out) const {
-    const double h = layout.dt;
+    const double h = layout.Length(Interval(e));
     const drive::HermiteEnds<T> left{v[0], v[2], v[4], v[6]}, right{v[1], v[3], v[5], v[7]};
     out[0] = drive::BezierInner(left, h, 0);
     out[1] = drive::BezierInner(left, h, 1);
@@ -253,9 +254,10 @@ struct DriveBaseMotionCostElement {
   }
 };
 
-// A replan's cost (replanner.h): weight |P_i - P_ref,i|^2 + weight sum_j |b_j,i - b_ref,j,i|^2 at
-// every node i >= 1: the horizon keeps to the plan it revises and leaves it where it must.
-// Element (node i >= 1, c): c = 0 the platform, c = 1 + j base j.
+// A replan's cost (replanner.h): weight (|P_i - P_ref,i|^2 + sum_j |b_j,i - b_ref,j,i|^2 +
+// (theta_j,i - theta_ref,j,i)^2) at every node i >= 1 (m and rad): the horizon keeps to the
+// motion it revises, headings included, and leaves it where it must. Element (node i >= 1, c):
+// c = 0 the platform, c = 1 + j base j's pose.
 struct ReferenceTrackingCostElement {
   static constexpr int kVars = 3;
   DriveLayout layout;
@@ -267,23 +269,17 @@ struct ReferenceTrackingCostElement {
   int Part(int e) const { return e % (1 + layout.num_bases); }
   void Variables(int e, int* index) const {
     const int i = Node(e), c = Part(e);
-    for (int a = 0; a < 3; ++a) {
-      // A base has two coordinates: its third variable is a repeat with zero weight.
-      index[a] = c == 0 ? layout.Position(i, a) : layout.Pose(i, c - 1, std::min(a, 1));
-    }
+    for (int a = 0; a < 3; ++a)
+      index[a] = c == 0 ? layout.Position(i, a) : layout.Pose(i, c - 1, a);
   }
   void RowBounds(int, int, double*, double*) const {}
   template <class T>
   void Evaluate(int e, const T* v, T* out) const {
-    const int i = Node(e), c = Part(e);
-    const Eigen::VectorXd& r = reference[i];
-    if (c == 0) {
-      const T dx = v[0] - r[0], dy = v[1] - r[1], dz = v[2] - r[2];
-      out[0] = weight * (dx * dx + dy * dy + dz * dz);
-    } else {
-      const T dx = v[0] - r[Config::Base(c - 1, 0)], dy = v[1] - r[Config::Base(c - 1, 1)];
-      out[0] = weight * (dx * dx + dy * dy);
-    }
+    const Eigen::VectorXd& r = reference[Node(e)];
+    const int c = Part(e);
+    const int at = c == 0 ? Config::Platform(0) : Config::Base(c - 1);  // x, y, then z or theta
+    const T d0 = v[0] - r[at], d1 = v[1] - r[at + 1], d2 = v[2] - r[at + 2];
+    out[0] = weight * (d0 * d0 + d1 * d1 + d2 * d2);
   }
   std::string Label(int e, int) const {
     return "step " + std::to_string(Node(e) + 1) + ": tracking cost";

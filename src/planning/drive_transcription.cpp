@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "../common/format.h"
-#include "mcdpr/common/throw.h"
 #include "drive_elements.h"
+#include "mcdpr/common/throw.h"
 #include "transcription_elements.h"
 
 namespace mcdpr {
@@ -42,9 +42,9 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   detail::CheckTranscriptionInput(p, spec);
   for (const std::optional<DriveState>* m : {&spec.start_motion, &spec.end_motion}) {
     if (!*m) continue;
-    MCDPR_THROW_UNLESS((*m)->config.size() == Config::Size(p) &&
-                           static_cast<int>((*m)->rates.wheels.size()) == p,
-                       (*m)->config.size(), (*m)->rates.wheels.size(), p);
+    MCDPR_THROW_UNLESS(
+        (*m)->config.size() == Config::Size(p) && static_cast<int>((*m)->rates.wheels.size()) == p,
+        (*m)->config.size(), (*m)->rates.wheels.size(), p);
   }
   MCDPR_THROW_UNLESS(spec.reference.empty() || static_cast<int>(spec.reference.size()) == n,
                      spec.reference.size(), n);
@@ -55,6 +55,8 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   l.num_bases = p;
   l.dt = spec.dt;
   l.start_time = spec.start_time;
+  MCDPR_THROW_UNLESS(spec.first_dt >= 0 && std::isfinite(spec.first_dt), spec.first_dt);
+  l.first_dt = spec.first_dt;
   l.platform = problem->AddVariables("platform", n * DriveLayout::kPlatformPerNode);
   for (const BaseSpec& b : s.robot.bases)
     l.base_sets.push_back(problem->AddVariables("base " + b.name, n * DriveLayout::kBasePerNode));
@@ -241,8 +243,8 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
         "tracking", detail::ReferenceTrackingCostElement{l, spec.weight_tracking, spec.reference},
         nlp::Sum::kYes));
   }
-  problem->AddCost(
-      Block("wheel_effort", detail::WheelEffortCostElement{l, kWheelEffortWeight}, nlp::Sum::kYes));
+  problem->AddCost(Block(
+      "wheel_effort", detail::WheelEffortCostElement{l, spec.weight_wheel_effort}, nlp::Sum::kYes));
   if (layout_out) *layout_out = l;
   return problem;
 }
@@ -279,7 +281,6 @@ void FillDriveInitialPoint(const Scenario& s, const WrenchModel& model, const Dr
                            const std::vector<Eigen::VectorXd>& nodes,
                            const std::vector<DriveNode>& drive, std::span<double> x) {
   const int n = l.num_nodes, p = l.num_bases;
-  const double h = l.dt;
   const bool given = static_cast<int>(drive.size()) == n;
   std::vector<Eigen::VectorXd> config = nodes;
   for (int j = 0; j < p; ++j) {
@@ -290,7 +291,7 @@ void FillDriveInitialPoint(const Scenario& s, const WrenchModel& model, const Dr
   }
   for (int i = 0; i < n; ++i) {
     const int prev = std::max(0, i - 1), next = std::min(n - 1, i + 1);
-    const double span = (next - prev) * h;
+    const double span = l.NodeTime(next) - l.NodeTime(prev);
     for (int a = 0; a < 3; ++a) {
       x[l.Position(i, a)] = config[i][Config::Platform(a)];
       x[l.Velocity(i, a)] =
@@ -324,7 +325,7 @@ void FillDriveInitialPoint(const Scenario& s, const WrenchModel& model, const Dr
   // Interior points on the motion of the given rates, else on the straight line between nodes.
   for (int q = n - 1; q < l.num_points(); ++q) {
     const int k = l.IntervalOf(q);
-    const double f = l.FractionOf(q);
+    const double f = l.FractionOf(q), h = l.Length(k);
     Eigen::VectorXd c = (1 - f) * config[k] + f * config[k + 1];
     if (given) {
       for (int a = 0; a < 3; ++a) {

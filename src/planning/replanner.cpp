@@ -3,8 +3,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -33,14 +33,22 @@ double Since(Clock::time_point begin) {
   return std::chrono::duration<double>(Clock::now() - begin).count();
 }
 
-// Weight of the distance to the revised motion, per m^2 and node: against the wheel effort's 1e-4
-// per (rad/s^2)^2 s it makes the horizon keep to the motion wherever the obstacles let it.
+// Weight of the distance to the revised motion, per m^2 (rad^2) and node: the horizon keeps to
+// the motion wherever the obstacles let it.
 constexpr double kTrackingWeight = 10.0;
+// The wheel effort of a replan, per (rad/s^2)^2 s: a hundred times the plan's, so that a revision
+// asks for wheel accelerations the wheels follow. On the bundled crossing example (replans every
+// 0.5 s) base M4 was 14 cm off its revised path with the plan's 1e-4, 5.2 cm with 1e-3 and 6.7 mm
+// with 1e-2 (docs/replanning.md).
+constexpr double kReplanEffortWeight = 1e-2;
 
 // How much wider than predicted an obstacle is kept from where the horizon ends, m, and for how
 // long before that end, s: the revision then has room to come back onto the motion.
 constexpr double kEndClearance = 0.3;
 constexpr double kEndWindow = 1.0;
+
+// The shortest first interval of a horizon, in steps.
+constexpr double kShortestFirst = 0.2;
 
 // How often the motion is checked between the horizon's points, s.
 constexpr double kCheckStep = 0.05;
@@ -67,59 +75,55 @@ std::vector<std::uint64_t> RowKeys(const nlp::Problem& problem, const std::vecto
   return keys;
 }
 
-// The variable of the old horizon (started `shift` grid steps earlier) that each variable of the
-// new one continues: the same node, interval or point in task time, or where the new horizon
-// reaches past the old one, the old one's last (its end node for the end node). `exact` tells
-// which are the same in task time.
-std::vector<int> VariableMap(const DriveLayout& old_l, const DriveLayout& new_l, int shift,
+// The variable of the old horizon that each variable of the new one continues: the node, interval
+// or point at the same task time, or where there is none, the nearest (clamped to the old one's
+// ends). `exact` tells which are the same in task time.
+std::vector<int> VariableMap(const DriveLayout& old_l, const DriveLayout& new_l,
                              std::vector<bool>* exact) {
   const int p = new_l.num_bases, n_old = old_l.num_nodes, n_new = new_l.num_nodes;
   std::vector<int> map(new_l.margins + new_l.num_points(), -1);
   exact->assign(map.size(), false);
-  const auto old_node = [&](int i, bool* same) {
-    *same = i + shift <= n_old - 1 && (i + shift == n_old - 1) == (i == n_new - 1);
-    if (i == n_new - 1) return n_old - 1;
-    return std::min(i + shift, n_old - 2);
-  };
-  const auto old_interval = [&](int k, bool* same) {
-    *same = k + shift <= n_old - 2;
-    return std::min(k + shift, n_old - 2);
-  };
-  bool same = false;
+  std::vector<int> node(n_new);
+  std::vector<bool> same(n_new);
   for (int i = 0; i < n_new; ++i) {
-    const int o = old_node(i, &same);
+    const double t = new_l.NodeTime(i), first = old_l.NodeTime(1);
+    const int j = t < first - 1e-9 ? 0 : 1 + static_cast<int>(std::lround((t - first) / old_l.dt));
+    node[i] = std::clamp(j, 0, n_old - 1);
+    same[i] = std::abs(old_l.NodeTime(node[i]) - t) < 1e-9;
+  }
+  const auto set = [&](int v, int old_v, bool is_same) {
+    map[v] = old_v;
+    (*exact)[v] = is_same;
+  };
+  for (int i = 0; i < n_new; ++i) {
     for (int c = 0; c < DriveLayout::kPlatformPerNode; ++c) {
-      map[new_l.platform + i * DriveLayout::kPlatformPerNode + c] =
-          old_l.platform + o * DriveLayout::kPlatformPerNode + c;
-      (*exact)[new_l.platform + i * DriveLayout::kPlatformPerNode + c] = same;
+      set(new_l.platform + i * DriveLayout::kPlatformPerNode + c,
+          old_l.platform + node[i] * DriveLayout::kPlatformPerNode + c, same[i]);
     }
     for (int j = 0; j < p; ++j) {
       for (int c = 0; c < DriveLayout::kBasePerNode; ++c) {
-        const int v = new_l.base_sets[j] + i * DriveLayout::kBasePerNode + c;
-        map[v] = old_l.base_sets[j] + o * DriveLayout::kBasePerNode + c;
-        (*exact)[v] = same;
+        set(new_l.base_sets[j] + i * DriveLayout::kBasePerNode + c,
+            old_l.base_sets[j] + node[i] * DriveLayout::kBasePerNode + c, same[i]);
       }
     }
   }
   for (int q = 0; q < new_l.num_points(); ++q) {
     int old_q = 0;
+    bool is_same = false;
     if (new_l.IsNode(q)) {
-      old_q = old_node(q + 1, &same) - 1;
+      old_q = std::max(0, node[q + 1] - 1);
+      is_same = same[q + 1] && node[q + 1] >= 1;
     } else {
       const int k = new_l.IntervalOf(q);
       const int m = q - new_l.InteriorPoint(k, 0);
-      old_q = old_l.InteriorPoint(old_interval(k, &same), m);
-      for (int c = 0; c < Config::Size(p); ++c) {
-        map[new_l.InteriorConfig(q, c)] = old_l.InteriorConfig(old_q, c);
-        (*exact)[new_l.InteriorConfig(q, c)] = same;
-      }
+      const int old_k = std::clamp(node[k + 1] - 1, 0, n_old - 2);
+      is_same = same[k] && same[k + 1] && node[k + 1] == node[k] + 1;
+      old_q = old_l.InteriorPoint(old_k, m);
+      for (int c = 0; c < Config::Size(p); ++c)
+        set(new_l.InteriorConfig(q, c), old_l.InteriorConfig(old_q, c), is_same);
     }
-    for (int j = 0; j < p; ++j) {
-      map[new_l.CapacityVar(q, j)] = old_l.CapacityVar(old_q, j);
-      (*exact)[new_l.CapacityVar(q, j)] = same;
-    }
-    map[new_l.MarginVar(q)] = old_l.MarginVar(old_q);
-    (*exact)[new_l.MarginVar(q)] = same;
+    for (int j = 0; j < p; ++j) set(new_l.CapacityVar(q, j), old_l.CapacityVar(old_q, j), is_same);
+    set(new_l.MarginVar(q), old_l.MarginVar(old_q), is_same);
   }
   return map;
 }
@@ -195,8 +199,8 @@ DriveProfile StopOver(const Scenario& s, const DriveState& state, double h) {
   for (int a = 0; a < 3; ++a) {
     const double P0 = state.config[Config::Platform(a)];
     const double V0 = state.rates.platform_velocity[a], A0 = state.platform_acceleration[a];
-    const Eigen::Vector3d pv = lu.solve(Eigen::Vector3d(
-        A0 + 6 * P0 / (h * h) + 4 * V0 / h, -6 * P0 / (h * h) - 2 * V0 / h, 0));
+    const Eigen::Vector3d pv = lu.solve(
+        Eigen::Vector3d(A0 + 6 * P0 / (h * h) + 4 * V0 / h, -6 * P0 / (h * h) - 2 * V0 / h, 0));
     nodes[1][Config::Platform(a)] = pv[0];
     rates[1].platform_velocity[a] = pv[1];
     nodes[2][Config::Platform(a)] = pv[2];
@@ -205,8 +209,9 @@ DriveProfile StopOver(const Scenario& s, const DriveState& state, double h) {
     const WheelState& w = state.rates.wheels[j];
     const drive::HermiteEnds<double> left{w.left, w.left_acceleration, 0, 0},
         right{w.right, w.right_acceleration, 0, 0};
-    rates[1].wheels.push_back({drive::HermiteValue(left, T, 0.5), drive::HermiteValue(right, T, 0.5),
-                               drive::HermiteRate(left, T, 0.5), drive::HermiteRate(right, T, 0.5)});
+    rates[1].wheels.push_back({drive::HermiteValue(left, T, 0.5),
+                               drive::HermiteValue(right, T, 0.5), drive::HermiteRate(left, T, 0.5),
+                               drive::HermiteRate(right, T, 0.5)});
     rates[2].wheels.push_back({});
     for (int i = 1; i < 3; ++i) {
       const drive::Pose2<double> pose = drive::PoseAt(BaseIntervalOf(nodes, rates, i - 1, j),
@@ -276,17 +281,8 @@ Replanner::Replanner(Scenario scenario, const Plan& plan, NlpSolver solver,
       motion_(DriveProfile(scenario_.robot, plan.nodes, plan.drive, plan.dt)) {
   if (const std::string bad = options_.Validate(); !bad.empty())
     throw std::invalid_argument("replanner: " + bad);
-  // The grid holds every node of the plan (its waypoints) and every replan: dt / m for the least
-  // m that divides the period into whole steps.
-  for (int m = 1; m <= 8 && step_ == 0; ++m) {
-    const double ratio = options_.period_s / (plan.dt / m);
-    if (std::abs(ratio - std::round(ratio)) < 1e-9 * std::max(1.0, ratio)) step_ = plan.dt / m;
-  }
-  if (step_ == 0) {
-    throw std::invalid_argument("replanner: the period " + detail::FormatNumber(options_.period_s, 6) +
-                                " s is no whole multiple of dt / m (m = 1..8) for the plan's dt " +
-                                detail::FormatNumber(plan.dt, 6) + " s");
-  }
+  // The horizon's nodes after its first are the plan's (its waypoints among them).
+  step_ = plan.dt;
   for (const Waypoint& w : scenario_.task.waypoints)
     waypoints_.emplace_back((w.step - 1) * plan.dt, w.position);
 }
@@ -295,8 +291,9 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
                                const std::vector<MovingObstacle>& predicted) {
   const Clock::time_point begin = Clock::now();
   const int p = scenario_.robot.num_bases();
-  MCDPR_THROW_UNLESS(std::isfinite(time) && time > last_time_ && measured.config.size() ==
-                         Config::Size(p) && static_cast<int>(measured.rates.wheels.size()) == p,
+  MCDPR_THROW_UNLESS(std::isfinite(time) && time > last_time_ &&
+                         measured.config.size() == Config::Size(p) &&
+                         static_cast<int>(measured.rates.wheels.size()) == p,
                      time, last_time_, measured.config.size(), measured.rates.wheels.size());
   last_time_ = time;
   ReplanRecord r;
@@ -313,7 +310,14 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
   Scenario s = scenario_;
   s.environment.moving_obstacles = predicted;
   const double end = motion_.duration();
-  int intervals = static_cast<int>(std::ceil(options_.horizon_s / step_ - 1e-9));
+  // Node 1 is the plan's first node at least a fifth of a step after `time` (a shorter first
+  // interval would only stiffen the problem), the others follow it a step apart.
+  const double next = std::ceil((time + kShortestFirst * step_) / step_ - 1e-9) * step_;
+  const double first_dt = next - time;
+  const auto end_of = [&](int intervals) { return next + (intervals - 1) * step_; };
+  int intervals =
+      1 +
+      std::max(0, static_cast<int>(std::ceil((time + options_.horizon_s - next) / step_ - 1e-9)));
   // The horizon ends on the motion it revises: where that motion is itself in a predicted
   // obstacle's way, no revision can end there, so the horizon reaches on (up to twice its length)
   // to where the motion has kept clear of every obstacle, grown by kEndClearance, for a second.
@@ -321,15 +325,15 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     Scenario wider = s;
     for (MovingObstacle& o : wider.environment.moving_obstacles) o.radius += kEndClearance;
     const int longest = 2 * intervals;
-    while (intervals < longest && time + intervals * step_ < end - 1e-9 &&
-           FirstViolation(wider, model_, motion_, time + intervals * step_ - kEndWindow,
-                          time + intervals * step_)) {
+    while (
+        intervals < longest && end_of(intervals) < end - 1e-9 &&
+        FirstViolation(wider, model_, motion_, end_of(intervals) - kEndWindow, end_of(intervals))) {
       ++intervals;
     }
   }
-  const bool to_end = time + intervals * step_ >= end - 1e-9;
-  if (to_end) intervals = static_cast<int>(std::lround((end - time) / step_));
-  const double horizon_end = time + intervals * step_;
+  const bool to_end = end_of(intervals) >= end - 1e-9;
+  if (to_end) intervals = 1 + static_cast<int>(std::lround((end - next) / step_));
+  const double horizon_end = end_of(intervals);
   r.horizon_nodes = intervals + 1;
 
   // A measured wheel a little past its bound would make the start infeasible.
@@ -345,21 +349,24 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
         std::clamp(w.right_acceleration, -b.max_wheel_acceleration, b.max_wheel_acceleration);
   }
   bool solved = false;
-  if (intervals >= 2) {
+  if (next < end + 1e-9 && intervals >= 1) {
     TranscriptionSpec spec = TaskSpec(s);
     spec.num_nodes = intervals + 1;
     spec.dt = step_;
+    spec.first_dt = first_dt;
     spec.start_time = time;
     spec.platform_fixed.clear();
     for (const auto& [t, position] : waypoints_) {
-      if (t > time + 1e-9 && t <= horizon_end + 1e-9)
-        spec.platform_fixed.emplace_back(static_cast<int>(std::lround((t - time) / step_)),
+      if (t > next - 1e-9 && t <= horizon_end + 1e-9)
+        spec.platform_fixed.emplace_back(1 + static_cast<int>(std::lround((t - next) / step_)),
                                          position);
     }
     spec.start = start.config;
     spec.start_motion = start;
-    for (int i = 0; i <= intervals; ++i) spec.reference.push_back(motion_.At(time + i * step_).x);
+    const auto node_time = [&](int i) { return i == 0 ? time : end_of(i); };
+    for (int i = 0; i <= intervals; ++i) spec.reference.push_back(motion_.At(node_time(i)).x);
     spec.weight_tracking = kTrackingWeight;
+    spec.weight_wheel_effort = kReplanEffortWeight;
     if (!to_end) spec.end_motion = motion_.StateAt(horizon_end);
     auto shared = std::make_shared<Solve>();
     Solve& now = *shared;
@@ -370,7 +377,7 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     std::vector<Eigen::VectorXd> nodes;
     std::vector<DriveNode> rates;
     for (int i = 0; i <= intervals; ++i) {
-      const DriveState at = i == 0 ? start : motion_.StateAt(time + i * step_);
+      const DriveState at = i == 0 ? start : motion_.StateAt(node_time(i));
       nodes.push_back(at.config);
       rates.push_back(at.rates);
     }
@@ -383,11 +390,9 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     o.max_iterations = options_.max_iterations;
     o.hessian = options_.hessian.value_or(Hessian::kExact);
     o.extra = options_.extra;
-    const int shift = last_ ? static_cast<int>(std::lround((time - last_->time) / step_)) : 0;
-    if (last_ && shift >= 1 && shift < last_->layout.num_nodes - 1 &&
-        last_->layout.num_bases == p) {
+    if (last_ && last_->layout.num_bases == p) {
       std::vector<bool> exact;
-      const std::vector<int> map = VariableMap(last_->layout, now.layout, shift, &exact);
+      const std::vector<int> map = VariableMap(last_->layout, now.layout, &exact);
       const int n = problem->num_variables(), m = problem->num_constraints();
       for (int v = now.layout.interior_configs; v < n; ++v) {
         if (exact[v]) x0[v] = last_->x[map[v]];
@@ -403,7 +408,8 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
       const std::vector<std::uint64_t> keys = RowKeys(*problem, &map);
       for (int row = 0; row < m; ++row) {
         const auto it = last_->rows.find(keys[row]);
-        if (it != last_->rows.end()) warm.constraints[row] = last_->multipliers.constraints[it->second];
+        if (it != last_->rows.end())
+          warm.constraints[row] = last_->multipliers.constraints[it->second];
       }
       o.warm_multipliers = std::move(warm);
       // A warm start near the optimum: a small barrier parameter keeps it there.
@@ -416,17 +422,19 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     r.status = result.status;
     r.iterations = result.iterations;
     r.objective = result.objective;
-    const bool usable = Converged(result.status) || result.status == SolverStatus::kIterationLimit ||
+    const bool usable = Converged(result.status) ||
+                        result.status == SolverStatus::kIterationLimit ||
                         result.status == SolverStatus::kTimeLimit;
     if (result.x.empty() || !usable) {
       r.reason = "the horizon solve ended " + ToString(result.status);
     } else {
       DriveMotion candidate = motion_;
-      candidate.Override(time, DriveProfile(s.robot, DriveNodesOf(now.layout, result.x.data()),
-                                            DriveRatesOf(now.layout, result.x.data()), step_));
+      candidate.Override(time,
+                         DriveProfile(s.robot, DriveNodesOf(now.layout, result.x.data()),
+                                      DriveRatesOf(now.layout, result.x.data()), step_, first_dt));
       if (const auto broken = FirstViolation(s, model_, candidate, time, horizon_end)) {
-        r.reason = "the horizon solve ended " + ToString(result.status) + " on a motion that breaks " +
-                   *broken;
+        r.reason = "the horizon solve ended " + ToString(result.status) +
+                   " on a motion that breaks " + *broken;
       } else if (options_.deadline_s > 0 && Since(begin) > options_.deadline_s) {
         r.reason = "the deadline passed";
       } else {
@@ -434,13 +442,14 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
         now.x = result.x;
         now.multipliers = result.multipliers;
         const std::vector<std::uint64_t> keys = RowKeys(*problem, nullptr);
-        for (int row = 0; row < static_cast<int>(keys.size()); ++row) now.rows.emplace(keys[row], row);
+        for (int row = 0; row < static_cast<int>(keys.size()); ++row)
+          now.rows.emplace(keys[row], row);
         last_ = std::move(shared);
         solved = true;
       }
     }
   } else {
-    r.reason = "the task ends within two grid steps";
+    r.reason = "the task ends within a fifth of a step";
   }
   if (solved) {
     r.outcome = ReplanOutcome::kReplanned;
@@ -450,7 +459,7 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     r.outcome = ReplanOutcome::kKeptPrevious;
     return finish(r);
   }
-  DriveProfile stop = ControlledStop(s, start, step_);
+  DriveProfile stop = ControlledStop(s, start, step_ / 3);
   const double stop_end = time + stop.duration();
   motion_.Override(time, std::move(stop), true);
   r.stop_keeps_wrench = !FirstViolation(s, model_, motion_, time, stop_end, true);

@@ -50,7 +50,7 @@ inline constexpr double kCableLengthMargin = 2e-3;
 // between two points; the largest overshoot measured without it was 0.3 mm (six bases along the
 // floor's edges, docs/formulation.md).
 inline constexpr double kFloorMargin = 2e-3;
-// Weight of the wheel-acceleration effort, per (rad/s^2)^2 s.
+// Weight of the wheel-acceleration effort, per (rad/s^2)^2 s (TranscriptionSpec's default).
 inline constexpr double kWheelEffortWeight = 1e-4;
 
 struct DriveLayout {
@@ -62,6 +62,7 @@ struct DriveLayout {
   int num_nodes = 0, num_bases = 0;
   int interior = kDriveInteriorPoints;  // points per interval
   double dt = 0;
+  double first_dt = 0;    // length of interval 0 when it differs from dt (a replan's), s; 0: dt
   double start_time = 0;  // task time of node 0, s
   int platform = 0, interior_configs = 0, capacities = 0, margins = 0;  // set offsets
   std::vector<int> base_sets;                                           // one per base
@@ -80,8 +81,14 @@ struct DriveLayout {
   int IntervalOf(int q) const { return (q - (num_nodes - 1)) / interior; }
   double Fraction(int m) const { return (m + 1.0) / (interior + 1); }
   double FractionOf(int q) const { return Fraction((q - (num_nodes - 1)) % interior); }
+  double Length(int k) const { return k == 0 && first_dt > 0 ? first_dt : dt; }  // interval k
+  double NodeTime(int i) const {                                                 // task time, s
+    return start_time + (i == 0 ? 0.0 : Length(0) + (i - 1) * dt);
+  }
   double PointTime(int q) const {  // task time, s
-    return start_time + (IsNode(q) ? (q + 1) * dt : (IntervalOf(q) + FractionOf(q)) * dt);
+    if (IsNode(q)) return NodeTime(q + 1);
+    const int k = IntervalOf(q);
+    return NodeTime(k) + FractionOf(q) * Length(k);
   }
   int InteriorConfig(int q, int c) const {
     return interior_configs + (q - (num_nodes - 1)) * Config::Size(num_bases) + c;

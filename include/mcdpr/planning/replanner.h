@@ -40,7 +40,7 @@ enum class ReplanOutcome {
 std::string ToString(ReplanOutcome outcome);  // "replanned", "kept_previous", "stopping"
 
 struct ReplannerOptions {
-  double period_s = 0.5;   // time between replans, s (each replan's time is a multiple of it)
+  double period_s = 0.5;   // time between replans, s
   double horizon_s = 3.0;  // s, rounded up to the grid
   // Wall-clock budget of one replan, s (0: none, and the closed loop is then deterministic).
   // Below the period, so that a replan is done before the next one is due.
@@ -84,11 +84,10 @@ DriveProfile ControlledStop(const Scenario& scenario, const DriveState& state, d
 class Replanner {
  public:
   // plan: a differential-drive plan of `scenario` (non-empty Plan::drive). Throws
-  // std::invalid_argument for a plan without rates, invalid options, or a period that shares no
-  // grid step of at least dt / 8 with the plan's dt.
+  // std::invalid_argument for a plan without rates or invalid options.
   Replanner(Scenario scenario, const Plan& plan, NlpSolver solver, ReplannerOptions options = {});
 
-  // A replan at task time `time` (a multiple of the period, after the last replan) from the
+  // A replan at task time `time` (after the last replan) from the
   // measured state (accelerations that are not measured: the commanded ones,
   // motion().StateAt(time)), against the moving obstacles' predicted paths (in task time; they
   // replace the scenario's). The motion() is revised from `time` on.
@@ -96,7 +95,7 @@ class Replanner {
                       const std::vector<MovingObstacle>& predicted);
 
   const DriveMotion& motion() const { return motion_; }
-  double grid_step() const { return step_; }
+  double grid_step() const { return step_; }  // the plan's dt, s
   const ReplannerOptions& options() const { return options_; }
 
   struct Solve;  // a horizon solve, kept for the next warm start (replanner.cpp)
@@ -107,7 +106,7 @@ class Replanner {
   NlpSolver solver_;
   ReplannerOptions options_;
   DriveMotion motion_;
-  double step_ = 0;  // grid step, s
+  double step_ = 0;                                            // the plan's dt, s
   std::vector<std::pair<double, Eigen::Vector3d>> waypoints_;  // task time -> platform position
   std::shared_ptr<const Solve> last_;
   double last_time_ = -1;

@@ -48,10 +48,13 @@ struct TranscriptionSpec {
   // free), and the task time of node 0, s, the clock of the moving obstacles.
   std::optional<DriveState> start_motion, end_motion;
   double start_time = 0;
+  double first_dt = 0;  // the first interval's length when it is not dt, s (0: dt)
   // With one configuration per node: the cost is weight_tracking times the squared distance of
   // the platform and the bases to it at every node (plus the wheel effort), instead of Eq. 13.
   std::vector<Eigen::VectorXd> reference;
-  double weight_tracking = 0;  // per m^2 and node
+  double weight_tracking = 0;  // per m^2 (rad^2 for a heading) and node
+  // The wheel-acceleration effort, per (rad/s^2)^2 s (drive_transcription.h's kWheelEffortWeight).
+  double weight_wheel_effort = 1e-4;
 };
 
 // The spec of the scenario's own task.

@@ -14,10 +14,10 @@ namespace mcdpr {
 
 class DriveProfile {
  public:
-  // nodes and drive: a plan's (N >= 2 of each), dt > 0 (s). Throws std::invalid_argument on
-  // mismatched sizes.
+  // nodes and drive: a plan's (N >= 2 of each), dt > 0 (s); first_dt > 0: the first interval's
+  // length when it differs (a replan's horizon). Throws std::invalid_argument on mismatched sizes.
   DriveProfile(const Robot& robot, std::vector<Eigen::VectorXd> nodes, std::vector<DriveNode> drive,
-               double dt);
+               double dt, double first_dt = 0);
 
   double duration() const { return duration_; }
   // Configuration, velocity and acceleration at t (model/configuration.h; for a base: its
@@ -32,11 +32,12 @@ class DriveProfile {
  private:
   // The interval holding t and the fraction of it.
   int Interval(double t, double* s) const;
+  double Length(int k) const { return k == 0 ? first_dt_ : dt_; }
 
   std::vector<drive::WheelGeometry> geometry_;
   std::vector<Eigen::VectorXd> nodes_;
   std::vector<DriveNode> drive_;
-  double dt_ = 0, duration_ = 0;
+  double dt_ = 0, first_dt_ = 0, duration_ = 0;
 };
 
 }  // namespace mcdpr
