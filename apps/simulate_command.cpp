@@ -249,8 +249,16 @@ int RunSimulate(const SimulateOptions& o) {
   std::vector<std::string> failures = sim::Failures(world, r.summary);
   if (loop && loop->stopped) failures.push_back("a replan stopped the robot: the task was not completed");
   if (loop) io::WriteFileAtomically((dir / "replans.csv").string(), ReplansCsv(loop->replans));
-  WriteReport(dir.string(), SimulationReport(dir.string(), task, file, motion, r, failures, options,
-                                             !o.no_plots, loop ? &loop->replans : nullptr));
+  // The figures and the replay show the motion as executed (revised by the replans) and the
+  // obstacles as they really moved.
+  MotionPlan executed = motion;
+  executed.scenario.environment.moving_obstacles = actual;
+  if (loop) {
+    executed.samples = loop->samples;
+    executed.commands = loop->commands;
+  }
+  WriteReport(dir.string(), SimulationReport(dir.string(), world, file, executed, r, failures,
+                                             options, !o.no_plots, loop ? &loop->replans : nullptr));
   // sim.json last: a folder with a sim.json holds the whole run.
   nlohmann::json summary = nlohmann::json::parse(sim::SummaryJson(world, r.summary, options, failures));
   if (loop) {
