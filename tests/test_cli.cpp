@@ -693,6 +693,27 @@ TEST(CliSimulate, WritesTheRunAndItsVerdictBesideThePlan) {
             std::string::npos);
 }
 
+// The closed loop of the bundled crossing example: it validates, and every replan is a row of
+// replans.csv, summed up in sim.json and on the page.
+TEST(CliSimulate, ReplanningWritesEveryReplanAndValidatesTheCrossing) {
+  const std::string plan = ::testing::TempDir() + "/replan_plan";
+  ASSERT_EQ(
+      RunCli("plan " + kExamples + "/mopick_scenario1.yaml -o " + plan + " -q --no-plots").code, 0);
+  const std::string out = ::testing::TempDir() + "/replan_out";
+  const Result r = RunCli("simulate " + plan + " --replan --deadline 0 --actual-obstacles " +
+                          kExamples + "/crossing_actual.yaml --no-plots -o " + out);
+  EXPECT_EQ(r.code, 0) << r.out;
+  const std::string csv = Slurp(out + "/replans.csv");
+  EXPECT_EQ(csv.rfind("t_s,outcome,solver_status,iterations,solve_time_s,horizon_nodes", 0), 0u);
+  const nlohmann::json j = nlohmann::json::parse(Slurp(out + "/sim.json"));
+  EXPECT_EQ(j["replans"]["count"].get<int>() + 1, static_cast<int>(Lines(csv)));
+  EXPECT_GT(j["replans"]["replanned"].get<int>(), j["replans"]["count"].get<int>() / 2);
+  EXPECT_EQ(j["replans"]["period_s"], 0.5);
+  EXPECT_TRUE(j["passed"].get<bool>());
+  EXPECT_NE(Slurp(out + "/report.html").find("replans (replanned / kept / stopping)"),
+            std::string::npos);
+}
+
 // Replanning needs a differential-drive plan: a greedy plan's folder is refused, naming the flag.
 TEST(CliSimulate, ReplanningAPlanWithoutWheelRatesExitsTwoAndWritesNothing) {
   const std::string plan = ::testing::TempDir() + "/replan_greedy";
