@@ -1,12 +1,12 @@
 // mcdpr simulate: runs a planned trajectory in MuJoCo and checks it against the physics.
 #include <algorithm>
 #include <cmath>
-#include <nlohmann/json.hpp>
-#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.h"
 #include "flag_checks.h"
@@ -224,9 +224,11 @@ int RunSimulate(const SimulateOptions& o) {
     }
     if (const std::string bad = o.replanner.Validate(); !bad.empty())
       throw UsageError("--period/--horizon/--deadline: " + bad);
+    ReplannerOptions replanner = o.replanner;
+    replanner.keep_going = [] { return !Interrupted(); };
     try {
-      loop = sim::SimulateClosedLoop(task, motion.plan, actual, SolveWithIpopt, o.replanner,
-                                     o.rate, options);
+      loop = sim::SimulateClosedLoop(task, motion.plan, actual, SolveWithIpopt, replanner, o.rate,
+                                     options);
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--period: ") + e.what());
     }
@@ -247,7 +249,8 @@ int RunSimulate(const SimulateOptions& o) {
   io::WriteFileAtomically((dir / "model.xml").string(), r.mjcf);
   io::WriteFileAtomically((dir / "sim.csv").string(), sim::SimulationCsv(task, r));
   std::vector<std::string> failures = sim::Failures(world, r.summary);
-  if (loop && loop->stopped) failures.push_back("a replan stopped the robot: the task was not completed");
+  if (loop && loop->stopped)
+    failures.push_back("a replan stopped the robot: the task was not completed");
   if (loop) io::WriteFileAtomically((dir / "replans.csv").string(), ReplansCsv(loop->replans));
   // The figures and the replay show the motion as executed (revised by the replans) and the
   // obstacles as they really moved.
@@ -257,10 +260,12 @@ int RunSimulate(const SimulateOptions& o) {
     executed.samples = loop->samples;
     executed.commands = loop->commands;
   }
-  WriteReport(dir.string(), SimulationReport(dir.string(), world, file, executed, r, failures,
-                                             options, !o.no_plots, loop ? &loop->replans : nullptr));
+  WriteReport(dir.string(),
+              SimulationReport(dir.string(), world, file, executed, r, failures, options,
+                               !o.no_plots, loop ? &loop->replans : nullptr));
   // sim.json last: a folder with a sim.json holds the whole run.
-  nlohmann::json summary = nlohmann::json::parse(sim::SummaryJson(world, r.summary, options, failures));
+  nlohmann::json summary =
+      nlohmann::json::parse(sim::SummaryJson(world, r.summary, options, failures));
   if (loop) {
     const ReplanSummary rs = Summarize(loop->replans);
     summary["replans"] = {{"count", rs.count},

@@ -117,6 +117,10 @@ if(MCDPR_THREE_JS AND MCDPR_ORBIT_CONTROLS_JS AND MCDPR_BUILD_SIMULATION AND MCD
 endif()
 
 if(MCDPR_BUILD_SIMULATION)
-  mcdpr_test(test_replanner test_replanner.cpp)
-  target_link_libraries(test_replanner PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt mcdpr::sim)
+  # One process for the whole suite: its tests share scenario 1's plan (6 s to make).
+  add_executable(test_replanner test_replanner.cpp)
+  target_link_libraries(test_replanner PRIVATE mcdpr_test_support GTest::gtest GTest::gtest_main
+    mcdpr::core mcdpr::io mcdpr::ipopt mcdpr::sim)
+  target_compile_options(test_replanner PRIVATE ${MCDPR_WARNINGS})
+  add_test(NAME Replanner.suite COMMAND test_replanner)
 endif()

@@ -94,7 +94,8 @@ TEST(Replanner, IsDeterministic) {
 }
 
 // A replan that cannot meet its deadline takes the fallback: the current motion while it keeps
-// clear of the predicted obstacles, else a stop that keeps the wrench constraints.
+// clear of the predicted obstacles until a later replan could still stop the robot, else a stop
+// that keeps the wrench constraints.
 TEST(Replanner, ADeadlineThatCannotBeMetFallsBack) {
   const MotionPlan& plan = ScenarioOnePlan();
   ReplannerOptions o;
@@ -103,11 +104,17 @@ TEST(Replanner, ADeadlineThatCannotBeMetFallsBack) {
   const ReplanRecord clear = replanner.Replan(2.0, replanner.motion().StateAt(2.0), {});
   EXPECT_EQ(clear.outcome, ReplanOutcome::kKeptPrevious);
   EXPECT_FALSE(clear.reason.empty());
-  // The person as seen at 17 s walks into the current motion's way.
-  std::vector<MovingObstacle> seen;
-  for (const MovingObstacle& p : Person()) seen.push_back(ConstantVelocityPrediction(p, 17.0, 4));
-  const DriveState at = replanner.motion().StateAt(17.0);
-  const ReplanRecord blocked = replanner.Replan(17.0, at, seen);
+  const auto seen_at = [](double t) {
+    std::vector<MovingObstacle> seen;
+    for (const MovingObstacle& p : Person()) seen.push_back(ConstantVelocityPrediction(p, t, 4));
+    return seen;
+  };
+  // Seen at 17 s, the person reaches M3's path about 3 s later: there is time to try again.
+  const ReplanRecord early = replanner.Replan(17.0, replanner.motion().StateAt(17.0), seen_at(17));
+  EXPECT_EQ(early.outcome, ReplanOutcome::kKeptPrevious) << early.reason;
+  // At 19.5 s the person is a second away: the robot stops.
+  const ReplanRecord blocked =
+      replanner.Replan(19.5, replanner.motion().StateAt(19.5), seen_at(19.5));
   EXPECT_EQ(blocked.outcome, ReplanOutcome::kStopping) << blocked.reason;
   EXPECT_TRUE(blocked.stop_keeps_wrench);
   EXPECT_TRUE(replanner.motion().stopped());

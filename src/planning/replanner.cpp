@@ -47,6 +47,9 @@ constexpr double kReplanEffortWeight = 1e-2;
 constexpr double kEndClearance = 0.3;
 constexpr double kEndWindow = 1.0;
 
+// The share of a replan's deadline left to its solve (the rest: the check of its motion).
+constexpr double kSolveShare = 0.9;
+
 // The shortest first interval of a horizon, in steps.
 constexpr double kShortestFirst = 0.2;
 
@@ -416,8 +419,12 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
       o.extra.emplace_back("mu_init", "1e-4");
       r.warm_start = true;
     }
+    if (options_.keep_going)
+      o.on_iteration = [this](const IterationInfo&) { return options_.keep_going(); };
+    // The solve stops in time for the check of its motion to fit in the deadline too (the check
+    // takes a few milliseconds): an iterate that passes it is taken even when unconverged.
     const double left = options_.deadline_s - Since(begin);
-    if (options_.deadline_s > 0) o.time_limit_s = std::max(1e-3, left);
+    if (options_.deadline_s > 0) o.time_limit_s = std::max(1e-3, kSolveShare * left);
     const SolverResult result = solver_(*problem, o);
     r.status = result.status;
     r.iterations = result.iterations;
@@ -439,14 +446,15 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
         r.reason = "the deadline passed";
       } else {
         motion_ = std::move(candidate);
-        now.x = result.x;
-        now.multipliers = result.multipliers;
-        const std::vector<std::uint64_t> keys = RowKeys(*problem, nullptr);
-        for (int row = 0; row < static_cast<int>(keys.size()); ++row)
-          now.rows.emplace(keys[row], row);
-        last_ = std::move(shared);
         solved = true;
       }
+      // An unconverged solve still starts the next one nearer its answer than the last taken.
+      now.x = result.x;
+      now.multipliers = result.multipliers;
+      const std::vector<std::uint64_t> keys = RowKeys(*problem, nullptr);
+      for (int row = 0; row < static_cast<int>(keys.size()); ++row)
+        now.rows.emplace(keys[row], row);
+      last_ = std::move(shared);
     }
   } else {
     r.reason = "the task ends within a fifth of a step";
@@ -455,12 +463,15 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     r.outcome = ReplanOutcome::kReplanned;
     return finish(r);
   }
-  if (!FirstViolation(s, model_, motion_, time, horizon_end)) {
+  // The executed motion is safe to keep while it stays clear until the next replan could still
+  // stop the robot: over the period and a stop.
+  DriveProfile stop = ControlledStop(s, start, step_ / 3);
+  const double stop_end = time + stop.duration();
+  const double safe_until = std::min(horizon_end, time + options_.period_s + stop.duration());
+  if (!FirstViolation(s, model_, motion_, time, safe_until)) {
     r.outcome = ReplanOutcome::kKeptPrevious;
     return finish(r);
   }
-  DriveProfile stop = ControlledStop(s, start, step_ / 3);
-  const double stop_end = time + stop.duration();
   motion_.Override(time, std::move(stop), true);
   r.stop_keeps_wrench = !FirstViolation(s, model_, motion_, time, stop_end, true);
   r.outcome = ReplanOutcome::kStopping;

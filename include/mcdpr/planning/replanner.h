@@ -10,7 +10,8 @@
 //
 // When the solve gives no motion that passes the plan check in time, the replanner falls back:
 //   1. to the current motion, if it still keeps clear of the predicted obstacles (and every
-//      other constraint) over the horizon;
+//      other constraint) until the next replan could still stop the robot (over the period and a
+//      stop), so that the next replan, warm-started from this one's last iterate, tries again;
 //   2. otherwise to a controlled stop: every wheel and the platform brought to rest within their
 //      speed and acceleration bounds, the robot then resting for good; the record says whether
 //      the stop keeps the tension and tipping constraints (mu >= 0) all along.
@@ -18,6 +19,7 @@
 // Thread safety: one Replanner per thread (it keeps the last solve).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -52,6 +54,8 @@ struct ReplannerOptions {
   // Empty: the exact Hessian (a warm-started solve converges in a few Newton steps).
   std::optional<Hessian> hessian;
   std::vector<std::pair<std::string, std::string>> extra;  // further solver options
+  // Asked after every iteration of a solve; false stops it (Ctrl-C), and the replan falls back.
+  std::function<bool()> keep_going;
 
   std::string Validate() const;  // empty when valid, else what is wrong (naming the option)
 };
