@@ -694,8 +694,8 @@ TEST(CliSimulate, WritesTheRunAndItsVerdictBesideThePlan) {
 }
 
 // The closed loop of the bundled crossing example: it validates, and every replan is a row of
-// replans.csv, summed up in sim.json and on the page.
-TEST(CliSimulate, ReplanningWritesEveryReplanAndValidatesTheCrossing) {
+// replans.csv, summed up in sim.json and on the page; Ctrl-C stops it.
+TEST(CliSimulate, ReplanningWritesEveryReplanValidatesTheCrossingAndStopsOnCtrlC) {
   const std::string plan = ::testing::TempDir() + "/replan_plan";
   ASSERT_EQ(
       RunCli("plan " + kExamples + "/mopick_scenario1.yaml -o " + plan + " -q --no-plots").code, 0);
@@ -712,6 +712,16 @@ TEST(CliSimulate, ReplanningWritesEveryReplanAndValidatesTheCrossing) {
   EXPECT_TRUE(j["passed"].get<bool>());
   EXPECT_NE(Slurp(out + "/report.html").find("replans (replanned / kept / stopping)"),
             std::string::npos);
+  // Ctrl-C 3 s in (the closed loop, between or inside replans): exit 130, nothing written.
+  const std::string stopped = ::testing::TempDir() + "/replan_interrupted";
+  int code = 0;
+  const double waited =
+      SecondsToStop({"simulate", plan, "--replan", "--deadline", "0", "--actual-obstacles",
+                     kExamples + "/crossing_actual.yaml", "--no-plots", "-o", stopped},
+                    3.0, SIGINT, &code);
+  EXPECT_LT(waited, 1.0);
+  EXPECT_EQ(code, 130);
+  EXPECT_FALSE(std::filesystem::exists(stopped));
 }
 
 // Replanning needs a differential-drive plan: a greedy plan's folder is refused, naming the flag.
