@@ -47,6 +47,10 @@ Eigen::Vector2d CenterAt(const MovingObstacle& obstacle, double t) {
   return a.position + w * (b.position - a.position);
 }
 
+Obstacle ObstacleAt(const MovingObstacle& obstacle, double t) {
+  return {obstacle.name, CenterAt(obstacle, t), obstacle.radius, obstacle.height};
+}
+
 Eigen::Vector2d VelocityAt(const MovingObstacle& obstacle, double t) {
   const std::vector<ObstacleWaypoint>& path = obstacle.path;
   if (path.size() < 2 || !(t >= path.front().t) || t >= path.back().t)

@@ -17,8 +17,7 @@
 namespace mcdpr {
 
 struct Replanner::Solve {
-  double time = 0;
-  DriveLayout layout;
+  DriveLayout layout;  // its start_time: the replan's
   std::vector<double> x;
   Multipliers multipliers;
   // Every constraint row's key (RowKeys) -> its row.
@@ -151,7 +150,7 @@ std::optional<std::string> FirstViolation(const Scenario& s, const WrenchModel& 
     }
     if (wrench_only) continue;
     for (const MovingObstacle& o : s.environment.moving_obstacles) {
-      const Obstacle here{o.name, CenterAt(o, t), o.radius, o.height};
+      const Obstacle here = ObstacleAt(o, t);
       for (int j = 0; j < p; ++j) {
         if (SegmentHitsObstacle(m.x.head<3>(), ExitPoint(s.robot, m.x, j), here))
           return where + ": cable " + std::to_string(j + 1) + " passes through moving obstacle " +
@@ -366,24 +365,23 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     }
     spec.start = start.config;
     spec.start_motion = start;
-    const auto node_time = [&](int i) { return i == 0 ? time : end_of(i); };
-    for (int i = 0; i <= intervals; ++i) spec.reference.push_back(motion_.At(node_time(i)).x);
+    // The executed motion at the horizon's nodes: the reference to keep to and the initial point.
+    std::vector<Eigen::VectorXd> nodes;
+    std::vector<DriveNode> rates;
+    for (int i = 0; i <= intervals; ++i) {
+      const DriveState at = i == 0 ? start : motion_.StateAt(end_of(i));
+      spec.reference.push_back(at.config);  // node 0's is fixed: the cost skips it
+      nodes.push_back(at.config);
+      rates.push_back(at.rates);
+    }
     spec.weight_tracking = kTrackingWeight;
     spec.weight_wheel_effort = kReplanEffortWeight;
     if (!to_end) spec.end_motion = motion_.StateAt(horizon_end);
     auto shared = std::make_shared<Solve>();
     Solve& now = *shared;
-    now.time = time;
     const std::unique_ptr<nlp::Problem> problem =
         BuildDriveTranscription(s, model_, spec, &now.layout);
 
-    std::vector<Eigen::VectorXd> nodes;
-    std::vector<DriveNode> rates;
-    for (int i = 0; i <= intervals; ++i) {
-      const DriveState at = i == 0 ? start : motion_.StateAt(node_time(i));
-      nodes.push_back(at.config);
-      rates.push_back(at.rates);
-    }
     std::span<double> x0 = problem->initial_point();
     FillDriveInitialPoint(s, model_, now.layout, nodes, rates, x0);
 

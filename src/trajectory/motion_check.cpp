@@ -90,7 +90,7 @@ MotionCheck CheckMotion(const Scenario& s, const WrenchModel& model,
     all.insert(all.end(), speed.begin(), speed.end());
     std::vector<Obstacle> moving;  // where the moving obstacles are at the sample
     for (const MovingObstacle& o : s.environment.moving_obstacles)
-      moving.push_back({o.name, CenterAt(o, m.t), o.radius, o.height});
+      moving.push_back(ObstacleAt(o, m.t));
     for (int j = 0; j < p; ++j) {
       const BaseSpec& base = s.robot.bases[j];
       const BaseCommand& cmd = commands[k].bases[j];

@@ -27,6 +27,9 @@ std::string ObstacleName(const Environment& env, int index);
 // before them, its last after them.
 Eigen::Vector2d CenterAt(const MovingObstacle& obstacle, double t);
 
+// The obstacle where its path puts it at time t, as a standing cylinder.
+Obstacle ObstacleAt(const MovingObstacle& obstacle, double t);
+
 // Its velocity at time t, m/s: of the path's segment that starts at or before t (zero before the
 // first point and from the last on).
 Eigen::Vector2d VelocityAt(const MovingObstacle& obstacle, double t);

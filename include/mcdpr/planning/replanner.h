@@ -100,7 +100,6 @@ class Replanner {
 
   const DriveMotion& motion() const { return motion_; }
   double grid_step() const { return step_; }  // the plan's dt, s
-  const ReplannerOptions& options() const { return options_; }
 
   struct Solve;  // a horizon solve, kept for the next warm start (replanner.cpp)
 

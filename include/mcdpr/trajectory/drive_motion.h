@@ -26,7 +26,6 @@ class DriveMotion {
   DriveState StateAt(double t) const;
   // Samples at `rate` Hz (task times k / rate) from the first at or after `from` to the end.
   std::vector<MotionSample> Sample(double rate, double from = 0) const;
-  int overrides() const { return static_cast<int>(pieces_.size()) - 1; }
   bool stopped() const { return stopped_; }
 
  private:
