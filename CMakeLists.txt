@@ -213,8 +213,7 @@ add_executable(mcdpr
   apps/report_run.cpp
   apps/output_folder.cpp
 )
-target_link_libraries(mcdpr PRIVATE mcdpr::core mcdpr::io mcdpr::report mcdpr::ipopt CLI11::CLI11
-  nlohmann_json::nlohmann_json)
+target_link_libraries(mcdpr PRIVATE mcdpr::core mcdpr::io mcdpr::report mcdpr::ipopt CLI11::CLI11)
 target_compile_options(mcdpr PRIVATE ${MCDPR_WARNINGS})
 if(MCDPR_BUILD_SIMULATION)
   target_sources(mcdpr PRIVATE apps/simulate_command.cpp)

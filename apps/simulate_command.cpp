@@ -1,11 +1,9 @@
 // mcdpr simulate: runs a planned trajectory in MuJoCo and checks it against the physics.
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "commands.h"
@@ -41,50 +39,6 @@ struct SimulateOptions {
   ReplannerOptions replanner;
   std::string actual;  // a scenario file whose moving obstacles move as they really do
 };
-
-// replans.csv: one row per replan of a closed-loop run.
-std::string ReplansCsv(const std::vector<ReplanRecord>& replans) {
-  std::string out =
-      "t_s,outcome,solver_status,iterations,solve_time_s,horizon_nodes,warm_start,"
-      "stop_keeps_wrench,reason\n";
-  for (const ReplanRecord& r : replans) {
-    std::string reason = r.reason;
-    std::replace(reason.begin(), reason.end(), '"', '\'');
-    out += Number(r.time, 6) + "," + ToString(r.outcome) + "," + ToString(r.status) + "," +
-           std::to_string(r.iterations) + "," + Number(r.solve_time_s, 6) + "," +
-           std::to_string(r.horizon_nodes) + "," + (r.warm_start ? "1" : "0") + "," +
-           (r.stop_keeps_wrench ? "1" : "0") + ",\"" + reason + "\"\n";
-  }
-  return out;
-}
-
-// The replans' figures of merit for the page and sim.json.
-struct ReplanSummary {
-  int count = 0, replanned = 0, kept = 0, stopping = 0;
-  double median_s = 0, worst_s = 0;
-  int median_iterations = 0, worst_iterations = 0;
-};
-ReplanSummary Summarize(const std::vector<ReplanRecord>& replans) {
-  ReplanSummary s;
-  std::vector<double> times;
-  std::vector<int> iterations;
-  for (const ReplanRecord& r : replans) {
-    ++s.count;
-    s.replanned += r.outcome == ReplanOutcome::kReplanned;
-    s.kept += r.outcome == ReplanOutcome::kKeptPrevious;
-    s.stopping += r.outcome == ReplanOutcome::kStopping;
-    times.push_back(r.solve_time_s);
-    iterations.push_back(r.iterations);
-  }
-  if (times.empty()) return s;
-  std::sort(times.begin(), times.end());
-  std::sort(iterations.begin(), iterations.end());
-  s.median_s = times[times.size() / 2];
-  s.worst_s = times.back();
-  s.median_iterations = iterations[iterations.size() / 2];
-  s.worst_iterations = iterations.back();
-  return s;
-}
 
 // The page of a simulated plan: the plan as read, the simulation's figures of merit and failed
 // checks, the plan's figures and the tracking figure (Fig. 6).
@@ -126,7 +80,7 @@ io::Report SimulationReport(const std::string& dir, const Scenario& task, const 
   }
   report.links = {{"sim.json", "sim.json"}, {"sim.csv", "sim.csv"}, {"model.xml", "model.xml"}};
   if (replans) {
-    const ReplanSummary rs = Summarize(*replans);
+    const sim::ReplanSummary rs = sim::Summarize(*replans);
     report.summary.push_back({"replans (replanned / kept / stopping)",
                               std::to_string(rs.count) + " (" + std::to_string(rs.replanned) +
                                   " / " + std::to_string(rs.kept) + " / " +
@@ -222,16 +176,12 @@ int RunSimulate(const SimulateOptions& o) {
                        " is no differential-drive plan (it has no wheel rates): plan it with "
                        "--formulation drive");
     }
-    if (const std::string bad = o.replanner.Validate(); !bad.empty())
-      throw UsageError("--period/--horizon/--deadline: " + bad);
+    if (const std::string bad = sim::ClosedLoopProblem(o.replanner, o.rate); !bad.empty())
+      throw UsageError("--period/--horizon/--deadline/--rate: " + bad);
     ReplannerOptions replanner = o.replanner;
     replanner.keep_going = [] { return !Interrupted(); };
-    try {
-      loop = sim::SimulateClosedLoop(task, motion.plan, actual, SolveWithIpopt, replanner, o.rate,
-                                     options);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--period: ") + e.what());
-    }
+    loop = sim::SimulateClosedLoop(task, motion.plan, actual, SolveWithIpopt, replanner, o.rate,
+                                   options);
     r = loop->simulation;
   } else {
     options.base_motion = motion.base_motion;
@@ -248,10 +198,9 @@ int RunSimulate(const SimulateOptions& o) {
   io::RemoveEarlierRun(dir.string(), earlier);
   io::WriteFileAtomically((dir / "model.xml").string(), r.mjcf);
   io::WriteFileAtomically((dir / "sim.csv").string(), sim::SimulationCsv(task, r));
-  std::vector<std::string> failures = sim::Failures(world, r.summary);
-  if (loop && loop->stopped)
-    failures.push_back("a replan stopped the robot: the task was not completed");
-  if (loop) io::WriteFileAtomically((dir / "replans.csv").string(), ReplansCsv(loop->replans));
+  const std::vector<std::string> failures =
+      loop ? sim::Failures(world, *loop) : sim::Failures(world, r.summary);
+  if (loop) io::WriteFileAtomically((dir / "replans.csv").string(), sim::ReplansCsv(loop->replans));
   // The figures and the replay show the motion as executed (revised by the replans) and the
   // obstacles as they really moved.
   MotionPlan executed = motion;
@@ -264,24 +213,9 @@ int RunSimulate(const SimulateOptions& o) {
               SimulationReport(dir.string(), world, file, executed, r, failures, options,
                                !o.no_plots, loop ? &loop->replans : nullptr));
   // sim.json last: a folder with a sim.json holds the whole run.
-  nlohmann::json summary =
-      nlohmann::json::parse(sim::SummaryJson(world, r.summary, options, failures));
-  if (loop) {
-    const ReplanSummary rs = Summarize(loop->replans);
-    summary["replans"] = {{"count", rs.count},
-                          {"replanned", rs.replanned},
-                          {"kept_previous", rs.kept},
-                          {"stopping", rs.stopping},
-                          {"median_time_s", rs.median_s},
-                          {"worst_time_s", rs.worst_s},
-                          {"median_iterations", rs.median_iterations},
-                          {"worst_iterations", rs.worst_iterations},
-                          {"period_s", o.replanner.period_s},
-                          {"horizon_s", o.replanner.horizon_s},
-                          {"deadline_s", o.replanner.deadline_s},
-                          {"stopped", loop->stopped}};
-  }
-  io::WriteFileAtomically((dir / "sim.json").string(), summary.dump(2) + "\n");
+  io::WriteFileAtomically(
+      (dir / "sim.json").string(),
+      sim::SummaryJson(world, r.summary, options, failures, loop ? &*loop : nullptr, o.replanner));
   const sim::SimulationSummary& s = r.summary;
   std::printf(
       "%s: platform error max %.4f m (t = %.2f s), rms %.4f m; max tension %.3f N; max tilt "

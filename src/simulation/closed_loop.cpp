@@ -1,5 +1,6 @@
 #include "mcdpr/simulation/closed_loop.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -23,15 +24,49 @@ DriveState MeasuredState(const SimulationSample& m, const DriveState& commanded)
   return out;
 }
 
+std::string ClosedLoopProblem(const ReplannerOptions& replanner, double rate) {
+  if (const std::string bad = replanner.Validate(); !bad.empty()) return bad;
+  const double every = replanner.period_s * rate;
+  if (!(rate > 0) || std::abs(every - std::round(every)) > 1e-6 || std::round(every) < 1)
+    return "the replan period must be a whole number of samples";
+  return "";
+}
+
+std::vector<std::string> Failures(const Scenario& world, const ClosedLoopResult& loop) {
+  std::vector<std::string> out = Failures(world, loop.simulation.summary);
+  if (loop.stopped) out.push_back("a replan stopped the robot: the task was not completed");
+  return out;
+}
+
+ReplanSummary Summarize(const std::vector<ReplanRecord>& replans) {
+  ReplanSummary s;
+  std::vector<double> times;
+  std::vector<int> iterations;
+  for (const ReplanRecord& r : replans) {
+    ++s.count;
+    s.replanned += r.outcome == ReplanOutcome::kReplanned;
+    s.kept += r.outcome == ReplanOutcome::kKeptPrevious;
+    s.stopping += r.outcome == ReplanOutcome::kStopping;
+    times.push_back(r.solve_time_s);
+    iterations.push_back(r.iterations);
+  }
+  if (times.empty()) return s;
+  std::sort(times.begin(), times.end());
+  std::sort(iterations.begin(), iterations.end());
+  s.median_s = times[times.size() / 2];
+  s.worst_s = times.back();
+  s.median_iterations = iterations[iterations.size() / 2];
+  s.worst_iterations = iterations.back();
+  return s;
+}
+
 ClosedLoopResult SimulateClosedLoop(const Scenario& scenario, const Plan& plan,
                                     const std::vector<MovingObstacle>& actual, NlpSolver solver,
                                     const ReplannerOptions& replanner_options, double rate,
                                     const SimulationOptions& options) {
-  const double every = replanner_options.period_s * rate;
-  if (!(rate > 0) || std::abs(every - std::round(every)) > 1e-6 || std::round(every) < 1) {
-    throw std::invalid_argument("closed loop: the replan period must be a whole number of samples");
-  }
-  const long period = std::lround(every);
+  if (const std::string bad = ClosedLoopProblem(replanner_options, rate); !bad.empty())
+    throw std::invalid_argument("closed loop: " + bad);
+  const long period = std::lround(replanner_options.period_s * rate);
   Replanner replanner(scenario, plan, std::move(solver), replanner_options);
   Scenario world = scenario;
   world.environment.moving_obstacles = actual;
@@ -41,8 +76,8 @@ ClosedLoopResult SimulateClosedLoop(const Scenario& scenario, const Plan& plan,
   std::vector<CommandSample> commands = MakeCommands(scenario, model, samples, BaseMotion::kDrive);
   SimulationOptions o = options;
   o.base_motion = BaseMotion::kDrive;
-  o.revise = [&](std::size_t k, const SimulationSample& measured)
-      -> std::optional<SimulationOptions::Revision> {
+  o.revise = [&](std::size_t k,
+                 const SimulationSample& measured) -> std::optional<SimulationOptions::Revision> {
     if (k % period != 0 || replanner.motion().stopped()) return std::nullopt;
     const double t = static_cast<double>(k) / rate;
     if (t >= replanner.motion().duration() - 1e-9) return std::nullopt;

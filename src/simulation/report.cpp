@@ -1,6 +1,8 @@
 #include "mcdpr/simulation/report.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -36,8 +38,24 @@ std::string SimulationCsv(const Scenario& s, const SimulationResult& r) {
 }
 
 std::string SummaryJson(const Scenario& s, const SimulationSummary& sum, const SimulationOptions& o,
-                        const std::vector<std::string>& failures) {
+                        const std::vector<std::string>& failures, const ClosedLoopResult* loop,
+                        const ReplannerOptions& replanner) {
   nlohmann::json j;
+  if (loop) {
+    const ReplanSummary rs = Summarize(loop->replans);
+    j["replans"] = {{"count", rs.count},
+                    {"replanned", rs.replanned},
+                    {"kept_previous", rs.kept},
+                    {"stopping", rs.stopping},
+                    {"median_time_s", rs.median_s},
+                    {"worst_time_s", rs.worst_s},
+                    {"median_iterations", rs.median_iterations},
+                    {"worst_iterations", rs.worst_iterations},
+                    {"period_s", replanner.period_s},
+                    {"horizon_s", replanner.horizon_s},
+                    {"deadline_s", replanner.deadline_s},
+                    {"stopped", loop->stopped}};
+  }
   j["scenario"] = s.name;
   j["passed"] = failures.empty();
   j["failures"] = failures;
@@ -108,6 +126,26 @@ ReplayTrack SimulatedTrack(const Scenario& scenario, const SimulationResult& res
     track.frames.push_back(std::move(f));
   }
   return track;
+}
+
+std::string ReplansCsv(const std::vector<ReplanRecord>& replans) {
+  std::string out =
+      "t_s,outcome,solver_status,iterations,solve_time_s,horizon_nodes,warm_start,"
+      "stop_keeps_wrench,reason\n";
+  const auto fixed = [](double v) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.6f", v);
+    return std::string(buffer);
+  };
+  for (const ReplanRecord& r : replans) {
+    std::string reason = r.reason;
+    std::replace(reason.begin(), reason.end(), '"', '\'');
+    out += fixed(r.time) + "," + ToString(r.outcome) + "," + ToString(r.status) + "," +
+           std::to_string(r.iterations) + "," + fixed(r.solve_time_s) + "," +
+           std::to_string(r.horizon_nodes) + "," + (r.warm_start ? "1" : "0") + "," +
+           (r.stop_keeps_wrench ? "1" : "0") + ",\"" + reason + "\"\n";
+  }
+  return out;
 }
 
 }  // namespace mcdpr::sim

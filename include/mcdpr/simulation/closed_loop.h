@@ -7,6 +7,7 @@
 // simulation step and not on the machine's speed, unless a replan meets its wall-clock deadline.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "mcdpr/nlp/solver.h"
@@ -24,14 +25,29 @@ struct ClosedLoopResult {
   bool stopped = false;  // a replan fell back to a stop: the task was not completed
 };
 
+// What is wrong with running a closed loop with these options at `rate` Hz (the replanner's own
+// checks, and a period that is a whole number of samples), or empty.
+std::string ClosedLoopProblem(const ReplannerOptions& replanner, double rate);
+
 // plan: a differential-drive plan of `scenario`, whose moving obstacles are what the plan was
 // made for; `actual`: how they really move (same names, or others). rate: Hz of the samples and
-// commands (the period must be a whole number of samples). Throws std::invalid_argument on a plan
-// without rates or options the replanner refuses.
+// commands. Throws std::invalid_argument on a plan without rates or a ClosedLoopProblem.
 ClosedLoopResult SimulateClosedLoop(const Scenario& scenario, const Plan& plan,
                                     const std::vector<MovingObstacle>& actual, NlpSolver solver,
                                     const ReplannerOptions& replanner, double rate,
                                     const SimulationOptions& options = {});
+
+// The acceptance checks of a closed-loop run in `world` (the obstacles as they really moved):
+// those of Failures(world, summary), and a replan that stopped the robot (the task not completed).
+std::vector<std::string> Failures(const Scenario& world, const ClosedLoopResult& loop);
+
+// The replans' figures of merit (for sim.json and the report page).
+struct ReplanSummary {
+  int count = 0, replanned = 0, kept = 0, stopping = 0;
+  double median_s = 0, worst_s = 0;  // wall time per replan
+  int median_iterations = 0, worst_iterations = 0;
+};
+ReplanSummary Summarize(const std::vector<ReplanRecord>& replans);
 
 // The robot's state as measured at a simulation sample, the accelerations (not measured) taken
 // from `commanded`, its heading unwrapped next to the commanded one.
