@@ -77,6 +77,41 @@ TEST(DriveKinematics, PoseAtMatchesAFineIntegration) {
 
 // Convex hull: a cubic whose control points lie within a bound stays within it, and so does its
 // derivative with its Bernstein coefficients (randomised, 1000 samples per cubic).
+// The closed-form weighted Hessian of the pose (what the base_path block hands IPOPT) against
+// second-order automatic differentiation through the quadrature, on random intervals, for
+// fractions inside the interval and at its end, with both weights at once.
+TEST(DriveKinematics, PoseHessianEqualsSecondOrderAutomaticDifferentiation) {
+  constexpr int K = 11;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> weight(-3, 3);
+  const drive::WheelGeometry g{0.035, 0.23};
+  for (int trial = 0; trial < 10; ++trial) {
+    const drive::BaseInterval<double> b = RandomInterval(rng);
+    const double v[K] = {b.x,        b.y,       b.theta,    b.left.p0, b.right.p0, b.left.v0,
+                         b.right.v0, b.left.p1, b.right.p1, b.left.v1, b.right.v1};
+    auto seeded = [&]<class J>(J*) {
+      std::array<J, K> x;
+      for (int k = 0; k < K; ++k) x[k] = J::Variable(v[k], k);
+      return drive::BaseInterval<J>{
+          x[0], x[1], x[2], {x[3], x[5], x[7], x[9]}, {x[4], x[6], x[8], x[10]}};
+    };
+    const double h = trial % 2 ? 0.75 : 0.3;
+    for (double s : {0.0, 0.5, 1.0}) {
+      const double wx = weight(rng), wy = weight(rng);
+      const auto closed =
+          drive::PoseHessian(seeded(static_cast<ad::Jet1<K>*>(nullptr)), g, h, s, wx, wy);
+      const drive::Pose2<ad::Jet2<K>> pose =
+          drive::PoseAt(seeded(static_cast<ad::Jet2<K>*>(nullptr)), g, h, s);
+      const Eigen::Matrix<double, K, K> automatic =
+          wx * pose.x.HessianMatrix() + wy * pose.y.HessianMatrix();
+      EXPECT_LE((closed - automatic).cwiseAbs().maxCoeff(),
+                1e-12 * std::max(1.0, automatic.cwiseAbs().maxCoeff()))
+          << "trial " << trial << " s " << s;
+      EXPECT_EQ(pose.theta.HessianMatrix().cwiseAbs().maxCoeff(), 0.0);  // theta is affine
+    }
+  }
+}
+
 TEST(DriveKinematics, BezierControlPointsBoundTheCubicAndItsRate) {
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> d(-3, 3);

@@ -167,6 +167,19 @@ struct BasePathElement {
     out[1] = v[12] - pose.y;
     out[2] = v[13] - pose.theta;
   }
+  // The outputs are affine in x, y (v[0], v[1]) and the target (v[11..13]): only the heading and
+  // the eight wheel ends (v[2..10]) have second derivatives.
+  void WeightedHessian(int e, const double* v, const double* w,
+                       Eigen::Matrix<double, kVars, kVars>* hessian) const {
+    constexpr int kCurved = 9, kFirst = 2;
+    using J = ad::Jet1<kCurved>;
+    std::array<J, 11> seeded{J(v[0]), J(v[1])};
+    for (int k = 0; k < kCurved; ++k) seeded[kFirst + k] = J::Variable(v[kFirst + k], k);
+    hessian->setZero();
+    hessian->template block<kCurved, kCurved>(kFirst, kFirst) =
+        -drive::PoseHessian(IntervalFrom(seeded.data()), geometry[Base(e)],
+                            layout.Length(Interval(e)), Fraction(e), w[0], w[1]);
+  }
   std::string Label(int e, int r) const {
     const char* what[3] = {"x", "y", "heading"};
     const std::string at = Target(e) == layout.interior

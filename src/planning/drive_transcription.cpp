@@ -197,10 +197,13 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   std::vector<double> sagitta;
   for (const BaseSpec& b : s.robot.bases)
     sagitta.push_back(sagitta_of(chord, std::max(Inflation(b, env), 1e-3)));
-  detail::AddPoseConstraints(*problem, s, model, l, {}, kCableLengthMargin, [&](int q, int j) {
-    return sagitta[j] +
-           (tight.clearance_margin.empty() ? 0.0 : tight.clearance_margin[NodeOfPoint(l, q)][j]);
-  });
+  const StaticKeepOut keep_out = spec.keep_out ? *spec.keep_out : MakeStaticKeepOut(s);
+  detail::AddPoseConstraints(
+      *problem, s, model, l, keep_out, {}, kCableLengthMargin, [&](int q, int j) {
+        return sagitta[j] + (tight.clearance_margin.empty()
+                                 ? 0.0
+                                 : tight.clearance_margin[NodeOfPoint(l, q)][j]);
+      });
   // A moving obstacle closes in too: the chord between two points is the base's travel plus the
   // obstacle's, relative to each other.
   detail::AddMovingClearance(*problem, s, l, [&](int q, int j, int m) {
@@ -214,7 +217,7 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   for (const BaseSpec& b : s.robot.bases) cables.exit_height.push_back(b.exit_height);
   // The furniture's footprints inflated by the safety margin alone (a cable is thin), with their
   // heights, in the order of MakeKeepOutRegions: tables, then obstacles.
-  const std::vector<KeepOutRegion> footprints = MakeKeepOutRegions(env, env.safety_margin);
+  const std::vector<KeepOutRegion>& footprints = keep_out.footprints;
   for (std::size_t f = 0; f < footprints.size(); ++f) {
     const bool table = f < env.tables.size();
     cables.volumes.push_back({footprints[f], table ? env.tables[f].height

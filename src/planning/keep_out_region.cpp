@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "mcdpr/model/geometry.h"
+
 namespace mcdpr {
 namespace {
 
@@ -67,6 +69,16 @@ std::vector<KeepOutRegion> MakeKeepOutRegions(const Environment& env, double inf
     regions.push_back(KeepOutRegion{o.name, o.center, Eigen::Vector2d(r, r), 2});
   }
   return regions;
+}
+
+StaticKeepOut MakeStaticKeepOut(const Scenario& scenario) {
+  const Environment& env = scenario.environment;
+  StaticKeepOut out;
+  for (const BaseSpec& b : scenario.robot.bases) {
+    out.bases.push_back(MakeKeepOutRegions(env, Inflation(b, env)));
+  }
+  out.footprints = MakeKeepOutRegions(env, env.safety_margin);
+  return out;
 }
 
 }  // namespace mcdpr

@@ -278,6 +278,7 @@ Replanner::Replanner(Scenario scenario, const Plan& plan, NlpSolver solver,
                      ReplannerOptions options)
     : scenario_(std::move(scenario)),
       model_(WrenchModelOf(scenario_)),
+      keep_out_(std::make_shared<const StaticKeepOut>(MakeStaticKeepOut(scenario_))),
       solver_(std::move(solver)),
       options_(std::move(options)),
       motion_(DriveProfile(scenario_.robot, plan.nodes, plan.drive, plan.dt)) {
@@ -376,6 +377,7 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     }
     spec.weight_tracking = kTrackingWeight;
     spec.weight_wheel_effort = kReplanEffortWeight;
+    spec.keep_out = keep_out_;
     if (!to_end) spec.end_motion = motion_.StateAt(horizon_end);
     auto shared = std::make_shared<Solve>();
     Solve& now = *shared;
@@ -414,7 +416,7 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
       }
       o.warm_multipliers = std::move(warm);
       // A warm start near the optimum: a small barrier parameter keeps it there.
-      o.extra.emplace_back("mu_init", "1e-4");
+      o.extra.insert(o.extra.begin(), {"mu_init", "1e-4"});
       r.warm_start = true;
     }
     if (options_.keep_going)

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <concepts>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "mcdpr/model/geometry.h"
@@ -266,15 +268,21 @@ struct CableClearanceElement : PerPointBase<L> {
     for (int a = 0; a < 2; ++a) index[3 + a] = layout.BaseVar(Point(e), Base(e), a);
   }
   void RowBounds(int, int, double* lo, double* hi) const { *lo = 0, *hi = nlp::kInfinity; }
+  // The terms of the soft minimum, volume by volume and sample by sample; `wanted` (one flag per
+  // term, or null: all) leaves the others out of the result.
   template <class T>
-  void Evaluate(int e, const T* v, T* out) const {
-    using std::exp;
-    using std::log;
+  std::vector<T> Terms(int e, const T* v, const std::vector<char>* wanted) const {
     using std::sqrt;
     const double az = exit_height[Base(e)];
     const T dx = v[3] - v[0], dy = v[4] - v[1], dz = T(az) - v[2];
     std::vector<T> g;
+    int term = 0;
     auto clear_of = [&](const Volume& f, int samples) {
+      if (wanted && std::none_of(wanted->begin() + term, wanted->begin() + term + samples + 1,
+                                 [](char w) { return w != 0; })) {
+        term += samples + 1;
+        return;
+      }
       // The smooth upper bound 0.5 (c + sqrt(c^2 + eps^2)) of max(c, 0).
       const T c = (T(f.height) - v[2]) / dz;
       T lambda = 0.5 * (c + sqrt(c * c + kSmoothing * kSmoothing));
@@ -285,7 +293,8 @@ struct CableClearanceElement : PerPointBase<L> {
         lambda = 0.5 * (lambda + 1.0 - sqrt(over * over + kSmoothing * kSmoothing));
       }
       const double scale = f.footprint.semi_axes.minCoeff();
-      for (int m = 0; m <= samples; ++m) {
+      for (int m = 0; m <= samples; ++m, ++term) {
+        if (wanted && !(*wanted)[term]) continue;
         const T at = lambda * (static_cast<double>(m) / samples);
         const T x = v[0] + at * dx, y = v[1] + at * dy, z = v[2] + at * dz;
         // (rho^q - 1) / q: the sign of rho - 1 and its slope at the boundary, smooth everywhere.
@@ -298,6 +307,30 @@ struct CableClearanceElement : PerPointBase<L> {
     for (const Volume& f : volumes) clear_of(f, kSamples);
     for (int m = 0; m < moving_per_point; ++m)
       clear_of(moving[Point(e) * moving_per_point + m], kMovingSamples);
+    return g;
+  }
+  // A term with k (g - min g) above this weighs under e^-50 = 2e-22 in the soft minimum: leaving
+  // it out changes neither the value nor any derivative in double precision, so derivatives are
+  // taken of the terms near the minimum only.
+  static constexpr double kNegligible = 50;
+  template <class T>
+  void Evaluate(int e, const T* v, T* out) const {
+    using std::exp;
+    using std::log;
+    std::vector<T> g;
+    if constexpr (std::is_same_v<T, double>) {
+      g = Terms(e, v, nullptr);
+    } else {
+      std::array<double, kVars> plain;
+      for (int k = 0; k < kVars; ++k) plain[k] = ad::Value(v[k]);
+      const std::vector<double> values = Terms(e, plain.data(), nullptr);
+      const double least = *std::min_element(values.begin(), values.end());
+      std::vector<char> wanted(values.size());
+      for (std::size_t t = 0; t < values.size(); ++t) {
+        wanted[t] = kSharpness * (values[t] - least) <= kNegligible;
+      }
+      g = Terms(e, v, &wanted);
+    }
     // Shifted by the smallest term, which leaves the value and its derivatives as they are and
     // keeps exp from underflowing to a zero sum.
     const T low = *std::min_element(
@@ -512,11 +545,10 @@ void AddMovingClearance(nlp::Problem& problem, const Scenario& s, const L& layou
 // base) m of extra distance; omitted when there is nothing to clear), tipping and wrench_margin.
 template <PointLayout L, class ClearanceMargin>
 void AddPoseConstraints(nlp::Problem& problem, const Scenario& s, const WrenchModel& model,
-                        const L& layout,
+                        const L& layout, const StaticKeepOut& keep_out,
                         const std::vector<HeadingDirection<double>>& fixed_headings,
                         double length_margin, ClearanceMargin&& clearance_margin) {
   const int p = s.robot.num_bases();
-  const Environment& env = s.environment;
   CableLengthElement<L> cable;
   cable.layout = layout;
   for (int j = 0; j < p; ++j) cable.exit_height.push_back(s.robot.bases[j].exit_height);
@@ -534,7 +566,7 @@ void AddPoseConstraints(nlp::Problem& problem, const Scenario& s, const WrenchMo
   clearance.layout = layout;
   bool any_region = false;
   for (int j = 0; j < p; ++j) {
-    clearance.regions.push_back(MakeKeepOutRegions(env, Inflation(s.robot.bases[j], env)));
+    clearance.regions.push_back(keep_out.bases[j]);
     any_region = any_region || !clearance.regions.back().empty();
   }
   clearance.lower.assign(clearance.num_elements(), 1.0);

@@ -15,7 +15,10 @@
 namespace mcdpr::nlp {
 
 // What ElementComponent needs of an element type. When its outputs are affine in its variables
-// it may also declare `static constexpr bool kLinear = true;` (no Hessian entries then).
+// it may also declare `static constexpr bool kLinear = true;` (no Hessian entries then). Where its
+// second derivatives have a closed form that forward-mode ad::Jet2 cannot exploit, it may define
+//   void WeightedHessian(int e, const double* v, const double* w, Eigen::Matrix<double, K, K>* h)
+// filling h with sum_r w[r] d2 out_r / dv2; the Hessian then comes from it.
 template <class E>
 concept ComponentElement = requires(const E& e, int i, int* index, double* bound, const double* v,
                                     double* out, const ad::Jet1<E::kVars>* v1,
@@ -115,6 +118,10 @@ class ElementComponent : public Component {
   }
 
   static constexpr bool kLinear = requires { requires Element::kLinear; };
+  static constexpr bool kClosedFormHessian =
+      requires(const Element& el, const double* v, Eigen::Matrix<double, K, K>* h) {
+    el.WeightedHessian(0, v, v, h);
+  };
 
   int HessianNonzeros() const override {
     return kLinear ? 0 : element_.num_elements() * K * (K + 1) / 2;
@@ -136,6 +143,23 @@ class ElementComponent : public Component {
   void HessianValues(std::span<const double> x, std::span<const double> weights,
                      std::span<double> values) const override {
     if constexpr (kLinear) return;
+    if constexpr (kClosedFormHessian) {
+      std::vector<double> w(rows_per_element_);
+      Eigen::Matrix<double, K, K> h;
+      int n = 0;
+      for (int e = 0; e < element_.num_elements(); ++e) {
+        std::array<double, K> v;
+        for (int k = 0; k < K; ++k) v[k] = x[index_[e][k]];
+        for (int r = 0; r < rows_per_element_; ++r) {
+          w[r] = sum_ ? weights[0] : weights[e * rows_per_element_ + r];
+        }
+        element_.WeightedHessian(e, v.data(), w.data(), &h);
+        for (int a = 0; a < K; ++a) {
+          for (int b = 0; b <= a; ++b) values[n++] = h(a, b);
+        }
+      }
+      return;
+    }
     using J = ad::Jet2<K>;
     std::vector<J> out(rows_per_element_);
     int n = 0;

@@ -48,4 +48,15 @@ struct KeepOutRegion {
 // The keep-out regions of every table and obstacle for a base inflated by `inflation` (m).
 std::vector<KeepOutRegion> MakeKeepOutRegions(const Environment& env, double inflation);
 
+// The static keep-out regions of a scenario as the transcriptions use them: per base, inflated by
+// Inflation(base, env); and for the cables the furniture's footprints inflated by the safety
+// margin alone. Tables first, then obstacles. The superellipse fit samples each table's boundary
+// some ten thousand times, so whoever builds many NLPs of one scenario (a replanner) builds these
+// once.
+struct StaticKeepOut {
+  std::vector<std::vector<KeepOutRegion>> bases;
+  std::vector<KeepOutRegion> footprints;
+};
+StaticKeepOut MakeStaticKeepOut(const Scenario& scenario);
+
 }  // namespace mcdpr

@@ -47,7 +47,12 @@ struct ReplannerOptions {
   // Wall-clock budget of one replan, s (0: none, and the closed loop is then deterministic).
   // Below the period, so that a replan is done before the next one is due.
   double deadline_s = 0.4;
-  int max_iterations = 100;
+  // IPOPT iterations of one replan. A few warm-started Newton steps a period, their iterate taken
+  // whenever it passes the plan check (a real-time iteration: the next replan goes on from it),
+  // track the plan closer than solving each horizon to convergence and keep every replan short:
+  // on the bundled crossing example 4 gives 67 of 68 replans taken against 60 with 100
+  // (docs/replanning.md).
+  int max_iterations = 4;
   // IPOPT tol of the horizon solve: its cost is the distance to the plan, whose optimality
   // matters little; feasibility is held to 1e-7 and the motion checked independently.
   double tolerance = 1e-3;
@@ -106,6 +111,7 @@ class Replanner {
  private:
   Scenario scenario_;
   WrenchModel model_;
+  std::shared_ptr<const StaticKeepOut> keep_out_;  // the tables' and obstacles', built once
   NlpSolver solver_;
   ReplannerOptions options_;
   DriveMotion motion_;

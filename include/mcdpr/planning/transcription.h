@@ -20,6 +20,7 @@
 
 #include "mcdpr/model/scenario.h"
 #include "mcdpr/nlp/problem.h"
+#include "mcdpr/planning/keep_out_region.h"
 #include "mcdpr/planning/planner.h"
 #include "mcdpr/planning/transcription_layout.h"
 #include "mcdpr/wrench/wrench_model.h"
@@ -55,6 +56,9 @@ struct TranscriptionSpec {
   double weight_tracking = 0;  // per m^2 (rad^2 for a heading) and node
   // The wheel-acceleration effort, per (rad/s^2)^2 s (drive_transcription.h's kWheelEffortWeight).
   double weight_wheel_effort = 1e-4;
+  // The scenario's static keep-out regions (MakeStaticKeepOut), built by the transcription when
+  // null.
+  std::shared_ptr<const StaticKeepOut> keep_out;
 };
 
 // The spec of the scenario's own task.

@@ -104,6 +104,19 @@ struct Pose2 {
   T x, y, theta;
 };
 
+// Calls f(at, weight) at each node of the quadrature over [0, s h]: `at` in units of h, `weight`
+// in seconds, so that the integral of u over [0, s h] is the sum of weight * u(at).
+template <class F>
+void ForEachQuadratureNode(double h, double s, F&& f) {
+  static constexpr double kNode[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
+  static constexpr double kWeight[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
+  const int panels = QuadraturePanels(h, s);
+  const double width = s / panels;  // in units of s
+  for (int k = 0; k < panels; ++k) {
+    for (int q = 0; q < 3; ++q) f(width * (k + 0.5 + 0.5 * kNode[q]), 0.5 * width * h * kWeight[q]);
+  }
+}
+
 // The base pose at fraction s of the interval.
 template <class T>
 Pose2<T> PoseAt(const BaseInterval<T>& b, const WheelGeometry& g, double h, double s) {
@@ -112,20 +125,36 @@ Pose2<T> PoseAt(const BaseInterval<T>& b, const WheelGeometry& g, double h, doub
   const HermiteEnds<T> v = b.Speed(g), w = b.TurnRate(g);
   Pose2<T> out{b.x, b.y, b.theta + HermiteIntegral(w, h, s)};
   if (s <= 0) return out;
-  static constexpr double kNode[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
-  static constexpr double kWeight[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
-  const int panels = QuadraturePanels(h, s);
-  const double width = s / panels;  // in units of s
-  for (int k = 0; k < panels; ++k) {
-    for (int q = 0; q < 3; ++q) {
-      const double at = width * (k + 0.5 + 0.5 * kNode[q]);
-      const T speed = HermiteValue(v, h, at);
-      const T theta = b.theta + HermiteIntegral(w, h, at);
-      const double weight = 0.5 * width * h * kWeight[q];
-      out.x = out.x + weight * (speed * cos(theta));
-      out.y = out.y + weight * (speed * sin(theta));
-    }
-  }
+  ForEachQuadratureNode(h, s, [&](double at, double weight) {
+    const T speed = HermiteValue(v, h, at);
+    const T theta = b.theta + HermiteIntegral(w, h, at);
+    out.x = out.x + weight * (speed * cos(theta));
+    out.y = out.y + weight * (speed * sin(theta));
+  });
+  return out;
+}
+
+// wx d2x + wy d2y of PoseAt's (x, y) with respect to K variables of which every member of `b` is
+// an affine function (seeded as ad::Jet1<K>; the heading has no second derivatives then). In
+// closed form: at each quadrature node the integrand v cos(theta) of x has the Hessian
+// -sin(theta) (dv dtheta^T + dtheta dv^T) - v cos(theta) dtheta dtheta^T, as v and theta are
+// affine; ad::Jet2 through the quadrature costs about twenty times more.
+template <int K>
+Eigen::Matrix<double, K, K> PoseHessian(const BaseInterval<ad::Jet1<K>>& b, const WheelGeometry& g,
+                                        double h, double s, double wx, double wy) {
+  using J = ad::Jet1<K>;
+  Eigen::Matrix<double, K, K> out = Eigen::Matrix<double, K, K>::Zero();
+  if (s <= 0) return out;
+  const HermiteEnds<J> v = b.Speed(g), w = b.TurnRate(g);
+  ForEachQuadratureNode(h, s, [&](double at, double weight) {
+    const J speed = HermiteValue(v, h, at);
+    const J theta = b.theta + HermiteIntegral(w, h, at);
+    const double c = std::cos(theta.a), sn = std::sin(theta.a);
+    const double cross = weight * (wy * c - wx * sn);
+    const double curvature = -weight * speed.a * (wx * c + wy * sn);
+    out.noalias() += cross * (speed.g * theta.g.transpose() + theta.g * speed.g.transpose()) +
+                     curvature * (theta.g * theta.g.transpose());
+  });
   return out;
 }
 
