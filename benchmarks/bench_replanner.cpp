@@ -62,14 +62,16 @@ void BM_ClosedLoopCrossing(benchmark::State& state) {
                                 100);
   }
   std::vector<double> times, iterations;
-  int replanned = 0;
+  int replanned = 0, more_rounds = 0;
   for (const ReplanRecord& x : r.replans) {
     times.push_back(x.solve_time_s * 1e3);
     iterations.push_back(x.iterations);
     replanned += x.outcome == ReplanOutcome::kReplanned;
+    more_rounds += x.iterations > NoDeadline().round_iterations;
   }
   state.counters["replans"] = static_cast<double>(r.replans.size());
   state.counters["replanned"] = replanned;
+  state.counters["more_rounds"] = more_rounds;
   state.counters["median_ms"] = Quantile(times, 0.5);
   state.counters["p90_ms"] = Quantile(times, 0.9);
   state.counters["worst_ms"] = Quantile(times, 1.0);

@@ -712,13 +712,15 @@ TEST(CliSimulate, ReplanningWritesEveryReplanValidatesTheCrossingAndStopsOnCtrlC
   EXPECT_TRUE(j["passed"].get<bool>());
   EXPECT_NE(Slurp(out + "/report.html").find("replans (replanned / kept / stopping)"),
             std::string::npos);
-  // Ctrl-C 3 s in (the closed loop, between or inside replans): exit 130, nothing written.
+  // Ctrl-C 1.5 s in (the closed loop, between or inside replans; the run takes about 4 s): exit
+  // 130, nothing written.
   const std::string stopped = ::testing::TempDir() + "/replan_interrupted";
+  std::filesystem::remove_all(stopped);
   int code = 0;
   const double waited =
       SecondsToStop({"simulate", plan, "--replan", "--deadline", "0", "--actual-obstacles",
                      kExamples + "/crossing_actual.yaml", "--no-plots", "-o", stopped},
-                    3.0, SIGINT, &code);
+                    1.5, SIGINT, &code);
   EXPECT_LT(waited, 1.0);
   EXPECT_EQ(code, 130);
   EXPECT_FALSE(std::filesystem::exists(stopped));

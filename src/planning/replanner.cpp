@@ -48,6 +48,11 @@ constexpr double kEndWindow = 1.0;
 
 // The share of a replan's deadline left to its solve (the rest: the check of its motion).
 constexpr double kSolveShare = 0.9;
+// An unconverged iterate is taken only when its motion is continuous: the motion profile starts
+// each interval at its node, so an equality row of the kinematics off by this much (m, rad, m/s
+// or m/s^2) would be a jump of that size in the commanded path.
+constexpr double kContinuityTolerance = 5e-3;
+constexpr double kRoundProgress = 0.5;
 
 // The shortest first interval of a horizon, in steps.
 constexpr double kShortestFirst = 0.2;
@@ -132,6 +137,24 @@ std::vector<int> VariableMap(const DriveLayout& old_l, const DriveLayout& new_l,
 
 // The first constraint the motion breaks over (from, to], checked every kCheckStep against the
 // scenario (its moving obstacles included, their cylinders against the cables too), or none.
+// How far x is from the NLP's rows: the largest residual of its equality rows, and of all rows.
+struct Residuals {
+  double equality = 0, any = 0;
+};
+Residuals ResidualsAt(const nlp::Problem& problem, const std::vector<double>& x) {
+  const int m = problem.num_constraints();
+  std::vector<double> g(m), lower(m), upper(m);
+  problem.Constraints(x, g);
+  problem.ConstraintBounds(lower, upper);
+  Residuals out;
+  for (int row = 0; row < m; ++row) {
+    const double off = std::max({lower[row] - g[row], g[row] - upper[row], 0.0});
+    out.any = std::max(out.any, off);
+    if (lower[row] == upper[row]) out.equality = std::max(out.equality, off);
+  }
+  return out;
+}
+
 std::optional<std::string> FirstViolation(const Scenario& s, const WrenchModel& model,
                                           const DriveMotion& motion, double from, double to,
                                           bool wrench_only = false) {
@@ -180,6 +203,8 @@ std::string ReplannerOptions::Validate() const {
   if (!(horizon_s >= period_s && horizon_s <= 60)) return "horizon must be in [period, 60] s";
   if (!(deadline_s >= 0 && deadline_s <= 60)) return "deadline must be in [0, 60] s";
   if (max_iterations < 1 || max_iterations > 10000) return "max_iterations must be in 1..10000";
+  if (round_iterations < 1 || round_iterations > max_iterations)
+    return "round_iterations must be in 1..max_iterations";
   if (!(tolerance > 0 && tolerance < 1)) return "tolerance must be in (0, 1)";
   return "";
 }
@@ -390,7 +415,6 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     SolverOptions o;
     o.tolerance = options_.tolerance;
     o.constraint_tolerance = 1e-7;
-    o.max_iterations = options_.max_iterations;
     o.hessian = options_.hessian.value_or(Hessian::kExact);
     o.extra = options_.extra;
     if (last_ && last_->layout.num_bases == p) {
@@ -421,33 +445,63 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     }
     if (options_.keep_going)
       o.on_iteration = [this](const IterationInfo&) { return options_.keep_going(); };
-    // The solve stops in time for the check of its motion to fit in the deadline too (the check
-    // takes a few milliseconds): an iterate that passes it is taken even when unconverged.
-    const double left = options_.deadline_s - Since(begin);
-    if (options_.deadline_s > 0) o.time_limit_s = std::max(1e-3, kSolveShare * left);
-    const SolverResult result = solver_(*problem, o);
-    r.status = result.status;
-    r.iterations = result.iterations;
-    r.objective = result.objective;
-    const bool usable = Converged(result.status) ||
-                        result.status == SolverStatus::kIterationLimit ||
-                        result.status == SolverStatus::kTimeLimit;
-    if (result.x.empty() || !usable) {
-      r.reason = "the horizon solve ended " + ToString(result.status);
-    } else {
+    // Rounds of a few iterations (a real-time iteration): a round's iterate is taken as soon as it
+    // passes the plan check; otherwise the next round goes on from it, its multipliers included,
+    // while the iteration budget and the deadline last. Most replans end after their first round.
+    SolverResult result;
+    int used = 0;
+    bool usable = false;
+    double last_residual = 0;
+    for (int rounds = 1;; ++rounds) {
+      o.max_iterations = std::min(options_.round_iterations, options_.max_iterations - used);
+      // Each round stops in time for the check of its motion to fit in the deadline too (the
+      // check takes a few milliseconds).
+      if (options_.deadline_s > 0)
+        o.time_limit_s = std::max(1e-3, kSolveShare * (options_.deadline_s - Since(begin)));
+      result = solver_(*problem, o);
+      used += result.iterations;
+      usable = !result.x.empty() &&
+               (Converged(result.status) || result.status == SolverStatus::kIterationLimit ||
+                result.status == SolverStatus::kTimeLimit);
+      if (!usable) {
+        r.reason = "the horizon solve ended " + ToString(result.status);
+        break;
+      }
       DriveMotion candidate = motion_;
       candidate.Override(time,
                          DriveProfile(s.robot, DriveNodesOf(now.layout, result.x.data()),
                                       DriveRatesOf(now.layout, result.x.data()), step_, first_dt));
-      if (const auto broken = FirstViolation(s, model_, candidate, time, horizon_end)) {
-        r.reason = "the horizon solve ended " + ToString(result.status) +
-                   " on a motion that breaks " + *broken;
-      } else if (options_.deadline_s > 0 && Since(begin) > options_.deadline_s) {
-        r.reason = "the deadline passed";
-      } else {
+      const Residuals residuals = ResidualsAt(*problem, result.x);
+      const std::optional<std::string> broken =
+          residuals.equality > kContinuityTolerance
+              ? "the continuity of the motion between the nodes (an equality row off by " +
+                    detail::FormatNumber(residuals.equality, 3) + ")"
+              : FirstViolation(s, model_, candidate, time, horizon_end);
+      const bool late = options_.deadline_s > 0 && Since(begin) > options_.deadline_s;
+      if (!broken && !late) {
         motion_ = std::move(candidate);
         solved = true;
+        r.reason.clear();
+        break;
       }
+      r.reason = broken ? "the horizon solve ended " + ToString(result.status) +
+                              " on a motion that breaks " + *broken
+                        : "the deadline passed";
+      // Another round only while they make progress: each at least halves the NLP's largest
+      // residual (a horizon that cannot be met stalls instead of spending the whole budget).
+      const bool stalled = rounds > 1 && residuals.any > kRoundProgress * last_residual;
+      if (late || stalled || result.status != SolverStatus::kIterationLimit ||
+          used >= options_.max_iterations)
+        break;
+      last_residual = residuals.any;
+      std::copy(result.x.begin(), result.x.end(), x0.begin());
+      o.warm_multipliers = result.multipliers;
+      if (!r.warm_start) o.extra.insert(o.extra.begin(), {"mu_init", "1e-4"});
+    }
+    r.status = result.status;
+    r.iterations = used;
+    r.objective = result.objective;
+    if (usable) {
       // An unconverged solve still starts the next one nearer its answer than the last taken.
       now.x = result.x;
       now.multipliers = result.multipliers;

@@ -6,7 +6,8 @@
 // included: the motion stays C1 in the wheel speeds and C2 in the platform), its last is the
 // current motion's state at the horizon's end (the rest of the task then goes on as planned), or
 // the task's end at rest. Each solve is warm-started from the previous one shifted by the period,
-// its multipliers included, and runs within a wall-clock deadline.
+// its multipliers included, runs in rounds of a few IPOPT iterations (a round's iterate is taken
+// as soon as its motion is continuous and passes the plan check) and within a wall-clock deadline.
 //
 // When the solve gives no motion that passes the plan check in time, the replanner falls back:
 //   1. to the current motion, if it still keeps clear of the predicted obstacles (and every
@@ -47,12 +48,13 @@ struct ReplannerOptions {
   // Wall-clock budget of one replan, s (0: none, and the closed loop is then deterministic).
   // Below the period, so that a replan is done before the next one is due.
   double deadline_s = 0.4;
-  // IPOPT iterations of one replan. A few warm-started Newton steps a period, their iterate taken
-  // whenever it passes the plan check (a real-time iteration: the next replan goes on from it),
-  // track the plan closer than solving each horizon to convergence and keep every replan short:
-  // on the bundled crossing example 4 gives 67 of 68 replans taken against 60 with 100
-  // (docs/replanning.md).
-  int max_iterations = 4;
+  // IPOPT iterations of one replan, in rounds of `round_iterations` warm-started from each other:
+  // a round's iterate is taken as soon as it passes the plan check, unconverged or not (a
+  // real-time iteration), so that most replans take one round and a hard one (an obstacle just
+  // seen in the way) takes more within max_iterations and the deadline. docs/replanning.md has
+  // the measurements behind 4.
+  int round_iterations = 4;
+  int max_iterations = 100;
   // IPOPT tol of the horizon solve: its cost is the distance to the plan, whose optimality
   // matters little; feasibility is held to 1e-7 and the motion checked independently.
   double tolerance = 1e-3;
