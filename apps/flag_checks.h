@@ -24,6 +24,17 @@ inline const CLI::Validator kFiniteNumber(
     },
     "FINITE", "finite");
 
+// A whole number (put it before the range check of an integer flag: CLI11's Range reads "2.5" as
+// a number in range, and the flag would then fail with a misleading "not in range").
+inline const CLI::Validator kWholeNumber(
+    [](std::string& text) -> std::string {
+      char* end = nullptr;
+      std::strtoll(text.c_str(), &end, 10);
+      if (end == text.c_str() || *end != '\0') return "must be a whole number, got '" + text + "'";
+      return "";
+    },
+    "INT", "whole");
+
 // Refuses a motion of `duration` s sampled at `rate` Hz above kMaxSamples samples, before any work
 // (UsageError naming `source`, where the duration comes from, and --rate).
 inline void CheckSampleCount(double duration, double rate, const std::string& source) {

@@ -29,6 +29,7 @@ namespace mcdpr::cli {
 
 void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
   cmd.add_option("--steps", o.steps, "Number of nodes N (waypoints kept at their times)")
+      ->check(kWholeNumber)
       ->check(CLI::Range(2, kMaxSteps));
   cmd.add_option("--dt", o.dt, "Euler step, s (default: keep the task's duration)")
       ->check(kFiniteNumber)
@@ -52,7 +53,8 @@ void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
       ->check(kFiniteNumber)
       ->check(CLI::PositiveNumber);
   cmd.add_option("--max-iter", o.max_iterations, "IPOPT iteration limit")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kWholeNumber)
+      ->check(CLI::Range(0, 1000000));
   cmd.add_option("--time-limit", o.time_limit, "Wall-clock limit of the solve, s")
       ->check(kFiniteNumber)
       ->check(CLI::NonNegativeNumber);
@@ -67,19 +69,23 @@ void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
       ->check(CLI::Range(1.0, 10000.0));
   cmd.add_option("--refinements", o.refinements,
                  "Times N may be doubled to make the motion feasible between the nodes")
+      ->check(kWholeNumber)
       ->check(CLI::Range(0, 4));
   cmd.add_option("--repairs", o.repairs,
                  "Times the nodes may be planned again with bounds tightened where the motion "
                  "breaks them between the nodes (0: plan the nodes once, no end ramp)")
+      ->check(kWholeNumber)
       ->check(CLI::Range(0, 50));
   cmd.add_option("--starts", o.starts,
                  "Initial guesses the transcription solves from (formations and sides of the "
                  "routes), keeping the best plan (default: 1 for the drive formulation, 3 for "
                  "the paper's)")
+      ->check(kWholeNumber)
       ->check(CLI::Range(1, kMaxStarts));
   cmd.add_option("--threads", o.threads,
                  "Threads the starts run on (default: the cores available); the plan does not "
                  "depend on it")
+      ->check(kWholeNumber)
       ->check(CLI::Range(1, 1024));
   cmd.add_flag("-q,--quiet", o.quiet, "No progress lines on stderr");
   cmd.add_flag("-v,--verbose", o.verbose, "IPOPT's own iteration output");

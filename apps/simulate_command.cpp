@@ -177,7 +177,7 @@ int RunSimulate(const SimulateOptions& o) {
                        "--formulation drive");
     }
     if (const std::string bad = sim::ClosedLoopProblem(o.replanner, o.rate); !bad.empty())
-      throw UsageError("--period/--horizon/--deadline/--rate: " + bad);
+      throw UsageError("--period/--horizon/--deadline/--round-iterations/--rate: " + bad);
     ReplannerOptions replanner = o.replanner;
     replanner.keep_going = [] { return !Interrupted(); };
     loop = sim::SimulateClosedLoop(task, motion.plan, actual, SolveWithIpopt, replanner, o.rate,
@@ -259,6 +259,11 @@ void AddSimulateCommand(CLI::App& app, std::function<int()>& run) {
                   "Wall-clock budget of a replan, s (default 0.4; 0: none, deterministic)")
       ->check(kFiniteNumber)
       ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--round-iterations", o->replanner.round_iterations,
+                  "IPOPT iterations of a replan's round: its iterate is taken when it passes the "
+                  "checks, else another round follows (default 4)")
+      ->check(kWholeNumber)
+      ->check(CLI::Range(1, 100));
   cmd->add_option("--actual-obstacles", o->actual,
                   "Scenario file whose moving obstacles move as they really do (default: as "
                   "the plan's scenario predicts)");

@@ -259,6 +259,8 @@ TEST(CliPlan, BadFlagValuesAndOutputFoldersExitTwoBeforePlanning) {
       {"plan " + s1 + " -o " + out + " --k1 nan", "--k1: must be a finite number"},
       {"plan " + s1 + " -o " + out + " --rate inf", "--rate: must be a finite number"},
       {"plan " + s1 + " -o " + out + " --dt 1e-9", "--dt: Value 1e-9 not in range"},
+      {"plan " + s1 + " -o " + out + " --steps 2.5", "--steps: must be a whole number, got '2.5'"},
+      {"plan " + s1 + " -o " + out + " --threads two", "--threads: must be a whole number"},
       {"plan " + s1 + " -o " + out + " --rate 10000", "above the limit of 50000"},
       {"workspace " + s1 + " -o " + out + " --z inf", "--z: must be a finite number"},
       {"plan " + s1 + " -o " + blocker, "is a file, not a folder"},
@@ -737,6 +739,26 @@ TEST(CliSimulate, ReplanningAPlanWithoutWheelRatesExitsTwoAndWritesNothing) {
   EXPECT_NE(r.out.find("no differential-drive plan"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(out + "/sim.json"));
   EXPECT_FALSE(std::filesystem::exists(out + "/replans.csv"));
+}
+
+// The closed loop's flags out of range or not numbers: exit 2 naming the flag, before anything
+// is read or written.
+TEST(CliSimulate, BadReplanningFlagsExitTwoNamingTheFlag) {
+  const std::string out = ::testing::TempDir() + "/replan_bad_flags";
+  std::filesystem::remove_all(out);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--period 0.01", "--period: Value 0.01 not in range"},
+      {"--period nan", "--period: must be a finite number"},
+      {"--horizon inf", "--horizon: must be a finite number"},
+      {"--deadline -1", "--deadline: Value -1 not in range"},
+      {"--round-iterations 0", "--round-iterations: Value 0 not in range"},
+      {"--round-iterations 2.5", "--round-iterations: must be a whole number, got '2.5'"}};
+  for (const auto& [flags, expected] : cases) {
+    const Result r = RunCli("simulate /nonexistent_plan --replan " + flags + " -o " + out);
+    EXPECT_EQ(r.code, 2) << flags << ": " << r.out;
+    EXPECT_NE(r.out.find(expected), std::string::npos) << flags << ": " << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out)) << flags;
+  }
 }
 
 TEST(CliSimulate, AMissingPlanFolderExitsTwoAndWritesNothing) {
