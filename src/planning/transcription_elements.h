@@ -397,6 +397,82 @@ struct WrenchMarginElement {
       }
     }
   }
+  // Every row is plus - along - mu or minus + along - mu of its facet: their weighted Hessian is
+  // W+ d2 plus + W- d2 minus + sum_axis C_axis d2 n_axis (W+-: the weights of the facet's rows of
+  // each sign, C the vertices weighted by their rows). Each piece is differentiated on the few
+  // variables it depends on: a cable's direction on the platform's and its base's 5, a facet's
+  // normal on 7, a cable's share of the support on 10, where ad::Jet2<K> of Evaluate carries all
+  // K = 3 + 3M + 1 through every operation (six times the work for four cables).
+  void WeightedHessian(int, const double* v, const double* w,
+                       Eigen::Matrix<double, kVars, kVars>* hessian) const {
+    using J5 = ad::Jet2<5>;
+    using J7 = ad::Jet2<7>;
+    using J10 = ad::Jet2<10>;
+    auto base_x = [](int j) { return 3 + 2 * j; };
+    hessian->setZero();
+    std::array<ad::V3<J5>, M> u;
+    for (int j = 0; j < M; ++j) {
+      const ad::V3<J5> p(J5::Variable(v[0], 0), J5::Variable(v[1], 1), J5::Variable(v[2], 2));
+      u[j] = MakeCable(p, J5::Variable(v[base_x(j)], 3), J5::Variable(v[base_x(j) + 1], 4),
+                       exit_height[j])
+                 .u;
+    }
+    auto lift = [](const ad::V3<J5>& x, const std::array<int, 5>& to) {
+      return ad::V3<J10>(ad::Lift<10>(x.x, to), ad::Lift<10>(x.y, to), ad::Lift<10>(x.z, to));
+    };
+    auto smooth = [](const J10& c) { return ad::SmoothPositivePart(c, kFacetSmoothing); };
+    const int nv = static_cast<int>(vertices.size());
+    int r = 0;
+    for (int a = 0; a < M; ++a) {
+      for (int b = a + 1; b < M; ++b) {
+        double plus_weight = 0, minus_weight = 0;
+        Eigen::Vector3d along = Eigen::Vector3d::Zero();
+        for (int d = 0; d < nv; ++d) {
+          plus_weight += w[r + d];
+          minus_weight += w[r + nv + d];
+          along += (w[r + nv + d] - w[r + d]) * vertices[d];
+        }
+        r += 2 * nv;
+        // The normal on (platform, base a, base b), locals 0..6.
+        const std::array<int, 5> a_in7{0, 1, 2, 3, 4}, b_in7{0, 1, 2, 5, 6};
+        auto lift7 = [](const ad::V3<J5>& x, const std::array<int, 5>& to) {
+          return ad::V3<J7>(ad::Lift<7>(x.x, to), ad::Lift<7>(x.y, to), ad::Lift<7>(x.z, to));
+        };
+        const ad::V3<J7> c = ad::Cross(lift7(u[a], a_in7), lift7(u[b], b_in7));
+        const ad::V3<J7> n = c * (J7(1.0) / ad::Norm(c));
+        const std::array<int, 7> n_vars{
+            0, 1, 2, base_x(a), base_x(a) + 1, base_x(b), base_x(b) + 1};
+        ad::AddHessian(n.x, along.x(), n_vars, hessian);
+        ad::AddHessian(n.y, along.y(), n_vars, hessian);
+        ad::AddHessian(n.z, along.z(), n_vars, hessian);
+        // Each other cable's share of both supports, locals: the normal's 7, base l's 2, tau_l.
+        const std::array<int, 7> n_in10{0, 1, 2, 3, 4, 5, 6};
+        const ad::V3<J10> n10(ad::Lift<10>(n.x, n_in10), ad::Lift<10>(n.y, n_in10),
+                              ad::Lift<10>(n.z, n_in10));
+        for (int l = 0; l < M; ++l) {
+          if (l == a || l == b) continue;
+          const ad::V3<J10> ul = lift(u[l], {0, 1, 2, 7, 8});
+          const J10 lo(tension_min), hi = J10::Variable(v[3 + 2 * M + l], 9);
+          J10 plus, minus;
+          SupportBothSigns(
+              n10, [&](int) -> const ad::V3<J10>& { return ul; }, &lo, &hi, 1, -1, -1, smooth,
+              &plus, &minus);
+          const std::array<int, 10> vars{0,
+                                         1,
+                                         2,
+                                         base_x(a),
+                                         base_x(a) + 1,
+                                         base_x(b),
+                                         base_x(b) + 1,
+                                         base_x(l),
+                                         base_x(l) + 1,
+                                         3 + 2 * M + l};
+          ad::AddHessian(plus, plus_weight, vars, hessian);
+          ad::AddHessian(minus, minus_weight, vars, hessian);
+        }
+      }
+    }
+  }
   std::string Label(int q, int r) const {
     const int per_facet = static_cast<int>(vertices.size());
     return layout.PointName(q) + ": capacity margin, facet " + std::to_string(r / per_facet) +

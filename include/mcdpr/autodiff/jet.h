@@ -6,6 +6,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace mcdpr::ad {
@@ -277,6 +279,36 @@ double Value(const Jet1<K>& x) {
 template <int K>
 double Value(const Jet2<K>& x) {
   return x.a;
+}
+
+// x, a jet of A variables, as a jet of B >= A variables: its variable i becomes variable to[i].
+template <int B, int A>
+Jet2<B> Lift(const Jet2<A>& x, const std::array<int, static_cast<std::size_t>(A)>& to) {
+  Jet2<B> out(x.a);
+  for (int r = 0; r < A; ++r) {
+    out.g[to[r]] = x.g[r];
+    for (int c = 0; c <= r; ++c) {
+      const int i = std::max(to[r], to[c]), j = std::min(to[r], to[c]);
+      // Two variables mapped to one would add their mixed terms twice: `to` is one-to-one.
+      out.h[Jet2<B>::Index(i, j)] = x.h[Jet2<A>::Index(r, c)];
+    }
+  }
+  return out;
+}
+
+// Adds weight times x's Hessian into the symmetric K x K matrix `h`, its variable i at row and
+// column to[i].
+template <int A, int K>
+void AddHessian(const Jet2<A>& x, double weight,
+                const std::array<int, static_cast<std::size_t>(A)>& to,
+                Eigen::Matrix<double, K, K>* h) {
+  for (int r = 0; r < A; ++r) {
+    for (int c = 0; c <= r; ++c) {
+      const double v = weight * x.h[Jet2<A>::Index(r, c)];
+      (*h)(to[r], to[c]) += v;
+      if (r != c) (*h)(to[c], to[r]) += v;
+    }
+  }
 }
 
 // Smooth, conservative positive part: 0 <= PositivePart(c) <= max(c, 0), off by at most eps/2.
