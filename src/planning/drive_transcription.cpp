@@ -197,9 +197,9 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   std::vector<double> sagitta;
   for (const BaseSpec& b : s.robot.bases)
     sagitta.push_back(sagitta_of(chord, std::max(Inflation(b, env), 1e-3)));
-  const StaticKeepOut keep_out = spec.keep_out ? *spec.keep_out : MakeStaticKeepOut(s);
+  const std::shared_ptr<const StaticKeepOut> keep_out = detail::KeepOutOf(s, spec);
   detail::AddPoseConstraints(
-      *problem, s, model, l, keep_out, {}, kCableLengthMargin, [&](int q, int j) {
+      *problem, s, model, l, *keep_out, {}, kCableLengthMargin, [&](int q, int j) {
         return sagitta[j] + (tight.clearance_margin.empty()
                                  ? 0.0
                                  : tight.clearance_margin[NodeOfPoint(l, q)][j]);
@@ -217,7 +217,7 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   for (const BaseSpec& b : s.robot.bases) cables.exit_height.push_back(b.exit_height);
   // The furniture's footprints inflated by the safety margin alone (a cable is thin), with their
   // heights, in the order of MakeKeepOutRegions: tables, then obstacles.
-  const std::vector<KeepOutRegion>& footprints = keep_out.footprints;
+  const std::vector<KeepOutRegion>& footprints = keep_out->footprints;
   for (std::size_t f = 0; f < footprints.size(); ++f) {
     const bool table = f < env.tables.size();
     cables.volumes.push_back({footprints[f], table ? env.tables[f].height

@@ -135,8 +135,6 @@ std::vector<int> VariableMap(const DriveLayout& old_l, const DriveLayout& new_l,
   return map;
 }
 
-// The first constraint the motion breaks over (from, to], checked every kCheckStep against the
-// scenario (its moving obstacles included, their cylinders against the cables too), or none.
 // How far x is from the NLP's rows: the largest residual of its equality rows, and of all rows.
 struct Residuals {
   double equality = 0, any = 0;
@@ -155,6 +153,8 @@ Residuals ResidualsAt(const nlp::Problem& problem, const std::vector<double>& x)
   return out;
 }
 
+// The first constraint the motion breaks over (from, to], checked every kCheckStep against the
+// scenario (its moving obstacles included, their cylinders against the cables too), or none.
 std::optional<std::string> FirstViolation(const Scenario& s, const WrenchModel& model,
                                           const DriveMotion& motion, double from, double to,
                                           bool wrench_only = false) {

@@ -89,8 +89,8 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
   problem->AddConstraint(Block("euler", EulerElement{layout, spec.dt}));
 
   detail::AddPoseConstraints(
-      *problem, s, model, layout, spec.keep_out ? *spec.keep_out : MakeStaticKeepOut(s),
-      detail::FixedHeadings(spec.start, p), 0.0, [&](int q, int j) {
+      *problem, s, model, layout, *detail::KeepOutOf(s, spec), detail::FixedHeadings(spec.start, p),
+      0.0, [&](int q, int j) {
         return tight.clearance_margin.empty() ? 0.0 : tight.clearance_margin[q + 1][j];
       });
   detail::AddMovingClearance(*problem, s, layout, [&](int q, int j, int) {

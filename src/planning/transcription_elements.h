@@ -410,16 +410,13 @@ struct WrenchMarginElement {
     using J10 = ad::Jet2<10>;
     auto base_x = [](int j) { return 3 + 2 * j; };
     hessian->setZero();
+    const ad::V3<J5> p(J5::Variable(v[0], 0), J5::Variable(v[1], 1), J5::Variable(v[2], 2));
     std::array<ad::V3<J5>, M> u;
     for (int j = 0; j < M; ++j) {
-      const ad::V3<J5> p(J5::Variable(v[0], 0), J5::Variable(v[1], 1), J5::Variable(v[2], 2));
       u[j] = MakeCable(p, J5::Variable(v[base_x(j)], 3), J5::Variable(v[base_x(j) + 1], 4),
                        exit_height[j])
                  .u;
     }
-    auto lift = [](const ad::V3<J5>& x, const std::array<int, 5>& to) {
-      return ad::V3<J10>(ad::Lift<10>(x.x, to), ad::Lift<10>(x.y, to), ad::Lift<10>(x.z, to));
-    };
     auto smooth = [](const J10& c) { return ad::SmoothPositivePart(c, kFacetSmoothing); };
     const int nv = static_cast<int>(vertices.size());
     int r = 0;
@@ -434,11 +431,8 @@ struct WrenchMarginElement {
         }
         r += 2 * nv;
         // The normal on (platform, base a, base b), locals 0..6.
-        const std::array<int, 5> a_in7{0, 1, 2, 3, 4}, b_in7{0, 1, 2, 5, 6};
-        auto lift7 = [](const ad::V3<J5>& x, const std::array<int, 5>& to) {
-          return ad::V3<J7>(ad::Lift<7>(x.x, to), ad::Lift<7>(x.y, to), ad::Lift<7>(x.z, to));
-        };
-        const ad::V3<J7> c = ad::Cross(lift7(u[a], a_in7), lift7(u[b], b_in7));
+        const ad::V3<J7> c =
+            ad::Cross(ad::Lift<7>(u[a], {0, 1, 2, 3, 4}), ad::Lift<7>(u[b], {0, 1, 2, 5, 6}));
         const ad::V3<J7> n = c * (J7(1.0) / ad::Norm(c));
         const std::array<int, 7> n_vars{
             0, 1, 2, base_x(a), base_x(a) + 1, base_x(b), base_x(b) + 1};
@@ -446,12 +440,10 @@ struct WrenchMarginElement {
         ad::AddHessian(n.y, along.y(), n_vars, hessian);
         ad::AddHessian(n.z, along.z(), n_vars, hessian);
         // Each other cable's share of both supports, locals: the normal's 7, base l's 2, tau_l.
-        const std::array<int, 7> n_in10{0, 1, 2, 3, 4, 5, 6};
-        const ad::V3<J10> n10(ad::Lift<10>(n.x, n_in10), ad::Lift<10>(n.y, n_in10),
-                              ad::Lift<10>(n.z, n_in10));
+        const ad::V3<J10> n10 = ad::Lift<10>(n, {0, 1, 2, 3, 4, 5, 6});
         for (int l = 0; l < M; ++l) {
           if (l == a || l == b) continue;
-          const ad::V3<J10> ul = lift(u[l], {0, 1, 2, 7, 8});
+          const ad::V3<J10> ul = ad::Lift<10>(u[l], {0, 1, 2, 7, 8});
           const J10 lo(tension_min), hi = J10::Variable(v[3 + 2 * M + l], 9);
           J10 plus, minus;
           SupportBothSigns(
@@ -521,6 +513,13 @@ struct BaseMotionCostElement {
 
 // The preconditions both transcriptions share: 3 to kMaxPlannerBases bases, and a tightening of
 // one entry per node where it has any. Throws std::invalid_argument naming the offending size.
+// The spec's static keep-out regions (shared, not copied), or the scenario's built here.
+inline std::shared_ptr<const StaticKeepOut> KeepOutOf(const Scenario& s,
+                                                      const TranscriptionSpec& spec) {
+  return spec.keep_out ? spec.keep_out
+                       : std::make_shared<const StaticKeepOut>(MakeStaticKeepOut(s));
+}
+
 inline void CheckTranscriptionInput(int p, const TranscriptionSpec& spec) {
   if (p < 3 || p > kMaxPlannerBases) {
     throw std::invalid_argument("the planner supports 3 to " + std::to_string(kMaxPlannerBases) +

@@ -10,6 +10,8 @@
 #include <array>
 #include <cmath>
 
+#include "mcdpr/autodiff/vec3.h"
+
 namespace mcdpr::ad {
 
 template <int K>
@@ -294,6 +296,12 @@ Jet2<B> Lift(const Jet2<A>& x, const std::array<int, static_cast<std::size_t>(A)
     }
   }
   return out;
+}
+
+// The same lift of each component of a 3-vector of jets.
+template <int B, int A>
+V3<Jet2<B>> Lift(const V3<Jet2<A>>& x, const std::array<int, static_cast<std::size_t>(A)>& to) {
+  return {Lift<B>(x.x, to), Lift<B>(x.y, to), Lift<B>(x.z, to)};
 }
 
 // Adds weight times x's Hessian into the symmetric K x K matrix `h`, its variable i at row and

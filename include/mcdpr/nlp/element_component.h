@@ -73,8 +73,7 @@ class ElementComponent : public Component {
     std::vector<double> buffer(rows_per_element_);
     if (sum_) out[0] = 0;
     for (int e = 0; e < element_.num_elements(); ++e) {
-      std::array<double, K> v;
-      for (int k = 0; k < K; ++k) v[k] = x[index_[e][k]];
+      const std::array<double, K> v = Local(e, x);
       double* target = sum_ ? buffer.data() : &out[e * rows_per_element_];
       element_.Evaluate(e, v.data(), target);
       if (sum_) {
@@ -148,11 +147,8 @@ class ElementComponent : public Component {
       Eigen::Matrix<double, K, K> h;
       int n = 0;
       for (int e = 0; e < element_.num_elements(); ++e) {
-        std::array<double, K> v;
-        for (int k = 0; k < K; ++k) v[k] = x[index_[e][k]];
-        for (int r = 0; r < rows_per_element_; ++r) {
-          w[r] = sum_ ? weights[0] : weights[e * rows_per_element_ + r];
-        }
+        const std::array<double, K> v = Local(e, x);
+        for (int r = 0; r < rows_per_element_; ++r) w[r] = RowWeight(weights, e, r);
         element_.WeightedHessian(e, v.data(), w.data(), &h);
         for (int a = 0; a < K; ++a) {
           for (int b = 0; b <= a; ++b) values[n++] = h(a, b);
@@ -168,7 +164,7 @@ class ElementComponent : public Component {
       // Packed lower triangles share the (a, b <= a) order of HessianStructure.
       typename J::Packed h = J::Packed::Zero();
       for (int r = 0; r < rows_per_element_; ++r) {
-        const double w = sum_ ? weights[0] : weights[e * rows_per_element_ + r];
+        const double w = RowWeight(weights, e, r);
         if (w != 0) h += w * out[r].h;
       }
       for (int k = 0; k < J::kPacked; ++k) values[n++] = h[k];
@@ -181,6 +177,16 @@ class ElementComponent : public Component {
   }
 
  private:
+  // Element e's K variables at x.
+  std::array<double, K> Local(int e, std::span<const double> x) const {
+    std::array<double, K> v;
+    for (int k = 0; k < K; ++k) v[k] = x[index_[e][k]];
+    return v;
+  }
+  // The weight of element e's row r in the Hessian (a cost term: its single row's).
+  double RowWeight(std::span<const double> weights, int e, int r) const {
+    return sum_ ? weights[0] : weights[e * rows_per_element_ + r];
+  }
   // Element e at x, with its K local variables seeded as the independent variables of J.
   template <class J>
   void EvaluateWithDerivatives(int e, std::span<const double> x, J* out) const {
