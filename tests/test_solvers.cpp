@@ -102,32 +102,45 @@ struct Ma27Run {
 
 enum class Scope { kOwn, kNone };
 
-// Factors in its own solve scope, in none (the entry points installed alone), or in `outer`,
-// with IPOPT's pivot tolerance `pivot_tolerance`.
-Ma27Run Factor(const Kkt& kkt, const Eigen::VectorXd& rhs, Scope mode = Scope::kOwn,
-               detail::LdlSolveScope* outer = nullptr, double pivot_tolerance = 1e-8) {
-  const detail::LdlAsMa27 hook;
-  std::optional<detail::LdlSolveScope> own;
-  if (mode == Scope::kOwn && outer == nullptr) own.emplace(kkt.blocks);
-  detail::LdlSolveScope* scope = outer != nullptr ? outer : own ? &*own : nullptr;
+// MA27's analysis of `kkt`: its ordering (IKEEP) and INFO.
+struct Ma27Analysis {
+  std::vector<int> ikeep;
+  std::array<int, 20> info{};
+};
+
+Ma27Analysis Analyse(const Kkt& kkt) {
+  int n = static_cast<int>(kkt.dense.rows()), nz = static_cast<int>(kkt.values.size());
+  std::array<int, 30> icntl{};
+  std::array<double, 5> cntl{};
+  ma27id_(icntl.data(), cntl.data());
+  int liw = 2 * (2 * nz + 3 * n + 1), nsteps = 0, iflag = 0;
+  std::vector<int> iw(liw), iw1(2 * n);
+  Ma27Analysis analysis;
+  analysis.ikeep.resize(3 * n);
+  double ops = 0;
+  ma27ad_(&n, &nz, kkt.irn.data(), kkt.icn.data(), iw.data(), &liw, analysis.ikeep.data(),
+          iw1.data(), &nsteps, &iflag, icntl.data(), cntl.data(), analysis.info.data(), &ops);
+  return analysis;
+}
+
+// Factors `kkt` with the analysis' ordering and solves for `rhs`, growing the workspaces as IPOPT
+// does, in the current scope (`scope` to read its trouble from).
+Ma27Run FactorAndSolve(const Kkt& kkt, const Ma27Analysis& analysis, const Eigen::VectorXd& rhs,
+                       detail::LdlSolveScope* scope, double pivot_tolerance) {
   int n = static_cast<int>(kkt.dense.rows()), nz = static_cast<int>(kkt.values.size());
   std::array<int, 30> icntl{};
   std::array<double, 5> cntl{};
   ma27id_(icntl.data(), cntl.data());
   cntl[0] = pivot_tolerance;
-  int liw = 2 * (2 * nz + 3 * n + 1), nsteps = 0, iflag = 0, maxfrt = 0;
-  std::vector<int> iw(liw), ikeep(3 * n), iw1(2 * n);
+  std::vector<int> ikeep = analysis.ikeep, iw1(2 * n);
   std::array<int, 20> info{};
-  double ops = 0;
-  ma27ad_(&n, &nz, kkt.irn.data(), kkt.icn.data(), iw.data(), &liw, ikeep.data(), iw1.data(),
-          &nsteps, &iflag, icntl.data(), cntl.data(), info.data(), &ops);
+  int nsteps = 1, maxfrt = 0;
+  int liw = analysis.info[5];
+  int la =
+      std::max(nz, analysis.info[4]) / 2;  // too small on purpose: the factorization asks for more
   Ma27Run run;
-  run.iflag = info[0];
-  if (info[0] != 0) return run;
-  liw = info[5];
-  int la = std::max(nz, info[4]) / 2;  // too small on purpose: the factorization asks for more
   for (int attempt = 0; attempt < 4; ++attempt) {
-    iw.assign(liw, 0);
+    std::vector<int> iw(liw, 0);
     std::vector<double> a(la);
     std::copy(kkt.values.begin(), kkt.values.end(), a.begin());
     ma27bd_(&n, &nz, kkt.irn.data(), kkt.icn.data(), a.data(), &la, iw.data(), &liw, ikeep.data(),
@@ -150,6 +163,27 @@ Ma27Run Factor(const Kkt& kkt, const Eigen::VectorXd& rhs, Scope mode = Scope::k
   return run;
 }
 
+// Analyses and factors in its own solve scope, in none (the entry points installed alone), or in
+// `outer`, with IPOPT's pivot tolerance `pivot_tolerance`.
+Ma27Run Factor(const Kkt& kkt, const Eigen::VectorXd& rhs, Scope mode = Scope::kOwn,
+               detail::LdlSolveScope* outer = nullptr, double pivot_tolerance = 1e-8) {
+  const detail::LdlAsMa27 hook;
+  std::optional<detail::LdlSolveScope> own;
+  if (mode == Scope::kOwn && outer == nullptr) own.emplace(kkt.blocks);
+  detail::LdlSolveScope* scope = outer != nullptr ? outer : own ? &*own : nullptr;
+  const Ma27Analysis analysis = Analyse(kkt);
+  Ma27Run run;
+  run.iflag = analysis.info[0];
+  if (analysis.info[0] != 0) return run;
+  return FactorAndSolve(kkt, analysis, rhs, scope, pivot_tolerance);
+}
+
+double Residual(const Kkt& kkt, const Ma27Run& run, const Eigen::VectorXd& rhs) {
+  const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(
+      run.solution.data(), static_cast<Eigen::Index>(run.solution.size()));
+  return (kkt.dense * x - rhs).norm() / (1 + x.norm());
+}
+
 int NegativeEigenvalues(const Eigen::MatrixXd& m) {
   const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues();
   return static_cast<int>((ev.array() < 0).count());
@@ -169,6 +203,42 @@ TEST(LdlKkt, SolvesIpoptsAugmentedSystemsAndCountsTheirNegativeEigenvalues) {
         EXPECT_LT((kkt.dense * x - rhs).norm(), 1e-9 * (1 + x.norm()));
       }
     }
+  }
+}
+
+// A solve's factorizations share the analysis of its pattern; one of another pattern (or
+// ordering) must not use it.
+TEST(LdlKkt, AScopeKeepsItsAnalysisForItsPatternAlone) {
+  const KktBlocks b{12, 3, 5};
+  const Kkt first = MakeKkt(b, 0.0, 1), same_pattern = MakeKkt(b, 0.0, 2);
+  const Kkt other = [&] {
+    Kkt k = MakeKkt(b, 0.0, 3);
+    k.dense(12 + 3 + 5, 0) = k.dense(0, 12 + 3 + 5) = 0.5;  // an entry `first` lacks
+    k.dense(12 + 3 + 6, 1) = k.dense(1, 12 + 3 + 6) = 0;
+    RebuildTriplets(k);
+    return k;
+  }();
+  ASSERT_NE(other.irn, first.irn);
+  const Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(first.dense.rows(), -1, 2);
+  const detail::LdlAsMa27 hook;
+  detail::LdlSolveScope scope(b);
+  const Ma27Analysis of_first = Analyse(first);
+  ASSERT_EQ(of_first.info[0], 0);
+  for (const Kkt* kkt : {&first, &same_pattern}) {
+    const Ma27Run run = FactorAndSolve(*kkt, of_first, rhs, &scope, 1e-8);
+    ASSERT_EQ(run.iflag, 0);
+    EXPECT_EQ(run.negative, NegativeEigenvalues(kkt->dense));
+    EXPECT_LT(Residual(*kkt, run, rhs), 1e-9);
+  }
+  // The scope now holds the analysis of `other`; `first` is factored again with its own.
+  const Ma27Analysis of_other = Analyse(other);
+  ASSERT_EQ(of_other.info[0], 0);
+  for (const auto& [kkt, analysis] :
+       {std::pair{&other, &of_other}, std::pair{&first, &of_first}, std::pair{&other, &of_other}}) {
+    const Ma27Run run = FactorAndSolve(*kkt, *analysis, rhs, &scope, 1e-8);
+    ASSERT_EQ(run.iflag, 0);
+    EXPECT_EQ(run.negative, NegativeEigenvalues(kkt->dense));
+    EXPECT_LT(Residual(*kkt, run, rhs), 1e-9);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cfloat>
 #include <climits>
 #include <cmath>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -40,25 +41,21 @@ constexpr int kHandOver = -7;
 // at least 7e-15, 32 roundings; docs/reliability.md.)
 constexpr double kCancellation = 4 * DBL_EPSILON;
 
-// Where the factorization keeps its arrays inside the two workspaces IPOPT owns (IW: integers,
-// A: reals), so that nothing outlives IPOPT's solver object. A[0, nz) holds IPOPT's values.
+// Where the factorization keeps the arrays its solves read (and its work arrays) inside the two
+// workspaces IPOPT owns (IW: integers, A: reals). A[0, nz) holds IPOPT's values.
 struct Workspace {
   long n, nz, lnz;
   // integers
   static constexpr long kHeader = 2;  // nz, lnz
   long perm() const { return kHeader; }
-  long inverse_perm() const { return perm() + n; }
-  long col_ptr() const { return inverse_perm() + n; }
-  long row_idx() const { return col_ptr() + n + 1; }
-  long l_ptr() const { return row_idx() + 2 * nz; }
-  long parent() const { return l_ptr() + n + 1; }
-  long l_count() const { return parent() + n; }
+  long l_ptr() const { return perm() + n; }
+  long l_count() const { return l_ptr() + n + 1; }
   long flag() const { return l_count() + n; }
   long pattern() const { return flag() + n; }
   long l_idx() const { return pattern() + n; }
   long ints() const { return l_idx() + lnz; }
   // reals
-  long values() const { return nz; }
+  long values() const { return nz; }  // both triangles, in the analysis' compressed columns
   long l_values() const { return values() + 2 * nz; }
   long diagonal() const { return l_values() + lnz; }
   long work() const { return diagonal() + n; }
@@ -169,25 +166,23 @@ bool ConstrainedOrder(int n, const std::vector<int>& col_ptr, const std::vector<
 }
 
 // Both triangles of the symmetric matrix given by its (1-based) triplets, in compressed columns;
-// `values` may be null for the pattern alone. Duplicates stay (LDL sums them). `cursor`: n ints.
-void FullColumns(int n, int nz, const ipfint* irn, const ipfint* icn, const double* values,
-                 int* col_ptr, int* row_idx, double* col_values, int* cursor) {
-  std::fill(col_ptr, col_ptr + n + 1, 0);
+// slot[2k] is where triplet k goes, slot[2k + 1] where its transpose goes (-1 on the diagonal).
+// Duplicates stay (LDL sums them).
+void FullColumns(int n, int nz, const ipfint* irn, const ipfint* icn, std::vector<int>& col_ptr,
+                 std::vector<int>& row_idx, std::vector<int>& slot) {
+  col_ptr.assign(n + 1, 0);
   for (int k = 0; k < nz; ++k) {
     ++col_ptr[icn[k]];
     if (irn[k] != icn[k]) ++col_ptr[irn[k]];
   }
   for (int j = 0; j < n; ++j) col_ptr[j + 1] += col_ptr[j];
-  std::copy(col_ptr, col_ptr + n, cursor);
-  auto put = [&](int row, int col, int k) {
-    const int q = cursor[col]++;
-    row_idx[q] = row;
-    if (values != nullptr) col_values[q] = values[k];
-  };
+  std::vector<int> cursor(col_ptr.begin(), col_ptr.end() - 1);
+  row_idx.resize(col_ptr[n]);
+  slot.assign(2 * static_cast<std::size_t>(nz), -1);
   for (int k = 0; k < nz; ++k) {
     const int i = irn[k] - 1, j = icn[k] - 1;
-    put(i, j, k);
-    if (i != j) put(j, i, k);
+    row_idx[slot[2 * k] = cursor[j]++] = i;
+    if (i != j) row_idx[slot[2 * k + 1] = cursor[i]++] = j;
   }
 }
 
@@ -198,13 +193,49 @@ bool IndicesValid(int n, int nz, const ipfint* irn, const ipfint* icn) {
   return true;
 }
 
+}  // namespace
+
+// What a factorization needs of the pattern alone, the same for every system of one solve
+// (IPOPT's pattern and the analysis' ordering do not change): the triplets' places in compressed
+// columns and LDL's symbolic factorization. Formed by the analysis; a factorization forms it
+// again only when IPOPT hands it another pattern or ordering.
+struct LdlAnalysis {
+  std::vector<int> irn, icn, perm;  // the pattern and ordering it is for
+  std::vector<int> col_ptr, row_idx, slot;
+  std::vector<int> l_ptr, parent, l_count, inverse;
+
+  LdlAnalysis(int n, int nz, const ipfint* irn_in, const ipfint* icn_in, const int* perm_in)
+      : irn(irn_in, irn_in + nz),
+        icn(icn_in, icn_in + nz),
+        perm(perm_in, perm_in + n),
+        l_ptr(n + 1),
+        parent(n),
+        l_count(n),
+        inverse(n) {
+    FullColumns(n, nz, irn_in, icn_in, col_ptr, row_idx, slot);
+    std::vector<int> flag(n);
+    ldl_symbolic(n, col_ptr.data(), row_idx.data(), l_ptr.data(), parent.data(), l_count.data(),
+                 flag.data(), perm.data(), inverse.data());
+  }
+  bool For(int n, int nz, const ipfint* irn_in, const ipfint* icn_in, const int* perm_in) const {
+    return static_cast<int>(perm.size()) == n && static_cast<int>(irn.size()) == nz &&
+           std::equal(irn.begin(), irn.end(), irn_in) &&
+           std::equal(icn.begin(), icn.end(), icn_in) &&
+           std::equal(perm.begin(), perm.end(), perm_in);
+  }
+  long lnz() const { return l_ptr.back(); }
+};
+
+namespace {
+
 void Ma27id(ipfint* icntl, double* cntl) {
   std::fill_n(icntl, 30, 0);
   std::fill_n(cntl, 5, 0.0);
 }
 
-// Analysis: the constrained ordering (kept in IKEEP, which IPOPT keeps until the next analysis)
-// and the sizes the factorization will need.
+// Analysis: the constrained ordering (kept in IKEEP, which IPOPT keeps until the next analysis),
+// the symbolic factorization (kept in the solve's scope) and the sizes the factorization will
+// need.
 void Ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*, ipfint*,
             ipfint* ikeep, ipfint*, ipfint* nsteps, ipfint* iflag, ipfint*, double*, ipfint* info,
             double* ops) {
@@ -215,15 +246,14 @@ void Ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*
   auto fail = [&](int code) { *iflag = info[0] = code; };
   if (n < 1) return fail(kBadOrder);
   if (nz < 0 || !IndicesValid(n, nz, irn, icn)) return fail(kBadEntries);
-  std::vector<int> col_ptr(n + 1), row_idx(2 * static_cast<long>(nz)), cursor(n);
-  FullColumns(n, nz, irn, icn, nullptr, col_ptr.data(), row_idx.data(), nullptr, cursor.data());
+  std::vector<int> col_ptr, row_idx, slot;
+  FullColumns(n, nz, irn, icn, col_ptr, row_idx, slot);
   const std::vector<int> sets = OrderingSets(n, col_ptr, row_idx);
   if (sets.empty()) return fail(kBadOrder);
   if (!ConstrainedOrder(n, col_ptr, row_idx, sets, ikeep)) return fail(kBadOrder);
-  std::vector<int> l_ptr(n + 1), parent(n), l_count(n), flag(n), inverse(n);
-  ldl_symbolic(n, col_ptr.data(), row_idx.data(), l_ptr.data(), parent.data(), l_count.data(),
-               flag.data(), ikeep, inverse.data());
-  const Workspace w{n, nz, l_ptr[n]};
+  const LdlAnalysis& analysis =
+      t_scope->Keep(std::make_unique<LdlAnalysis>(n, nz, irn, icn, ikeep));
+  const Workspace w{n, nz, analysis.lnz()};
   if (w.ints() > INT_MAX || w.reals() > INT_MAX) return fail(kBadEntries);
   info[4] = static_cast<int>(w.reals());
   info[5] = static_cast<int>(w.ints());
@@ -255,11 +285,9 @@ std::optional<std::string> Unsound(int n, int rank, const int* l_ptr, const int*
 
 // Numerical factorization: P A P' = L D L' with the analysis' ordering; INFO(15) the number of
 // negative pivots, INFO(1) = 3 at a zero pivot with nothing cancelled, kHandOver when the factors
-// cannot be trusted (see the header). The compressed columns and the symbolic factorization are
-// formed again at each call: IPOPT replaces IW after the analysis, and rebuilding them costs a
-// fraction of the numerical factorization.
+// cannot be trusted (see the header).
 void Ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double* a, ipfint* la,
-            ipfint* iw, ipfint* liw, ipfint* ikeep, ipfint*, ipfint* maxfrt, ipfint* iw1, ipfint*,
+            ipfint* iw, ipfint* liw, ipfint* ikeep, ipfint*, ipfint* maxfrt, ipfint*, ipfint*,
             double* cntl, ipfint* info) {
   std::fill_n(info, 20, 0);
   const int n = *N, nz = *NZ;
@@ -273,44 +301,41 @@ void Ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double*
     info[0] = kHandOver;
     return;
   }
-  // Whether the workspaces hold `w`; else MA27's request for more (IPOPT grows them and calls
+  const LdlAnalysis* kept = t_scope->analysis();
+  LdlAnalysis& analysis =
+      kept != nullptr && kept->For(n, nz, irn, icn, ikeep)
+          ? *t_scope->analysis()
+          : t_scope->Keep(std::make_unique<LdlAnalysis>(n, nz, irn, icn, ikeep));
+  const Workspace w{n, nz, analysis.lnz()};
+  // Whether the workspaces hold it; else MA27's request for more (IPOPT grows them and calls
   // again).
-  auto fits = [&](const Workspace& w) {
-    if (*liw < w.ints()) info[0] = kIntsTooSmall, info[1] = static_cast<int>(w.ints());
-    if (*la < w.reals()) info[0] = kRealsTooSmall, info[1] = static_cast<int>(w.reals());
-    return info[0] == 0;
-  };
-  // The factor's size is known only after the symbolic analysis, which needs the rest.
-  const Workspace fixed{n, nz, 0};
-  if (!fits(fixed)) return;
-  int* perm = iw + fixed.perm();
-  int* inverse = iw + fixed.inverse_perm();
-  int* col_ptr = iw + fixed.col_ptr();
-  int* row_idx = iw + fixed.row_idx();
-  int* l_ptr = iw + fixed.l_ptr();
-  int* parent = iw + fixed.parent();
-  int* l_count = iw + fixed.l_count();
-  int* flag = iw + fixed.flag();
-  std::copy(ikeep, ikeep + n, perm);
-  double* col_values = a + fixed.values();
-  FullColumns(n, nz, irn, icn, a, col_ptr, row_idx, col_values, iw1);
-  ldl_symbolic(n, col_ptr, row_idx, l_ptr, parent, l_count, flag, perm, inverse);
-  const Workspace w{n, nz, l_ptr[n]};
-  if (!fits(w)) return;
+  if (*liw < w.ints()) info[0] = kIntsTooSmall, info[1] = static_cast<int>(w.ints());
+  if (*la < w.reals()) info[0] = kRealsTooSmall, info[1] = static_cast<int>(w.reals());
+  if (info[0] != 0) return;
   iw[0] = nz;
   iw[1] = static_cast<int>(w.lnz);
+  int* perm = iw + w.perm();
+  int* l_ptr = iw + w.l_ptr();
+  int* l_count = iw + w.l_count();
+  std::copy(analysis.perm.begin(), analysis.perm.end(), perm);
+  std::copy(analysis.l_ptr.begin(), analysis.l_ptr.end(), l_ptr);
+  double* col_values = a + w.values();
+  for (int k = 0; k < nz; ++k) {
+    col_values[analysis.slot[2 * k]] = a[k];
+    if (analysis.slot[2 * k + 1] >= 0) col_values[analysis.slot[2 * k + 1]] = a[k];
+  }
   double* d = a + w.diagonal();
   double* l_values = a + w.l_values();
   const int rank =
-      ldl_numeric(n, col_ptr, row_idx, col_values, l_ptr, parent, l_count, iw + w.l_idx(), l_values,
-                  d, a + w.work(), iw + w.pattern(), flag, perm, inverse);
+      ldl_numeric(n, analysis.col_ptr.data(), analysis.row_idx.data(), col_values, l_ptr,
+                  analysis.parent.data(), l_count, iw + w.l_idx(), l_values, d, a + w.work(),
+                  iw + w.pattern(), iw + w.flag(), perm, analysis.inverse.data());
   double* magnitude = a + w.work();  // the solve's work array, free until then
-  for (int j = 0; j < n; ++j) {
-    double diagonal = 0;
-    for (int q = col_ptr[j]; q < col_ptr[j + 1]; ++q)
-      if (row_idx[q] == j) diagonal += col_values[q];
-    magnitude[inverse[j]] = std::abs(diagonal);
+  std::fill_n(magnitude, n, 0.0);
+  for (int k = 0; k < nz; ++k) {
+    if (irn[k] == icn[k]) magnitude[analysis.inverse[irn[k] - 1]] += a[k];
   }
+  for (int k = 0; k < n; ++k) magnitude[k] = std::abs(magnitude[k]);
   if (auto why = Unsound(n, rank, l_ptr, l_count, iw + w.l_idx(), l_values, d, magnitude)) {
     t_scope->Refuse(*std::move(why));
     info[0] = kHandOver;
@@ -363,6 +388,11 @@ LdlSolveScope::LdlSolveScope(const KktBlocks& blocks) : blocks_(blocks), previou
 }
 
 LdlSolveScope::~LdlSolveScope() { t_scope = previous_; }
+
+LdlAnalysis& LdlSolveScope::Keep(std::unique_ptr<LdlAnalysis> analysis) {
+  analysis_ = std::move(analysis);
+  return *analysis_;
+}
 
 void LdlSolveScope::Refuse(std::string reason) {
   if (!trouble_) trouble_ = std::move(reason);

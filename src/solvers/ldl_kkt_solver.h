@@ -23,10 +23,13 @@
 // MA27 does; IPOPT then regularizes the system.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
 namespace mcdpr::detail {
+
+struct LdlAnalysis;  // the symbolic part of the factorizations of one solve (ldl_kkt_solver.cpp)
 
 // Sizes of the NLP as IPOPT sees it (fixed variables removed): its augmented systems have
 // free_variables + 2 inequalities + equalities rows. IPOPT's restoration phase eliminates its
@@ -66,6 +69,10 @@ class LdlSolveScope {
   // IPOPT raises the pivot tolerance it passes when it wants a more accurate factorization.
   // Returns whether `tolerance` is larger than the first one the scope saw.
   bool AsksForMoreAccuracy(double tolerance);
+  // The analysis of the solve's KKT pattern, kept for its factorizations: IPOPT's pattern and
+  // ordering do not change within a solve.
+  LdlAnalysis* analysis() { return analysis_.get(); }
+  LdlAnalysis& Keep(std::unique_ptr<LdlAnalysis> analysis);
 
  private:
   LdlAsMa27 hook_;
@@ -73,6 +80,7 @@ class LdlSolveScope {
   LdlSolveScope* previous_;
   std::optional<std::string> trouble_;
   double first_tolerance_ = -1;
+  std::unique_ptr<LdlAnalysis> analysis_;
 };
 
 }  // namespace mcdpr::detail
