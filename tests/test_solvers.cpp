@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <IpUtils.hpp>
+#include <any>
 #include <array>
 #include <cmath>
 #include <memory>
@@ -465,6 +466,35 @@ TEST(LdlKkt, DependentEqualityRowsHandTheSolveOverToMumps) {
   ASSERT_EQ(ldl.x.size(), 3u);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(ldl.x[i], reference.x[i]);
   EXPECT_EQ(ldl.iterations, reference.iterations);
+}
+
+// Solves that share a SolverMemory analyse a pattern once and give the solves without it, bit
+// for bit; a problem of another pattern forms its own analysis.
+TEST(LdlKkt, SolvesSharingAMemoryAnalyseAPatternOnceAndGiveTheSameResults) {
+  const nlp::Problem hs71 = Hs71(25);
+  const nlp::Problem linear = Linear({{{1, 1, 0}, {0, 1, 1}}, {1, 3}}, {1, 1, 1});
+  const SolverResult hs71_alone = SolveWithIpopt(hs71, {}),
+                     linear_alone = SolveWithIpopt(linear, {});
+  ASSERT_EQ(hs71_alone.status, SolverStatus::kSolved) << hs71_alone.message;
+  ASSERT_EQ(linear_alone.status, SolverStatus::kSolved) << linear_alone.message;
+  SolverOptions shared;
+  shared.memory = std::make_shared<SolverMemory>();
+  using Kept = std::shared_ptr<detail::LdlAnalysis>;
+  auto kept = [&] { return std::any_cast<Kept>(shared.memory->kept); };
+  auto same = [](const SolverResult& a, const SolverResult& b) {
+    EXPECT_EQ(a.status, b.status);
+    EXPECT_EQ(a.iterations, b.iterations);
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.multipliers.constraints, b.multipliers.constraints);
+  };
+  same(SolveWithIpopt(hs71, shared), hs71_alone);
+  const Kept of_hs71 = kept();  // held, so that no later analysis takes its address
+  ASSERT_NE(of_hs71, nullptr);
+  same(SolveWithIpopt(hs71, shared), hs71_alone);
+  EXPECT_EQ(kept(), of_hs71);  // analysed once
+  same(SolveWithIpopt(linear, shared), linear_alone);
+  EXPECT_NE(kept(), of_hs71);
+  same(SolveWithIpopt(hs71, shared), hs71_alone);
 }
 
 TEST(LdlKkt, NoEntryPointIsLeftBehindAfterASolve) {

@@ -417,6 +417,7 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     o.constraint_tolerance = 1e-7;
     o.hessian = options_.hessian.value_or(Hessian::kExact);
     o.extra = options_.extra;
+    o.memory = solver_memory_;
     if (last_ && last_->layout.num_bases == p) {
       std::vector<bool> exact;
       const std::vector<int> map = VariableMap(last_->layout, now.layout, &exact);

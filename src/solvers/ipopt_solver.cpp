@@ -316,12 +316,18 @@ SolverResult SolveOnce(const nlp::Problem& problem, const SolverOptions& options
   Ipopt::SmartPtr<ProblemAdapter> adapter = new ProblemAdapter(problem, options, result);
   std::optional<detail::LdlSolveScope> ldl;
   if (UsesLdl(options)) ldl.emplace(BlocksOf(problem));
+  using KeptAnalysis = std::shared_ptr<detail::LdlAnalysis>;
+  if (ldl && options.memory) {
+    if (const auto* kept = std::any_cast<KeptAnalysis>(&options.memory->kept); kept && *kept)
+      ldl->Keep(*kept);
+  }
   // IPOPT's own linear solver when not LDL: the caller's, else its default, MUMPS.
   result.linear_solver = ldl ? "ldl" : OptionValue(options, "linear_solver").value_or("mumps");
   std::optional<detail::SilencedTimersScope> silenced;
   if (!HasOption(options, "max_cpu_time")) silenced.emplace();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(adapter);
   if (ldl) trouble = ldl->trouble();
+  if (ldl && options.memory && ldl->analysis()) options.memory->kept = ldl->analysis();
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
   result.message = ReturnName(status);
   if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); IsValid(stats)) {

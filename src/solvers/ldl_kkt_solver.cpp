@@ -200,12 +200,15 @@ bool IndicesValid(int n, int nz, const ipfint* irn, const ipfint* icn) {
 // columns and LDL's symbolic factorization. Formed by the analysis; a factorization forms it
 // again only when IPOPT hands it another pattern or ordering.
 struct LdlAnalysis {
+  KktBlocks blocks;                 // the NLP's blocks, which the ordering depends on too
   std::vector<int> irn, icn, perm;  // the pattern and ordering it is for
   std::vector<int> col_ptr, row_idx, slot;
   std::vector<int> l_ptr, parent, l_count, inverse;
 
-  LdlAnalysis(int n, int nz, const ipfint* irn_in, const ipfint* icn_in, const int* perm_in)
-      : irn(irn_in, irn_in + nz),
+  LdlAnalysis(const KktBlocks& blocks_in, int n, int nz, const ipfint* irn_in, const ipfint* icn_in,
+              const int* perm_in)
+      : blocks(blocks_in),
+        irn(irn_in, irn_in + nz),
         icn(icn_in, icn_in + nz),
         perm(perm_in, perm_in + n),
         l_ptr(n + 1),
@@ -217,11 +220,15 @@ struct LdlAnalysis {
     ldl_symbolic(n, col_ptr.data(), row_idx.data(), l_ptr.data(), parent.data(), l_count.data(),
                  flag.data(), perm.data(), inverse.data());
   }
-  bool For(int n, int nz, const ipfint* irn_in, const ipfint* icn_in, const int* perm_in) const {
-    return static_cast<int>(perm.size()) == n && static_cast<int>(irn.size()) == nz &&
-           std::equal(irn.begin(), irn.end(), irn_in) &&
+  // Whether it is the analysis of this pattern (and, given, this ordering).
+  bool For(const KktBlocks& blocks_in, int n, int nz, const ipfint* irn_in, const ipfint* icn_in,
+           const int* perm_in = nullptr) const {
+    return blocks.free_variables == blocks_in.free_variables &&
+           blocks.equalities == blocks_in.equalities &&
+           blocks.inequalities == blocks_in.inequalities && static_cast<int>(perm.size()) == n &&
+           static_cast<int>(irn.size()) == nz && std::equal(irn.begin(), irn.end(), irn_in) &&
            std::equal(icn.begin(), icn.end(), icn_in) &&
-           std::equal(perm.begin(), perm.end(), perm_in);
+           (perm_in == nullptr || std::equal(perm.begin(), perm.end(), perm_in));
   }
   long lnz() const { return l_ptr.back(); }
 };
@@ -235,7 +242,7 @@ void Ma27id(ipfint* icntl, double* cntl) {
 
 // Analysis: the constrained ordering (kept in IKEEP, which IPOPT keeps until the next analysis),
 // the symbolic factorization (kept in the solve's scope) and the sizes the factorization will
-// need.
+// need; the scope's analysis when it is one of this pattern (an earlier solve's).
 void Ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*, ipfint*,
             ipfint* ikeep, ipfint*, ipfint* nsteps, ipfint* iflag, ipfint*, double*, ipfint* info,
             double* ops) {
@@ -246,14 +253,19 @@ void Ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*
   auto fail = [&](int code) { *iflag = info[0] = code; };
   if (n < 1) return fail(kBadOrder);
   if (nz < 0 || !IndicesValid(n, nz, irn, icn)) return fail(kBadEntries);
-  std::vector<int> col_ptr, row_idx, slot;
-  FullColumns(n, nz, irn, icn, col_ptr, row_idx, slot);
-  const std::vector<int> sets = OrderingSets(n, col_ptr, row_idx);
-  if (sets.empty()) return fail(kBadOrder);
-  if (!ConstrainedOrder(n, col_ptr, row_idx, sets, ikeep)) return fail(kBadOrder);
-  const LdlAnalysis& analysis =
-      t_scope->Keep(std::make_unique<LdlAnalysis>(n, nz, irn, icn, ikeep));
-  const Workspace w{n, nz, analysis.lnz()};
+  const LdlAnalysis* analysis = t_scope != nullptr ? t_scope->analysis().get() : nullptr;
+  if (analysis != nullptr && analysis->For(t_scope->blocks(), n, nz, irn, icn)) {
+    std::copy(analysis->perm.begin(), analysis->perm.end(), ikeep);
+  } else {
+    std::vector<int> col_ptr, row_idx, slot;
+    FullColumns(n, nz, irn, icn, col_ptr, row_idx, slot);
+    const std::vector<int> sets = OrderingSets(n, col_ptr, row_idx);
+    if (sets.empty()) return fail(kBadOrder);
+    if (!ConstrainedOrder(n, col_ptr, row_idx, sets, ikeep)) return fail(kBadOrder);
+    analysis =
+        &t_scope->Keep(std::make_shared<LdlAnalysis>(t_scope->blocks(), n, nz, irn, icn, ikeep));
+  }
+  const Workspace w{n, nz, analysis->lnz()};
   if (w.ints() > INT_MAX || w.reals() > INT_MAX) return fail(kBadEntries);
   info[4] = static_cast<int>(w.reals());
   info[5] = static_cast<int>(w.ints());
@@ -301,11 +313,11 @@ void Ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double*
     info[0] = kHandOver;
     return;
   }
-  const LdlAnalysis* kept = t_scope->analysis();
   LdlAnalysis& analysis =
-      kept != nullptr && kept->For(n, nz, irn, icn, ikeep)
+      t_scope->analysis() != nullptr &&
+              t_scope->analysis()->For(t_scope->blocks(), n, nz, irn, icn, ikeep)
           ? *t_scope->analysis()
-          : t_scope->Keep(std::make_unique<LdlAnalysis>(n, nz, irn, icn, ikeep));
+          : t_scope->Keep(std::make_shared<LdlAnalysis>(t_scope->blocks(), n, nz, irn, icn, ikeep));
   const Workspace w{n, nz, analysis.lnz()};
   // Whether the workspaces hold it; else MA27's request for more (IPOPT grows them and calls
   // again).
@@ -389,7 +401,7 @@ LdlSolveScope::LdlSolveScope(const KktBlocks& blocks) : blocks_(blocks), previou
 
 LdlSolveScope::~LdlSolveScope() { t_scope = previous_; }
 
-LdlAnalysis& LdlSolveScope::Keep(std::unique_ptr<LdlAnalysis> analysis) {
+LdlAnalysis& LdlSolveScope::Keep(std::shared_ptr<LdlAnalysis> analysis) {
   analysis_ = std::move(analysis);
   return *analysis_;
 }

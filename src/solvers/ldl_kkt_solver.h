@@ -69,10 +69,11 @@ class LdlSolveScope {
   // IPOPT raises the pivot tolerance it passes when it wants a more accurate factorization.
   // Returns whether `tolerance` is larger than the first one the scope saw.
   bool AsksForMoreAccuracy(double tolerance);
-  // The analysis of the solve's KKT pattern, kept for its factorizations: IPOPT's pattern and
-  // ordering do not change within a solve.
-  LdlAnalysis* analysis() { return analysis_.get(); }
-  LdlAnalysis& Keep(std::unique_ptr<LdlAnalysis> analysis);
+  // The analysis of the solve's KKT pattern, kept for its factorizations (IPOPT's pattern and
+  // ordering do not change within a solve) and, through Keep and analysis(), for later solves of
+  // the same pattern: their analysis then only checks that the pattern is the same.
+  const std::shared_ptr<LdlAnalysis>& analysis() const { return analysis_; }
+  LdlAnalysis& Keep(std::shared_ptr<LdlAnalysis> analysis);
 
  private:
   LdlAsMa27 hook_;
@@ -80,7 +81,7 @@ class LdlSolveScope {
   LdlSolveScope* previous_;
   std::optional<std::string> trouble_;
   double first_tolerance_ = -1;
-  std::unique_ptr<LdlAnalysis> analysis_;
+  std::shared_ptr<LdlAnalysis> analysis_;
 };
 
 }  // namespace mcdpr::detail

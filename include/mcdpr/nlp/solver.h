@@ -2,7 +2,9 @@
 // (IPOPT lives in the separate mcdpr::ipopt target).
 #pragma once
 
+#include <any>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -41,6 +43,15 @@ struct Multipliers {
   }
 };
 
+// What a solver keeps from one solve for the next solve of a problem of the same sparsity (with
+// IPOPT and LDL: the ordering and symbolic factorization of its KKT systems), so that a sequence
+// of solves of one problem structure (a replanner's) analyses it once. Hand the same object to
+// those solves, one solve at a time; a solve of another structure forms its own and replaces it.
+// The results are those of solves without it, bit for bit.
+struct SolverMemory {
+  std::any kept;  // the solver's own, opaque to the caller
+};
+
 struct SolverOptions {
   double tolerance = 1e-8;             // IPOPT tol
   double constraint_tolerance = 1e-8;  // IPOPT constr_viol_tol
@@ -58,6 +69,8 @@ struct SolverOptions {
   // starts from them and the problem's initial point instead of estimating them. Ignored when
   // they do not fit the problem.
   Multipliers warm_multipliers;
+  // Null: each solve analyses its problem afresh.
+  std::shared_ptr<SolverMemory> memory;
 
   // Empty when valid, else what is wrong.
   std::string Validate() const;

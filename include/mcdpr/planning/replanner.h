@@ -115,6 +115,9 @@ class Replanner {
   WrenchModel model_;
   std::shared_ptr<const StaticKeepOut> keep_out_;  // the tables' and obstacles', built once
   NlpSolver solver_;
+  // The horizon solves' structure repeats from one replan to the next (and between the rounds of
+  // one): the solver analyses it once.
+  std::shared_ptr<SolverMemory> solver_memory_ = std::make_shared<SolverMemory>();
   ReplannerOptions options_;
   DriveMotion motion_;
   double step_ = 0;                                            // the plan's dt, s
