@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <stdexcept>
 
 #include "mcdpr/common/throw.h"
@@ -188,18 +187,35 @@ void Problem::BuildHessianMap() const {
       at += nnz;
     }
   }
-  std::map<std::pair<int, int>, int> merged;
+  // Entries at the same (row, col) share a slot; slots come in the order of their first entry
+  // (the triplet order IPOPT receives, which its results depend on bit for bit). The entries are
+  // bucketed by row, then sorted by column within a row (a map of every entry costs more than
+  // the rest of building a replan's NLP).
+  const int n = num_variables();
+  std::vector<int> start(n + 1, 0);
+  for (int k = 0; k < total; ++k) ++start[rows[k] + 1];
+  for (int r = 0; r < n; ++r) start[r + 1] += start[r];
+  std::vector<int> by_row(total), cursor(start.begin(), start.end() - 1);
+  for (int k = 0; k < total; ++k) by_row[cursor[rows[k]]++] = k;
+  std::vector<int> first(total);  // the first entry at the same (row, col)
+  for (int r = 0; r < n; ++r) {
+    const auto begin = by_row.begin() + start[r], end = by_row.begin() + start[r + 1];
+    std::sort(begin, end,
+              [&](int a, int b) { return std::pair(cols[a], a) < std::pair(cols[b], b); });
+    for (auto it = begin; it != end; ++it)
+      first[*it] = it != begin && cols[*(it - 1)] == cols[*it] ? first[*(it - 1)] : *it;
+  }
   hessian_slot_.resize(total);
   hessian_rows_.clear();
   hessian_cols_.clear();
   for (int k = 0; k < total; ++k) {
-    const auto [it, inserted] =
-        merged.try_emplace({rows[k], cols[k]}, static_cast<int>(merged.size()));
-    if (inserted) {
+    if (first[k] == k) {
+      hessian_slot_[k] = static_cast<int>(hessian_rows_.size());
       hessian_rows_.push_back(rows[k]);
       hessian_cols_.push_back(cols[k]);
+    } else {
+      hessian_slot_[k] = hessian_slot_[first[k]];
     }
-    hessian_slot_[k] = it->second;
   }
   hessian_scratch_.resize(total);
   hessian_ready_ = true;
