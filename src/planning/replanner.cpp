@@ -67,16 +67,25 @@ std::vector<std::uint64_t> RowKeys(const nlp::Problem& problem, const std::vecto
   const int m = problem.num_constraints(), nnz = problem.JacobianNonzeros();
   std::vector<int> rows(nnz), cols(nnz);
   problem.JacobianStructure(rows, cols);
-  std::vector<std::vector<int>> vars(m);
-  for (int k = 0; k < nnz; ++k) vars[rows[k]].push_back(to_old ? (*to_old)[cols[k]] : cols[k]);
+  // Each row's variables, contiguous (bucketed by row).
+  std::vector<int> start(m + 1, 0);
+  for (int k = 0; k < nnz; ++k) ++start[rows[k] + 1];
+  for (int r = 0; r < m; ++r) start[r + 1] += start[r];
+  std::vector<int> vars(nnz), cursor(start.begin(), start.end() - 1);
+  for (int k = 0; k < nnz; ++k) vars[cursor[rows[k]]++] = to_old ? (*to_old)[cols[k]] : cols[k];
   std::vector<std::uint64_t> keys(m);
   std::unordered_map<std::uint64_t, int> seen;
+  seen.reserve(m);
+  const nlp::Component* block = nullptr;
+  std::uint64_t name_hash = 0;
   for (int r = 0; r < m; ++r) {
     int local = 0;
-    const nlp::Component* block = &problem.ConstraintOfRow(r, &local);
-    std::uint64_t h = std::hash<std::string>{}(block->name());
-    std::sort(vars[r].begin(), vars[r].end());
-    for (int v : vars[r]) h = (h ^ static_cast<std::uint64_t>(v + 1)) * 0x100000001b3ULL;
+    const nlp::Component* of_row = &problem.ConstraintOfRow(r, &local);
+    if (of_row != block) block = of_row, name_hash = std::hash<std::string>{}(block->name());
+    std::uint64_t h = name_hash;
+    std::sort(vars.begin() + start[r], vars.begin() + start[r + 1]);
+    for (int q = start[r]; q < start[r + 1]; ++q)
+      h = (h ^ static_cast<std::uint64_t>(vars[q] + 1)) * 0x100000001b3ULL;
     keys[r] = h * 31 + seen[h]++;
   }
   return keys;
