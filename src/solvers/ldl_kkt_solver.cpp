@@ -96,23 +96,18 @@ bool ConstrainedOrder(int n, const std::vector<int>& col_ptr, const std::vector<
   const long primal = t_scope->blocks().free_variables;
   constexpr int kNone = -1;
   std::vector<int> equalities_of(primal, 0);  // equality rows touching each variable
-  std::vector<int> rows;
+  std::vector<int> rows, candidates(n, 0);    // the equality rows, and how many variables each
   for (int r = 0; r < n; ++r) {
     if (sets[r] != 2) continue;
     rows.push_back(r);
     for (int q = col_ptr[r]; q < col_ptr[r + 1]; ++q) {
-      if (row_idx[q] < primal) ++equalities_of[row_idx[q]];
+      if (row_idx[q] < primal) ++equalities_of[row_idx[q]], ++candidates[r];
     }
   }
-  auto candidates = [&](int r) {
-    int count = 0;
-    for (int q = col_ptr[r]; q < col_ptr[r + 1]; ++q) count += row_idx[q] < primal;
-    return count;
-  };
   // Rows with the fewest variables choose first; each takes its free variable that touches the
   // fewest equality rows (ties: the lowest index), so that the matching is deterministic.
   std::stable_sort(rows.begin(), rows.end(),
-                   [&](int a, int b) { return candidates(a) < candidates(b); });
+                   [&](int a, int b) { return candidates[a] < candidates[b]; });
   std::vector<int> partner(n, kNone);
   for (int r : rows) {
     int best = kNone;
@@ -134,20 +129,30 @@ bool ConstrainedOrder(int n, const std::vector<int>& col_ptr, const std::vector<
     first[count++] = i;
     if (i < primal && partner[i] != kNone) node[partner[i]] = node[i];
   }
-  std::vector<std::vector<int>> adjacent(count);
+  // Its adjacency in compressed columns, each column sorted and without repeats.
+  std::vector<int> ptr(count + 1, 0), node_sets(count);
+  for (int i = 0; i < n; ++i) {
+    for (int q = col_ptr[i]; q < col_ptr[i + 1]; ++q)
+      ptr[node[i] + 1] += node[row_idx[q]] != node[i];
+  }
+  for (int c = 0; c < count; ++c) ptr[c + 1] += ptr[c];
+  std::vector<int> idx(ptr[count]), cursor(ptr.begin(), ptr.end() - 1);
   for (int i = 0; i < n; ++i) {
     for (int q = col_ptr[i]; q < col_ptr[i + 1]; ++q) {
-      if (node[row_idx[q]] != node[i]) adjacent[node[i]].push_back(node[row_idx[q]]);
+      if (node[row_idx[q]] != node[i]) idx[cursor[node[i]]++] = node[row_idx[q]];
     }
   }
-  std::vector<int> ptr(count + 1, 0), idx, node_sets(count);
+  int kept = 0;
   for (int c = 0; c < count; ++c) {
-    std::sort(adjacent[c].begin(), adjacent[c].end());
-    adjacent[c].erase(std::unique(adjacent[c].begin(), adjacent[c].end()), adjacent[c].end());
-    idx.insert(idx.end(), adjacent[c].begin(), adjacent[c].end());
-    ptr[c + 1] = static_cast<int>(idx.size());
+    const auto begin = idx.begin() + ptr[c], end = idx.begin() + ptr[c + 1];
+    std::sort(begin, end);
+    const auto last = std::unique(begin, end);
+    ptr[c] = kept;
+    kept = static_cast<int>(std::copy(begin, last, idx.begin() + kept) - idx.begin());
     node_sets[c] = sets[first[c]];
   }
+  ptr[count] = kept;
+  idx.resize(kept);
   if (idx.empty()) idx.push_back(0);  // CAMD reads Ai even when there are no entries
   double control[CAMD_CONTROL], camd_info[CAMD_INFO];
   camd_defaults(control);
@@ -168,22 +173,27 @@ bool ConstrainedOrder(int n, const std::vector<int>& col_ptr, const std::vector<
 // Both triangles of the symmetric matrix given by its (1-based) triplets, in compressed columns;
 // slot[2k] is where triplet k goes, slot[2k + 1] where its transpose goes (-1 on the diagonal).
 // Duplicates stay (LDL sums them).
-void FullColumns(int n, int nz, const ipfint* irn, const ipfint* icn, std::vector<int>& col_ptr,
-                 std::vector<int>& row_idx, std::vector<int>& slot) {
-  col_ptr.assign(n + 1, 0);
+struct Columns {
+  std::vector<int> col_ptr, row_idx, slot;
+};
+
+Columns FullColumns(int n, int nz, const ipfint* irn, const ipfint* icn) {
+  Columns c;
+  c.col_ptr.assign(n + 1, 0);
   for (int k = 0; k < nz; ++k) {
-    ++col_ptr[icn[k]];
-    if (irn[k] != icn[k]) ++col_ptr[irn[k]];
+    ++c.col_ptr[icn[k]];
+    if (irn[k] != icn[k]) ++c.col_ptr[irn[k]];
   }
-  for (int j = 0; j < n; ++j) col_ptr[j + 1] += col_ptr[j];
-  std::vector<int> cursor(col_ptr.begin(), col_ptr.end() - 1);
-  row_idx.resize(col_ptr[n]);
-  slot.assign(2 * static_cast<std::size_t>(nz), -1);
+  for (int j = 0; j < n; ++j) c.col_ptr[j + 1] += c.col_ptr[j];
+  std::vector<int> cursor(c.col_ptr.begin(), c.col_ptr.end() - 1);
+  c.row_idx.resize(c.col_ptr[n]);
+  c.slot.assign(2 * static_cast<std::size_t>(nz), -1);
   for (int k = 0; k < nz; ++k) {
     const int i = irn[k] - 1, j = icn[k] - 1;
-    row_idx[slot[2 * k] = cursor[j]++] = i;
-    if (i != j) row_idx[slot[2 * k + 1] = cursor[i]++] = j;
+    c.row_idx[c.slot[2 * k] = cursor[j]++] = i;
+    if (i != j) c.row_idx[c.slot[2 * k + 1] = cursor[i]++] = j;
   }
+  return c;
 }
 
 bool IndicesValid(int n, int nz, const ipfint* irn, const ipfint* icn) {
@@ -202,20 +212,23 @@ bool IndicesValid(int n, int nz, const ipfint* irn, const ipfint* icn) {
 struct LdlAnalysis {
   KktBlocks blocks;                 // the NLP's blocks, which the ordering depends on too
   std::vector<int> irn, icn, perm;  // the pattern and ordering it is for
-  std::vector<int> col_ptr, row_idx, slot;
+  Columns columns;
   std::vector<int> l_ptr, parent, l_count, inverse;
 
+  // `full`: FullColumns of the triplets.
   LdlAnalysis(const KktBlocks& blocks_in, int n, int nz, const ipfint* irn_in, const ipfint* icn_in,
-              const int* perm_in)
+              const int* perm_in, Columns full)
       : blocks(blocks_in),
         irn(irn_in, irn_in + nz),
         icn(icn_in, icn_in + nz),
         perm(perm_in, perm_in + n),
+        columns(std::move(full)),
         l_ptr(n + 1),
         parent(n),
         l_count(n),
         inverse(n) {
-    FullColumns(n, nz, irn_in, icn_in, col_ptr, row_idx, slot);
+    std::vector<int>& col_ptr = columns.col_ptr;
+    std::vector<int>& row_idx = columns.row_idx;
     std::vector<int> flag(n);
     ldl_symbolic(n, col_ptr.data(), row_idx.data(), l_ptr.data(), parent.data(), l_count.data(),
                  flag.data(), perm.data(), inverse.data());
@@ -257,13 +270,12 @@ void Ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*
   if (analysis != nullptr && analysis->For(t_scope->blocks(), n, nz, irn, icn)) {
     std::copy(analysis->perm.begin(), analysis->perm.end(), ikeep);
   } else {
-    std::vector<int> col_ptr, row_idx, slot;
-    FullColumns(n, nz, irn, icn, col_ptr, row_idx, slot);
-    const std::vector<int> sets = OrderingSets(n, col_ptr, row_idx);
+    Columns full = FullColumns(n, nz, irn, icn);
+    const std::vector<int> sets = OrderingSets(n, full.col_ptr, full.row_idx);
     if (sets.empty()) return fail(kBadOrder);
-    if (!ConstrainedOrder(n, col_ptr, row_idx, sets, ikeep)) return fail(kBadOrder);
-    analysis =
-        &t_scope->Keep(std::make_shared<LdlAnalysis>(t_scope->blocks(), n, nz, irn, icn, ikeep));
+    if (!ConstrainedOrder(n, full.col_ptr, full.row_idx, sets, ikeep)) return fail(kBadOrder);
+    analysis = &t_scope->Keep(
+        std::make_shared<LdlAnalysis>(t_scope->blocks(), n, nz, irn, icn, ikeep, std::move(full)));
   }
   const Workspace w{n, nz, analysis->lnz()};
   if (w.ints() > INT_MAX || w.reals() > INT_MAX) return fail(kBadEntries);
@@ -317,7 +329,8 @@ void Ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double*
       t_scope->analysis() != nullptr &&
               t_scope->analysis()->For(t_scope->blocks(), n, nz, irn, icn, ikeep)
           ? *t_scope->analysis()
-          : t_scope->Keep(std::make_shared<LdlAnalysis>(t_scope->blocks(), n, nz, irn, icn, ikeep));
+          : t_scope->Keep(std::make_shared<LdlAnalysis>(t_scope->blocks(), n, nz, irn, icn, ikeep,
+                                                        FullColumns(n, nz, irn, icn)));
   const Workspace w{n, nz, analysis.lnz()};
   // Whether the workspaces hold it; else MA27's request for more (IPOPT grows them and calls
   // again).
@@ -333,14 +346,14 @@ void Ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double*
   std::copy(analysis.l_ptr.begin(), analysis.l_ptr.end(), l_ptr);
   double* col_values = a + w.values();
   for (int k = 0; k < nz; ++k) {
-    col_values[analysis.slot[2 * k]] = a[k];
-    if (analysis.slot[2 * k + 1] >= 0) col_values[analysis.slot[2 * k + 1]] = a[k];
+    col_values[analysis.columns.slot[2 * k]] = a[k];
+    if (analysis.columns.slot[2 * k + 1] >= 0) col_values[analysis.columns.slot[2 * k + 1]] = a[k];
   }
   double* d = a + w.diagonal();
   double* l_values = a + w.l_values();
   const int rank =
-      ldl_numeric(n, analysis.col_ptr.data(), analysis.row_idx.data(), col_values, l_ptr,
-                  analysis.parent.data(), l_count, iw + w.l_idx(), l_values, d, a + w.work(),
+      ldl_numeric(n, analysis.columns.col_ptr.data(), analysis.columns.row_idx.data(), col_values,
+                  l_ptr, analysis.parent.data(), l_count, iw + w.l_idx(), l_values, d, a + w.work(),
                   iw + w.pattern(), iw + w.flag(), perm, analysis.inverse.data());
   double* magnitude = a + w.work();  // the solve's work array, free until then
   std::fill_n(magnitude, n, 0.0);
