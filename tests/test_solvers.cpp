@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "ipopt_memory.h"
 #include "ipopt_timers.h"
 #include "ldl_kkt_solver.h"
 #include "mcdpr/nlp/element_component.h"
@@ -468,8 +469,8 @@ TEST(LdlKkt, DependentEqualityRowsHandTheSolveOverToMumps) {
   EXPECT_EQ(ldl.iterations, reference.iterations);
 }
 
-// Solves that share a SolverMemory analyse a pattern once and give the solves without it, bit
-// for bit; a problem of another pattern forms its own analysis.
+// Solves that share a SolverMemory analyse a pattern once (and reuse one IPOPT application) and
+// give the solves without it, bit for bit; a problem of another pattern forms its own analysis.
 TEST(LdlKkt, SolvesSharingAMemoryAnalyseAPatternOnceAndGiveTheSameResults) {
   const nlp::Problem hs71 = Hs71(25);
   const nlp::Problem linear = Linear({{{1, 1, 0}, {0, 1, 1}}, {1, 3}}, {1, 1, 1});
@@ -480,7 +481,7 @@ TEST(LdlKkt, SolvesSharingAMemoryAnalyseAPatternOnceAndGiveTheSameResults) {
   SolverOptions shared;
   shared.memory = std::make_shared<SolverMemory>();
   using Kept = std::shared_ptr<detail::LdlAnalysis>;
-  auto kept = [&] { return std::any_cast<Kept>(shared.memory->kept); };
+  auto kept = [&] { return detail::IpoptMemoryOf(shared.memory.get())->analysis; };
   auto same = [](const SolverResult& a, const SolverResult& b) {
     EXPECT_EQ(a.status, b.status);
     EXPECT_EQ(a.iterations, b.iterations);

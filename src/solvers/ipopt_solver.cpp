@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <optional>
 
+#include "ipopt_memory.h"
 #include "ipopt_timers.h"
 #include "ldl_kkt_solver.h"
 
@@ -302,7 +303,15 @@ SolverResult SolveOnce(const nlp::Problem& problem, const SolverOptions& options
     return result;
   }
   const auto start = Clock::now();
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  detail::IpoptMemory* memory = detail::IpoptMemoryOf(options.memory.get());
+  const bool reuse_app = memory != nullptr && options.print_level == 0;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  if (reuse_app && IsValid(memory->app)) {
+    app = memory->app;
+    app->Options()->clear();
+  } else {
+    app = IpoptApplicationFactory();
+  }
   const bool warm =
       options.warm_multipliers.Fit(problem.num_variables(), problem.num_constraints());
   if (const std::string bad = Configure(*app, options, warm); !bad.empty()) {
@@ -316,18 +325,15 @@ SolverResult SolveOnce(const nlp::Problem& problem, const SolverOptions& options
   Ipopt::SmartPtr<ProblemAdapter> adapter = new ProblemAdapter(problem, options, result);
   std::optional<detail::LdlSolveScope> ldl;
   if (UsesLdl(options)) ldl.emplace(BlocksOf(problem));
-  using KeptAnalysis = std::shared_ptr<detail::LdlAnalysis>;
-  if (ldl && options.memory) {
-    if (const auto* kept = std::any_cast<KeptAnalysis>(&options.memory->kept); kept && *kept)
-      ldl->Keep(*kept);
-  }
+  if (ldl && memory && memory->analysis) ldl->Keep(memory->analysis);
   // IPOPT's own linear solver when not LDL: the caller's, else its default, MUMPS.
   result.linear_solver = ldl ? "ldl" : OptionValue(options, "linear_solver").value_or("mumps");
   std::optional<detail::SilencedTimersScope> silenced;
   if (!HasOption(options, "max_cpu_time")) silenced.emplace();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(adapter);
   if (ldl) trouble = ldl->trouble();
-  if (ldl && options.memory && ldl->analysis()) options.memory->kept = ldl->analysis();
+  if (ldl && memory && ldl->analysis()) memory->analysis = ldl->analysis();
+  if (reuse_app) memory->app = app;
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
   result.message = ReturnName(status);
   if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); IsValid(stats)) {

@@ -1,0 +1,30 @@
+// What SolveWithIpopt keeps in a SolverMemory (mcdpr/nlp/solver.h) from one solve for the next.
+// Private to mcdpr::ipopt.
+#pragma once
+
+#include <IpIpoptApplication.hpp>
+#include <memory>
+
+#include "ldl_kkt_solver.h"
+#include "mcdpr/nlp/solver.h"
+
+namespace mcdpr::detail {
+
+struct IpoptMemory {
+  // The LDL analysis of the last solve's KKT pattern.
+  std::shared_ptr<LdlAnalysis> analysis;
+  // The last quiet solve's application (print_level 0: it has no journal), reused with its
+  // options cleared: building one registers every IPOPT option, about 0.2 ms a solve.
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+};
+
+// The IpoptMemory of `memory`, made when it holds none; null without a memory.
+inline IpoptMemory* IpoptMemoryOf(SolverMemory* memory) {
+  if (memory == nullptr) return nullptr;
+  using Kept = std::shared_ptr<IpoptMemory>;
+  if (auto* kept = std::any_cast<Kept>(&memory->kept); kept != nullptr && *kept) return kept->get();
+  memory->kept = std::make_shared<IpoptMemory>();
+  return std::any_cast<Kept>(memory->kept).get();
+}
+
+}  // namespace mcdpr::detail
