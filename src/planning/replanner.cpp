@@ -427,6 +427,14 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     o.hessian = options_.hessian.value_or(Hessian::kExact);
     o.extra = options_.extra;
     o.memory = solver_memory_;
+    // A warm start near the optimum (the previous replan's, or the last round's): a small barrier
+    // parameter keeps it there (ahead of the caller's options, which may override it).
+    bool warm_barrier = false;
+    auto warm_from = [&](Multipliers multipliers) {
+      o.warm_multipliers = std::move(multipliers);
+      if (!warm_barrier) o.extra.insert(o.extra.begin(), {"mu_init", "1e-4"});
+      warm_barrier = true;
+    };
     if (last_ && last_->layout.num_bases == p) {
       std::vector<bool> exact;
       const std::vector<int> map = VariableMap(last_->layout, now.layout, &exact);
@@ -448,9 +456,7 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
         if (it != last_->rows.end())
           warm.constraints[row] = last_->multipliers.constraints[it->second];
       }
-      o.warm_multipliers = std::move(warm);
-      // A warm start near the optimum: a small barrier parameter keeps it there.
-      o.extra.insert(o.extra.begin(), {"mu_init", "1e-4"});
+      warm_from(std::move(warm));
       r.warm_start = true;
     }
     if (options_.keep_going)
@@ -505,8 +511,7 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
         break;
       last_residual = residuals.any;
       std::copy(result.x.begin(), result.x.end(), x0.begin());
-      o.warm_multipliers = result.multipliers;
-      if (!r.warm_start) o.extra.insert(o.extra.begin(), {"mu_init", "1e-4"});
+      warm_from(result.multipliers);
     }
     r.status = result.status;
     r.iterations = used;
