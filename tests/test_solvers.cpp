@@ -8,6 +8,8 @@
 #include <any>
 #include <array>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <random>
@@ -558,6 +560,23 @@ TEST(SilencedTimers, AnotherThreadInsideNoScopeReadsTheSystem) {
 
 namespace mcdpr {
 namespace {
+
+// IPOPT's own options file, ipopt.opt in the working directory, does not reach mcdpr's solves:
+// the same scenario gives the same plan wherever it is run.
+TEST(IpoptOptions, AnOptionsFileInTheWorkingDirectoryIsNotRead) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "ipopt_opt_cwd";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "ipopt.opt") << "max_iter 1\n";
+  const nlp::Problem p = Hs71(25);
+  const SolverResult elsewhere = SolveWithIpopt(p, {});
+  const std::filesystem::path cwd = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  const SolverResult here = SolveWithIpopt(p, {});
+  std::filesystem::current_path(cwd);
+  ASSERT_EQ(elsewhere.status, SolverStatus::kSolved) << elsewhere.message;
+  EXPECT_EQ(here.status, SolverStatus::kSolved) << here.message;
+  EXPECT_EQ(here.iterations, elsewhere.iterations);
+}
 
 // Each value is read as the type IPOPT registered for its option.
 TEST(IpoptOptions, ValuesAreReadAsTheOptionsOwnType) {

@@ -318,7 +318,9 @@ SolverResult SolveOnce(const nlp::Problem& problem, const SolverOptions& options
     result.message = bad;
     return result;
   }
-  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+  // No options file: IPOPT's Initialize() would read ipopt.opt from the working directory, so that
+  // a file left there would change the plans; options come from SolverOptions alone.
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
     result.message = "IPOPT failed to initialise";
     return result;
   }
