@@ -260,8 +260,8 @@ void AddSimulateCommand(CLI::App& app, std::function<int()>& run) {
       ->check(kFiniteNumber)
       ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--round-iterations", o->replanner.round_iterations,
-                  "IPOPT iterations of a replan's round: its iterate is taken when it passes the "
-                  "checks, else another round follows (default 4)")
+                  "IPOPT iterations between the checks of a replan's iterate: it is taken as soon "
+                  "as it passes them, else the solve goes on (default 4)")
       ->check(kWholeNumber)
       ->check(CLI::Range(1, 100));
   cmd->add_option("--actual-obstacles", o->actual,

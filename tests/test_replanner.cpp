@@ -175,8 +175,8 @@ TEST(ClosedLoop, TheReplannedRunLetsThePersonThroughAndTheOpenLoopDoesNot) {
   int replanned = 0;
   for (const ReplanRecord& r : loop.replans) replanned += r.outcome == ReplanOutcome::kReplanned;
   EXPECT_GT(replanned, static_cast<int>(loop.replans.size()) / 2);
-  // Most replans end after their first round of iterations; the one where the person first
-  // stands in the motion's way (t = 17 s) takes more rounds and is still taken.
+  // Most replans are taken at their first check (after one round of iterations); the one where
+  // the person first stands in the motion's way (t = 17 s) takes more rounds and is still taken.
   const int round = ReplannerOptions{}.round_iterations;
   int one_round = 0;
   bool more_rounds_taken = false;

@@ -52,6 +52,8 @@ constexpr double kSolveShare = 0.9;
 // each interval at its node, so an equality row of the kinematics off by this much (m, rad, m/s
 // or m/s^2) would be a jump of that size in the commanded path.
 constexpr double kContinuityTolerance = 5e-3;
+// The solve goes on past a check only when the NLP's largest residual is at most this fraction of
+// the previous check's.
 constexpr double kRoundProgress = 0.5;
 
 // The shortest first interval of a horizon, in steps.
@@ -427,14 +429,6 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     o.hessian = options_.hessian.value_or(Hessian::kExact);
     o.extra = options_.extra;
     o.memory = solver_memory_;
-    // A warm start near the optimum (the previous replan's, or the last round's): a small barrier
-    // parameter keeps it there (ahead of the caller's options, which may override it).
-    bool warm_barrier = false;
-    auto warm_from = [&](Multipliers multipliers) {
-      o.warm_multipliers = std::move(multipliers);
-      if (!warm_barrier) o.extra.insert(o.extra.begin(), {"mu_init", "1e-4"});
-      warm_barrier = true;
-    };
     if (last_ && last_->layout.num_bases == p) {
       std::vector<bool> exact;
       const std::vector<int> map = VariableMap(last_->layout, now.layout, &exact);
@@ -456,65 +450,74 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
         if (it != last_->rows.end())
           warm.constraints[row] = last_->multipliers.constraints[it->second];
       }
-      warm_from(std::move(warm));
+      o.warm_multipliers = std::move(warm);
+      // A warm start near the optimum: a small barrier parameter keeps it there (ahead of the
+      // caller's options, which may override it).
+      o.extra.insert(o.extra.begin(), {"mu_init", "1e-4"});
       r.warm_start = true;
     }
-    if (options_.keep_going)
-      o.on_iteration = [this](const IterationInfo&) { return options_.keep_going(); };
-    // Rounds of a few iterations (a real-time iteration): a round's iterate is taken as soon as it
-    // passes the plan check; otherwise the next round goes on from it, its multipliers included,
-    // while the iteration budget and the deadline last. Most replans end after their first round.
-    SolverResult result;
-    int used = 0;
-    bool usable = false;
-    double last_residual = 0;
-    for (int rounds = 1;; ++rounds) {
-      o.max_iterations = std::min(options_.round_iterations, options_.max_iterations - used);
-      // Each round stops in time for the check of its motion to fit in the deadline too (the
-      // check takes a few milliseconds).
-      if (options_.deadline_s > 0)
-        o.time_limit_s = std::max(1e-3, kSolveShare * (options_.deadline_s - Since(begin)));
-      result = solver_(*problem, o);
-      used += result.iterations;
-      usable = !result.x.empty() &&
-               (Converged(result.status) || result.status == SolverStatus::kIterationLimit ||
-                result.status == SolverStatus::kTimeLimit);
-      if (!usable) {
-        r.reason = "the horizon solve ended " + ToString(result.status);
-        break;
-      }
-      DriveMotion candidate = motion_;
-      candidate.Override(time,
-                         DriveProfile(s.robot, DriveNodesOf(now.layout, result.x.data()),
-                                      DriveRatesOf(now.layout, result.x.data()), step_, first_dt));
-      const Residuals residuals = ResidualsAt(*problem, result.x);
-      const std::optional<std::string> broken =
-          residuals.equality > kContinuityTolerance
-              ? "the continuity of the motion between the nodes (an equality row off by " +
-                    detail::FormatNumber(residuals.equality, 3) + ")"
-              : FirstViolation(s, model_, candidate, time, horizon_end);
-      const bool late = options_.deadline_s > 0 && Since(begin) > options_.deadline_s;
-      if (!broken && !late) {
-        motion_ = std::move(candidate);
-        solved = true;
-        r.reason.clear();
-        break;
-      }
-      r.reason = broken ? "the horizon solve ended " + ToString(result.status) +
-                              " on a motion that breaks " + *broken
-                        : "the deadline passed";
-      // Another round only while they make progress: each at least halves the NLP's largest
-      // residual (a horizon that cannot be met stalls instead of spending the whole budget).
-      const bool stalled = rounds > 1 && residuals.any > kRoundProgress * last_residual;
-      if (late || stalled || result.status != SolverStatus::kIterationLimit ||
-          used >= options_.max_iterations)
-        break;
-      last_residual = residuals.any;
-      std::copy(result.x.begin(), result.x.end(), x0.begin());
-      warm_from(result.multipliers);
+    // A real-time iteration: one solve whose iterate is checked every round_iterations iterations
+    // (from the solver's iteration callback) and taken as soon as its motion is continuous and
+    // passes the plan check. The solve goes on while each check at least halves the NLP's largest
+    // residual (a horizon that cannot be met stalls instead of spending the whole budget), within
+    // max_iterations and the deadline. Most replans are taken at their first check.
+    struct Assessment {
+      std::optional<DriveMotion> motion;  // the plan revised from `time` on by the iterate
+      Residuals residuals;
+      std::optional<std::string> broken;  // what the motion breaks, if anything
+    };
+    auto assess = [&](const double* x) {
+      Assessment a;
+      a.motion = motion_;
+      a.motion->Override(time, DriveProfile(s.robot, DriveNodesOf(now.layout, x),
+                                            DriveRatesOf(now.layout, x), step_, first_dt));
+      a.residuals = ResidualsAt(*problem, std::vector<double>(x, x + problem->num_variables()));
+      a.broken = a.residuals.equality > kContinuityTolerance
+                     ? "the continuity of the motion between the nodes (an equality row off by " +
+                           detail::FormatNumber(a.residuals.equality, 3) + ")"
+                     : FirstViolation(s, model_, *a.motion, time, horizon_end);
+      return a;
+    };
+    std::optional<Assessment> last;  // of the last iterate checked
+    bool stalled = false;
+    o.max_iterations = options_.max_iterations;
+    // The solve stops in time for the check of its last iterate to fit in the deadline too (the
+    // check takes a few milliseconds).
+    if (options_.deadline_s > 0)
+      o.time_limit_s = std::max(1e-3, kSolveShare * (options_.deadline_s - Since(begin)));
+    o.on_iteration = [&](const IterationInfo& it) {
+      if (options_.keep_going && !options_.keep_going()) return false;
+      if (it.iteration == 0 || it.iteration % options_.round_iterations != 0 || it.x.empty())
+        return true;
+      const double previous = last ? last->residuals.any : -1;
+      last = assess(it.x.data());
+      if (!last->broken) return false;
+      stalled = previous >= 0 && last->residuals.any > kRoundProgress * previous;
+      return !stalled;
+    };
+    const SolverResult result = solver_(*problem, o);
+    // Stopped at a check (taken or stalled): the iterate is the last one checked.
+    const bool at_check =
+        last && result.status == SolverStatus::kInterrupted && (!last->broken || stalled);
+    const bool usable = !result.x.empty() && (at_check || Converged(result.status) ||
+                                              result.status == SolverStatus::kIterationLimit ||
+                                              result.status == SolverStatus::kTimeLimit);
+    if (usable && !at_check) last = assess(result.x.data());
+    const bool late = options_.deadline_s > 0 && Since(begin) > options_.deadline_s;
+    // A solve stopped at a check ran out of the iterations it was given to meet the check.
+    const SolverStatus status = at_check ? SolverStatus::kIterationLimit : result.status;
+    if (!usable) {
+      r.reason = "the horizon solve ended " + ToString(result.status);
+    } else if (last->broken || late) {
+      r.reason = last->broken ? "the horizon solve ended " + ToString(status) +
+                                    " on a motion that breaks " + *last->broken
+                              : "the deadline passed";
+    } else {
+      motion_ = *std::move(last->motion);
+      solved = true;
     }
-    r.status = result.status;
-    r.iterations = used;
+    r.status = status;
+    r.iterations = result.iterations;
     r.objective = result.objective;
     if (usable) {
       // An unconverged solve still starts the next one nearer its answer than the last taken.

@@ -77,6 +77,9 @@ class ProblemAdapter : public Ipopt::TNLP {
       return true;
     }
     problem_.JacobianValues(std::span(x, n), std::span(values, nnz));
+    // IPOPT evaluates the Jacobian at each accepted iterate (and there only) before it reports the
+    // iteration: the point the iteration callback hands on.
+    iterate_.assign(x, x + n);
     return AllFinite(values, nnz);
   }
 
@@ -100,7 +103,7 @@ class ProblemAdapter : public Ipopt::TNLP {
       return false;
     }
     if (options_.on_iteration &&
-        !options_.on_iteration(IterationInfo{iter, obj_value, inf_pr, inf_du, elapsed})) {
+        !options_.on_iteration(IterationInfo{iter, obj_value, inf_pr, inf_du, elapsed, iterate_})) {
       interrupted_ = true;
       return false;
     }
@@ -136,6 +139,7 @@ class ProblemAdapter : public Ipopt::TNLP {
   Clock::time_point start_;
   bool timed_out_ = false;
   bool interrupted_ = false;
+  std::vector<double> iterate_;  // the last point the Jacobian was evaluated at
 };
 
 std::string ReturnName(Ipopt::ApplicationReturnStatus s) {

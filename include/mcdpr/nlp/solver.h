@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +21,8 @@ struct IterationInfo {
   double primal_infeasibility = 0;  // max constraint violation of the iterate
   double dual_infeasibility = 0;
   double elapsed_s = 0;
+  // The iterate (IPOPT's accepted point of this iteration; empty where the solver has none).
+  std::span<const double> x;
 };
 
 // How the solver obtains the Lagrangian's Hessian.

@@ -6,8 +6,8 @@
 // included: the motion stays C1 in the wheel speeds and C2 in the platform), its last is the
 // current motion's state at the horizon's end (the rest of the task then goes on as planned), or
 // the task's end at rest. Each solve is warm-started from the previous one shifted by the period,
-// its multipliers included, runs in rounds of a few IPOPT iterations (a round's iterate is taken
-// as soon as its motion is continuous and passes the plan check) and within a wall-clock deadline.
+// its multipliers included, has its iterate checked every few IPOPT iterations (taken as soon as
+// its motion is continuous and passes the plan check) and runs within a wall-clock deadline.
 //
 // When the solve gives no motion that passes the plan check in time, the replanner falls back:
 //   1. to the current motion, if it still keeps clear of the predicted obstacles (and every
@@ -48,11 +48,11 @@ struct ReplannerOptions {
   // Wall-clock budget of one replan, s (0: none, and the closed loop is then deterministic).
   // Below the period, so that a replan is done before the next one is due.
   double deadline_s = 0.4;
-  // IPOPT iterations of one replan, in rounds of `round_iterations` warm-started from each other:
-  // a round's iterate is taken as soon as it passes the plan check, unconverged or not (a
-  // real-time iteration), so that most replans take one round and a hard one (an obstacle just
-  // seen in the way) takes more within max_iterations and the deadline. docs/replanning.md has
-  // the measurements behind 4.
+  // IPOPT iterations of one replan: its iterate is checked every `round_iterations` iterations
+  // (a round) and taken as soon as it passes the plan check, unconverged or not (a real-time
+  // iteration), so that most replans take one round and a hard one (an obstacle just seen in the
+  // way) takes more within max_iterations and the deadline. docs/replanning.md has the
+  // measurements behind 4.
   int round_iterations = 4;
   int max_iterations = 100;
   // IPOPT tol of the horizon solve: its cost is the distance to the plan, whose optimality
@@ -115,8 +115,8 @@ class Replanner {
   WrenchModel model_;
   std::shared_ptr<const StaticKeepOut> keep_out_;  // the tables' and obstacles', built once
   NlpSolver solver_;
-  // The horizon solves' structure repeats from one replan to the next (and between the rounds of
-  // one): the solver analyses it once.
+  // The horizon solves' structure repeats from one replan to the next: the solver analyses it
+  // once.
   std::shared_ptr<SolverMemory> solver_memory_ = std::make_shared<SolverMemory>();
   ReplannerOptions options_;
   DriveMotion motion_;
