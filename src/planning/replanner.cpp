@@ -504,7 +504,8 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
                                               result.status == SolverStatus::kTimeLimit);
     if (usable && !at_check) last = assess(result.x.data());
     const bool late = options_.deadline_s > 0 && Since(begin) > options_.deadline_s;
-    // A solve stopped at a check ran out of the iterations it was given to meet the check.
+    // A solve stopped at a check is recorded as a real-time iteration ends: at its iteration
+    // limit.
     const SolverStatus status = at_check ? SolverStatus::kIterationLimit : result.status;
     if (!usable) {
       r.reason = "the horizon solve ended " + ToString(result.status);
