@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "../common/buckets.h"
 #include "mcdpr/common/throw.h"
 
 namespace mcdpr::nlp {
@@ -192,14 +193,11 @@ void Problem::BuildHessianMap() const {
   // bucketed by row, then sorted by column within a row (a map of every entry costs more than
   // the rest of building a replan's NLP).
   const int n = num_variables();
-  std::vector<int> start(n + 1, 0);
-  for (int k = 0; k < total; ++k) ++start[rows[k] + 1];
-  for (int r = 0; r < n; ++r) start[r + 1] += start[r];
-  std::vector<int> by_row(total), cursor(start.begin(), start.end() - 1);
-  for (int k = 0; k < total; ++k) by_row[cursor[rows[k]]++] = k;
+  detail::Buckets by_row = detail::BucketBy(rows, n);
   std::vector<int> first(total);  // the first entry at the same (row, col)
   for (int r = 0; r < n; ++r) {
-    const auto begin = by_row.begin() + start[r], end = by_row.begin() + start[r + 1];
+    const auto begin = by_row.order.begin() + by_row.start[r];
+    const auto end = by_row.order.begin() + by_row.start[r + 1];
     std::sort(begin, end,
               [&](int a, int b) { return std::pair(cols[a], a) < std::pair(cols[b], b); });
     for (auto it = begin; it != end; ++it)

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "../common/buckets.h"
 #include "../common/format.h"
 #include "mcdpr/common/throw.h"
 #include "mcdpr/model/geometry.h"
@@ -69,12 +70,14 @@ std::vector<std::uint64_t> RowKeys(const nlp::Problem& problem, const std::vecto
   const int m = problem.num_constraints(), nnz = problem.JacobianNonzeros();
   std::vector<int> rows(nnz), cols(nnz);
   problem.JacobianStructure(rows, cols);
-  // Each row's variables, contiguous (bucketed by row).
-  std::vector<int> start(m + 1, 0);
-  for (int k = 0; k < nnz; ++k) ++start[rows[k] + 1];
-  for (int r = 0; r < m; ++r) start[r + 1] += start[r];
-  std::vector<int> vars(nnz), cursor(start.begin(), start.end() - 1);
-  for (int k = 0; k < nnz; ++k) vars[cursor[rows[k]]++] = to_old ? (*to_old)[cols[k]] : cols[k];
+  // Each row's variables, contiguous: row r's are vars[start[r], start[r + 1]).
+  const detail::Buckets by_row = detail::BucketBy(rows, m);
+  const std::vector<int>& start = by_row.start;
+  std::vector<int> vars(nnz);
+  for (int p = 0; p < nnz; ++p) {
+    const int col = cols[by_row.order[p]];
+    vars[p] = to_old ? (*to_old)[col] : col;
+  }
   std::vector<std::uint64_t> keys(m);
   std::unordered_map<std::uint64_t, int> seen;
   seen.reserve(m);
@@ -150,7 +153,7 @@ std::vector<int> VariableMap(const DriveLayout& old_l, const DriveLayout& new_l,
 struct Residuals {
   double equality = 0, any = 0;
 };
-Residuals ResidualsAt(const nlp::Problem& problem, const std::vector<double>& x) {
+Residuals ResidualsAt(const nlp::Problem& problem, std::span<const double> x) {
   const int m = problem.num_constraints();
   std::vector<double> g(m), lower(m), upper(m);
   problem.Constraints(x, g);
@@ -471,7 +474,7 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
       a.motion = motion_;
       a.motion->Override(time, DriveProfile(s.robot, DriveNodesOf(now.layout, x),
                                             DriveRatesOf(now.layout, x), step_, first_dt));
-      a.residuals = ResidualsAt(*problem, std::vector<double>(x, x + problem->num_variables()));
+      a.residuals = ResidualsAt(*problem, std::span(x, problem->num_variables()));
       a.broken = a.residuals.equality > kContinuityTolerance
                      ? "the continuity of the motion between the nodes (an equality row off by " +
                            detail::FormatNumber(a.residuals.equality, 3) + ")"

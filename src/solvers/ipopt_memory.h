@@ -22,9 +22,10 @@ struct IpoptMemory {
 inline IpoptMemory* IpoptMemoryOf(SolverMemory* memory) {
   if (memory == nullptr) return nullptr;
   using Kept = std::shared_ptr<IpoptMemory>;
-  if (auto* kept = std::any_cast<Kept>(&memory->kept); kept != nullptr && *kept) return kept->get();
-  memory->kept = std::make_shared<IpoptMemory>();
-  return std::any_cast<Kept>(memory->kept).get();
+  auto* kept = std::any_cast<Kept>(&memory->kept);
+  if (kept == nullptr || !*kept)
+    kept = &memory->kept.emplace<Kept>(std::make_shared<IpoptMemory>());
+  return kept->get();
 }
 
 }  // namespace mcdpr::detail

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/buckets.h"
 #include "../common/format.h"
 
 extern "C" {
@@ -130,18 +131,15 @@ bool ConstrainedOrder(int n, const std::vector<int>& col_ptr, const std::vector<
     if (i < primal && partner[i] != kNone) node[partner[i]] = node[i];
   }
   // Its adjacency in compressed columns, each column sorted and without repeats.
-  std::vector<int> ptr(count + 1, 0), node_sets(count);
-  for (int i = 0; i < n; ++i) {
-    for (int q = col_ptr[i]; q < col_ptr[i + 1]; ++q)
-      ptr[node[i] + 1] += node[row_idx[q]] != node[i];
-  }
-  for (int c = 0; c < count; ++c) ptr[c + 1] += ptr[c];
-  std::vector<int> idx(ptr[count]), cursor(ptr.begin(), ptr.end() - 1);
+  std::vector<int> from, to;  // the graph's edges, before grouping
   for (int i = 0; i < n; ++i) {
     for (int q = col_ptr[i]; q < col_ptr[i + 1]; ++q) {
-      if (node[row_idx[q]] != node[i]) idx[cursor[node[i]]++] = node[row_idx[q]];
+      if (node[row_idx[q]] != node[i]) from.push_back(node[i]), to.push_back(node[row_idx[q]]);
     }
   }
+  const Buckets by_node = BucketBy(from, count);
+  std::vector<int> ptr = by_node.start, idx(to.size()), node_sets(count);
+  for (std::size_t p = 0; p < idx.size(); ++p) idx[p] = to[by_node.order[p]];
   int kept = 0;
   for (int c = 0; c < count; ++c) {
     const auto begin = idx.begin() + ptr[c], end = idx.begin() + ptr[c + 1];
