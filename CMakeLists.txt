@@ -117,6 +117,7 @@ find_path(SUITESPARSE_INCLUDE_DIR suitesparse/ldl.h REQUIRED)
 find_library(LDL_LIBRARY ldl REQUIRED)
 find_library(CAMD_LIBRARY camd REQUIRED)
 add_library(mcdpr_ipopt src/solvers/ipopt_solver.cpp src/solvers/ldl_kkt_solver.cpp
+  src/solvers/supernodal_ldl.cpp
   src/solvers/ipopt_timers.cpp)
 add_library(mcdpr::ipopt ALIAS mcdpr_ipopt)
 set_target_properties(mcdpr_ipopt PROPERTIES EXPORT_NAME ipopt)

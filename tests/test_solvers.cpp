@@ -1,16 +1,19 @@
 // The IPOPT adapter's own parts: the LDL' factorization behind IPOPT's MA27 interface
-// (src/solvers/ldl_kkt_solver.h) and the silenced getrusage timers (src/solvers/ipopt_timers.h).
+// (src/solvers/ldl_kkt_solver.h, supernodal_ldl.h) and the silenced getrusage timers
+// (src/solvers/ipopt_timers.h).
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
 #include <Eigen/Dense>
 #include <IpUtils.hpp>
+#include <algorithm>
 #include <any>
 #include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <numeric>
 #include <optional>
 #include <random>
 #include <thread>
@@ -21,6 +24,7 @@
 #include "ldl_kkt_solver.h"
 #include "mcdpr/nlp/element_component.h"
 #include "mcdpr/solvers/ipopt_solver.h"
+#include "supernodal_ldl.h"
 
 // IPOPT's HSL loader forwards these to the functions an LdlAsMa27 registers.
 extern "C" {
@@ -191,6 +195,105 @@ double Residual(const Kkt& kkt, const Ma27Run& run, const Eigen::VectorXd& rhs) 
 int NegativeEigenvalues(const Eigen::MatrixXd& m) {
   const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues();
   return static_cast<int>((ev.array() < 0).count());
+}
+
+// The supernodal factorization alone, on matrices with a dense part large enough for supernodes
+// wider than a panel block and for updates done as matrix products: L D L' = P A P' for random
+// orderings.
+struct Factored {
+  detail::SupernodalLdl structure;
+  std::vector<double> panels, d;
+  int rank;
+};
+
+Factored FactorDense(const Eigen::MatrixXd& a, const std::vector<int>& perm) {
+  const int n = static_cast<int>(a.rows());
+  std::vector<int> col_ptr{0}, row_idx;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      if (a(i, j) != 0 || i == j) row_idx.push_back(i);
+    }
+    col_ptr.push_back(static_cast<int>(row_idx.size()));
+  }
+  detail::SupernodalLdl structure(n, col_ptr.data(), row_idx.data(), perm.data());
+  std::vector<double> panels(structure.factor_size(), 0.0), d(n);
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) {
+      if (a(i, j) == 0 && i != j) continue;
+      // An entry in two parts, as IPOPT may pass it.
+      panels[structure.Slot(i, j)] += 0.25 * a(i, j);
+      panels[structure.Slot(j, i)] += 0.75 * a(i, j);
+    }
+  }
+  std::vector<double> scratch(structure.scratch_size());
+  std::vector<int> int_scratch(structure.int_scratch_size());
+  const int rank = structure.Factor(panels.data(), d.data(), scratch.data(), int_scratch.data());
+  return {std::move(structure), std::move(panels), std::move(d), rank};
+}
+
+Eigen::MatrixXd UnitLower(const Factored& f, int columns) {
+  Eigen::MatrixXd l = Eigen::MatrixXd::Identity(f.structure.n(), f.structure.n());
+  f.structure.ForEachBelowDiagonal(f.panels.data(), columns,
+                                   [&](int row, int column, double v) { l(row, column) = v; });
+  return l;
+}
+
+TEST(SupernodalLdl, FactorsAndSolvesWithWideSupernodesInAnyOrder) {
+  constexpr int n = 160, dense = 90;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1, 1);
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+    for (int j = 0; j < n; ++j) {
+      for (int i = j + 1; i < n; ++i) {
+        if ((i >= n - dense && j >= n - dense) || u(rng) > 0.94) a(i, j) = a(j, i) = u(rng);
+      }
+    }
+    // Diagonally dominant rows of either sign: every order has nonzero pivots.
+    for (int i = 0; i < n; ++i) a(i, i) = (u(rng) < 0 ? -1 : 1) * (1 + a.row(i).cwiseAbs().sum());
+    std::vector<int> perm(n);
+    std::iota(perm.begin(), perm.end(), 0);
+    if (seed > 1) std::shuffle(perm.begin(), perm.end(), rng);
+    const Factored f = FactorDense(a, perm);
+    ASSERT_EQ(f.rank, n);
+    int widest = 0;
+    for (int s = 0; s < f.structure.supernodes(); ++s)
+      widest = std::max(widest, f.structure.columns(s));
+    EXPECT_GT(widest, 32) << "seed " << seed;  // wider than a panel block
+    Eigen::MatrixXd pap(n, n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) pap(i, j) = a(perm[i], perm[j]);
+    }
+    const Eigen::MatrixXd l = UnitLower(f, n);
+    const Eigen::VectorXd d = Eigen::Map<const Eigen::VectorXd>(f.d.data(), n);
+    EXPECT_LT((l * d.asDiagonal() * l.transpose() - pap).norm(), 1e-12 * pap.norm());
+    Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1, 2), x(n), permuted(n);
+    for (int k = 0; k < n; ++k) permuted[k] = b[perm[k]];
+    std::vector<double> work(n);
+    f.structure.Solve(f.panels.data(), f.d.data(), permuted.data(), work.data());
+    for (int k = 0; k < n; ++k) x[perm[k]] = permuted[k];
+    EXPECT_LT((a * x - b).norm(), 1e-12 * (1 + x.norm()));
+  }
+}
+
+// A = L0 D0 L0' in small integers, so that elimination is exact: the factorization stops at the
+// zero pivot D0[k] inside a wide supernode, with the columns before it those of L0.
+TEST(SupernodalLdl, StopsAtAZeroPivotWithTheColumnsBeforeItComplete) {
+  constexpr int n = 80, k = 40;
+  std::mt19937 rng(7);
+  Eigen::MatrixXd l0 = Eigen::MatrixXd::Identity(n, n);
+  Eigen::VectorXd d0(n);
+  for (int j = 0; j < n; ++j) {
+    d0[j] = j == k ? 0.0 : (rng() % 2 ? 1.0 : -1.0);
+    for (int i = j + 1; i < n; ++i) l0(i, j) = static_cast<double>(static_cast<int>(rng() % 3) - 1);
+  }
+  const Eigen::MatrixXd a = l0 * d0.asDiagonal() * l0.transpose();
+  std::vector<int> perm(n);
+  std::iota(perm.begin(), perm.end(), 0);
+  const Factored f = FactorDense(a, perm);
+  EXPECT_EQ(f.rank, k);
+  EXPECT_EQ(UnitLower(f, k).leftCols(k), l0.leftCols(k));
+  for (int j = 0; j < k; ++j) EXPECT_EQ(f.d[j], d0[j]);
 }
 
 TEST(LdlKkt, SolvesIpoptsAugmentedSystemsAndCountsTheirNegativeEigenvalues) {

@@ -133,6 +133,47 @@ struct TippingElement {
     out[0] = model.edges[o].gravity_moment +
              TippingCableCoefficient(model, model.edges[o], u, facing) * v[5];
   }
+  // The row is a + b(u, theta) tau with u the cable's direction (of the platform's and the base's
+  // 5 variables), linear in tau: its Hessian is tau d2 b plus the cross terms of tau with db.
+  // b is differentiated on those 5 alone (ad::Jet2<5>, where ad::Jet2<7> of Evaluate carries all 7
+  // through every operation), and in theta by its closed form: b = -u_z d + h (e_x u_y - e_y u_x)
+  // with e the edge turned by theta, so b_theta = -h (e_x u_x + e_y u_y) and
+  // b_theta,theta = -(b + u_z d).
+  void WeightedHessian(int e, const double* v, const double* w,
+                       Eigen::Matrix<double, kVars, kVars>* hessian) const {
+    using J5 = ad::Jet2<5>;
+    const auto [j, o] = Which(e);
+    const TippingModel& model = tipping[j];
+    const TippingEdge& edge = model.edges[o];
+    const ad::V3<J5> u =
+        MakeCable(ad::V3<J5>(J5::Variable(v[0], 0), J5::Variable(v[1], 1), J5::Variable(v[2], 2)),
+                  J5::Variable(v[3], 3), J5::Variable(v[4], 4), model.exit_height)
+            .u;
+    HeadingDirection<J5> facing;
+    if constexpr (L::kHeadingVariables) {
+      facing = {J5(std::cos(v[6])), J5(std::sin(v[6]))};
+    } else {
+      facing = {J5(heading[j].c), J5(heading[j].s)};
+    }
+    const J5 b = TippingCableCoefficient(model, edge, u, facing);
+    const double tau = v[5];
+    hessian->setZero();
+    for (int r = 0; r < 5; ++r) {
+      for (int c = 0; c <= r; ++c)
+        (*hessian)(r, c) = (*hessian)(c, r) = w[0] * tau * b.Hessian(r, c);
+      (*hessian)(5, r) = (*hessian)(r, 5) = w[0] * b.g[r];
+    }
+    // A worst-case coefficient does not depend on the heading.
+    if constexpr (L::kHeadingVariables) {
+      if (model.heading == TippingHeading::kWorstCase) return;
+      const double ex = facing.c.a * edge.direction.x() - facing.s.a * edge.direction.y();
+      const double ey = facing.s.a * edge.direction.x() + facing.c.a * edge.direction.y();
+      const J5 b_theta = (u.x * ex + u.y * ey) * (-model.exit_height);
+      for (int r = 0; r < 5; ++r) (*hessian)(6, r) = (*hessian)(r, 6) = w[0] * tau * b_theta.g[r];
+      (*hessian)(6, 5) = (*hessian)(5, 6) = w[0] * b_theta.a;
+      (*hessian)(6, 6) = -w[0] * tau * (b.a + u.z.a * edge.inner_distance);
+    }
+  }
   std::string Label(int e, int) const {
     return layout.PointName(Point(e)) + ": base " + std::to_string(Which(e).first + 1) +
            " tipping about edge " + std::to_string(Which(e).second + 1);

@@ -14,10 +14,10 @@
 
 #include "../common/buckets.h"
 #include "../common/format.h"
+#include "supernodal_ldl.h"
 
 extern "C" {
 #include <suitesparse/camd.h>
-#include <suitesparse/ldl.h>
 }
 
 namespace mcdpr::detail {
@@ -45,22 +45,21 @@ constexpr double kCancellation = 4 * DBL_EPSILON;
 // Where the factorization keeps the arrays its solves read (and its work arrays) inside the two
 // workspaces IPOPT owns (IW: integers, A: reals). A[0, nz) holds IPOPT's values.
 struct Workspace {
-  long n, nz, lnz;
+  long n, nz, factor, scratch, int_scratch;
+  explicit Workspace(const SupernodalLdl& l, long nz_in)
+      : n(l.n()),
+        nz(nz_in),
+        factor(l.factor_size()),
+        scratch(l.scratch_size()),
+        int_scratch(l.int_scratch_size()) {}
   // integers
-  static constexpr long kHeader = 2;  // nz, lnz
-  long perm() const { return kHeader; }
-  long l_ptr() const { return perm() + n; }
-  long l_count() const { return l_ptr() + n + 1; }
-  long flag() const { return l_count() + n; }
-  long pattern() const { return flag() + n; }
-  long l_idx() const { return pattern() + n; }
-  long ints() const { return l_idx() + lnz; }
+  static constexpr long kHeader = 1;
+  long ints() const { return kHeader + int_scratch; }
   // reals
-  long values() const { return nz; }  // both triangles, in the analysis' compressed columns
-  long l_values() const { return values() + 2 * nz; }
-  long diagonal() const { return l_values() + lnz; }
+  long panels() const { return nz; }
+  long diagonal() const { return panels() + factor; }
   long work() const { return diagonal() + n; }
-  long reals() const { return work() + n; }
+  long reals() const { return work() + scratch; }
 };
 
 // Membership of each row in the constrained ordering: 0 slacks, 1 free variables and inequality
@@ -168,11 +167,10 @@ bool ConstrainedOrder(int n, const std::vector<int>& col_ptr, const std::vector<
   return k == n;
 }
 
-// Both triangles of the symmetric matrix given by its (1-based) triplets, in compressed columns;
-// slot[2k] is where triplet k goes, slot[2k + 1] where its transpose goes (-1 on the diagonal).
-// Duplicates stay (LDL sums them).
+// Both triangles of the symmetric pattern given by its (1-based) triplets, in compressed columns.
+// Duplicates stay.
 struct Columns {
-  std::vector<int> col_ptr, row_idx, slot;
+  std::vector<int> col_ptr, row_idx;
 };
 
 Columns FullColumns(int n, int nz, const ipfint* irn, const ipfint* icn) {
@@ -185,11 +183,10 @@ Columns FullColumns(int n, int nz, const ipfint* irn, const ipfint* icn) {
   for (int j = 0; j < n; ++j) c.col_ptr[j + 1] += c.col_ptr[j];
   std::vector<int> cursor(c.col_ptr.begin(), c.col_ptr.end() - 1);
   c.row_idx.resize(c.col_ptr[n]);
-  c.slot.assign(2 * static_cast<std::size_t>(nz), -1);
   for (int k = 0; k < nz; ++k) {
     const int i = irn[k] - 1, j = icn[k] - 1;
-    c.row_idx[c.slot[2 * k] = cursor[j]++] = i;
-    if (i != j) c.row_idx[c.slot[2 * k + 1] = cursor[i]++] = j;
+    c.row_idx[cursor[j]++] = i;
+    if (i != j) c.row_idx[cursor[i]++] = j;
   }
   return c;
 }
@@ -204,32 +201,25 @@ bool IndicesValid(int n, int nz, const ipfint* irn, const ipfint* icn) {
 }  // namespace
 
 // What a factorization needs of the pattern alone, the same for every system of one solve
-// (IPOPT's pattern and the analysis' ordering do not change): the triplets' places in compressed
-// columns and LDL's symbolic factorization. Formed by the analysis; a factorization forms it
+// (IPOPT's pattern and the analysis' ordering do not change): the supernodal structure of L and
+// where each of IPOPT's triplets goes in it. Formed by the analysis; a factorization forms it
 // again only when IPOPT hands it another pattern or ordering.
 struct LdlAnalysis {
   KktBlocks blocks;                 // the NLP's blocks, which the ordering depends on too
   std::vector<int> irn, icn, perm;  // the pattern and ordering it is for
-  Columns columns;
-  std::vector<int> l_ptr, parent, l_count, inverse;
+  SupernodalLdl factor;
+  std::vector<long> slot;  // triplet k adds into the panels at slot[k]
 
   // `full`: FullColumns of the triplets.
   LdlAnalysis(const KktBlocks& blocks_in, int n, int nz, const ipfint* irn_in, const ipfint* icn_in,
-              const int* perm_in, Columns full)
+              const int* perm_in, const Columns& full)
       : blocks(blocks_in),
         irn(irn_in, irn_in + nz),
         icn(icn_in, icn_in + nz),
         perm(perm_in, perm_in + n),
-        columns(std::move(full)),
-        l_ptr(n + 1),
-        parent(n),
-        l_count(n),
-        inverse(n) {
-    std::vector<int>& col_ptr = columns.col_ptr;
-    std::vector<int>& row_idx = columns.row_idx;
-    std::vector<int> flag(n);
-    ldl_symbolic(n, col_ptr.data(), row_idx.data(), l_ptr.data(), parent.data(), l_count.data(),
-                 flag.data(), perm.data(), inverse.data());
+        factor(n, full.col_ptr.data(), full.row_idx.data(), perm.data()),
+        slot(nz) {
+    for (int k = 0; k < nz; ++k) slot[k] = factor.Slot(irn[k] - 1, icn[k] - 1);
   }
   // Whether it is the analysis of this pattern (and, given, this ordering).
   bool For(const KktBlocks& blocks_in, int n, int nz, const ipfint* irn_in, const ipfint* icn_in,
@@ -241,7 +231,6 @@ struct LdlAnalysis {
            std::equal(icn.begin(), icn.end(), icn_in) &&
            (perm_in == nullptr || std::equal(perm.begin(), perm.end(), perm_in));
   }
-  long lnz() const { return l_ptr.back(); }
 };
 
 namespace {
@@ -273,9 +262,9 @@ void Ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*
     if (sets.empty()) return fail(kBadOrder);
     if (!ConstrainedOrder(n, full.col_ptr, full.row_idx, sets, ikeep)) return fail(kBadOrder);
     analysis = &t_scope->Keep(
-        std::make_shared<LdlAnalysis>(t_scope->blocks(), n, nz, irn, icn, ikeep, std::move(full)));
+        std::make_shared<LdlAnalysis>(t_scope->blocks(), n, nz, irn, icn, ikeep, full));
   }
-  const Workspace w{n, nz, analysis->lnz()};
+  const Workspace w(analysis->factor, nz);
   if (w.ints() > INT_MAX || w.reals() > INT_MAX) return fail(kBadEntries);
   info[4] = static_cast<int>(w.reals());
   info[5] = static_cast<int>(w.ints());
@@ -284,14 +273,13 @@ void Ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*
 
 // Why the factorization P A P' = L D L' cannot be trusted, or empty. `magnitude` holds |a_kk| of
 // P A P' and becomes the size of the terms each pivot is the sum of: d_k = a_kk - sum_j L_kj^2 d_j.
-// `l_count`: the entries of each column of L computed so far (rows up to `rank` are complete).
-std::optional<std::string> Unsound(int n, int rank, const int* l_ptr, const int* l_count,
-                                   const int* l_idx, const double* l_values, const double* d,
-                                   double* magnitude) {
-  for (int j = 0; j < rank; ++j) {
-    for (int q = l_ptr[j]; q < l_ptr[j] + l_count[j]; ++q)
-      magnitude[l_idx[q]] += l_values[q] * l_values[q] * std::abs(d[j]);
-  }
+// The columns of L before `rank` are complete.
+std::optional<std::string> Unsound(const SupernodalLdl& factor, const double* panels, int rank,
+                                   const double* d, double* magnitude) {
+  const int n = factor.n();
+  factor.ForEachBelowDiagonal(panels, rank, [&](int row, int column, double l) {
+    magnitude[row] += l * l * std::abs(d[column]);
+  });
   for (int k = 0; k < std::min(rank + 1, n); ++k) {
     const double pivot = k < rank ? d[k] : 0.0;
     if (!std::isfinite(pivot) || !std::isfinite(magnitude[k]))
@@ -329,37 +317,26 @@ void Ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double*
           ? *t_scope->analysis()
           : t_scope->Keep(std::make_shared<LdlAnalysis>(t_scope->blocks(), n, nz, irn, icn, ikeep,
                                                         FullColumns(n, nz, irn, icn)));
-  const Workspace w{n, nz, analysis.lnz()};
+  const SupernodalLdl& factor = analysis.factor;
+  const Workspace w(factor, nz);
   // Whether the workspaces hold it; else MA27's request for more (IPOPT grows them and calls
   // again).
   if (*liw < w.ints()) info[0] = kIntsTooSmall, info[1] = static_cast<int>(w.ints());
   if (*la < w.reals()) info[0] = kRealsTooSmall, info[1] = static_cast<int>(w.reals());
   if (info[0] != 0) return;
   iw[0] = nz;
-  iw[1] = static_cast<int>(w.lnz);
-  int* perm = iw + w.perm();
-  int* l_ptr = iw + w.l_ptr();
-  int* l_count = iw + w.l_count();
-  std::copy(analysis.perm.begin(), analysis.perm.end(), perm);
-  std::copy(analysis.l_ptr.begin(), analysis.l_ptr.end(), l_ptr);
-  double* col_values = a + w.values();
-  for (int k = 0; k < nz; ++k) {
-    col_values[analysis.columns.slot[2 * k]] = a[k];
-    if (analysis.columns.slot[2 * k + 1] >= 0) col_values[analysis.columns.slot[2 * k + 1]] = a[k];
-  }
+  double* panels = a + w.panels();
+  std::fill_n(panels, w.factor, 0.0);
+  for (int k = 0; k < nz; ++k) panels[analysis.slot[k]] += a[k];
   double* d = a + w.diagonal();
-  double* l_values = a + w.l_values();
-  const int rank =
-      ldl_numeric(n, analysis.columns.col_ptr.data(), analysis.columns.row_idx.data(), col_values,
-                  l_ptr, analysis.parent.data(), l_count, iw + w.l_idx(), l_values, d, a + w.work(),
-                  iw + w.pattern(), iw + w.flag(), perm, analysis.inverse.data());
-  double* magnitude = a + w.work();  // the solve's work array, free until then
+  const int rank = factor.Factor(panels, d, a + w.work(), iw + Workspace::kHeader);
+  double* magnitude = a + w.work();  // the factorization's work array, free again
   std::fill_n(magnitude, n, 0.0);
   for (int k = 0; k < nz; ++k) {
-    if (irn[k] == icn[k]) magnitude[analysis.inverse[irn[k] - 1]] += a[k];
+    if (irn[k] == icn[k]) magnitude[factor.inverse()[irn[k] - 1]] += a[k];
   }
   for (int k = 0; k < n; ++k) magnitude[k] = std::abs(magnitude[k]);
-  if (auto why = Unsound(n, rank, l_ptr, l_count, iw + w.l_idx(), l_values, d, magnitude)) {
+  if (auto why = Unsound(factor, panels, rank, d, magnitude)) {
     t_scope->Refuse(*std::move(why));
     info[0] = kHandOver;
     return;
@@ -367,26 +344,24 @@ void Ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double*
   int negative = 0;
   for (int k = 0; k < rank; ++k) negative += d[k] < 0;
   info[14] = negative;
-  info[8] = static_cast<int>(w.lnz + n);
+  info[8] = static_cast<int>(std::min<long>(w.factor, INT_MAX));
   info[9] = static_cast<int>(w.ints());
   if (rank < n) info[0] = kSingular, info[1] = rank;
   *maxfrt = n;  // IPOPT hands the solve a work array of this length
 }
 
-// Solve with the factors in place of the right-hand side.
+// Solve with the factors in place of the right-hand side. The factors are those of the last
+// factorization, whose analysis the solve's scope holds.
 void Ma27cd(ipfint* N, double* a, ipfint*, ipfint* iw, ipfint*, double* work, ipfint*, double* rhs,
             ipfint*, ipfint*, ipfint*, double*) {
   const int n = *N;
-  const Workspace w{n, iw[0], iw[1]};
-  int* perm = iw + w.perm();
-  int* l_ptr = iw + w.l_ptr();
-  int* l_idx = iw + w.l_idx();
-  double* l_values = a + w.l_values();
-  ldl_perm(n, work, rhs, perm);
-  ldl_lsolve(n, work, l_ptr, l_idx, l_values);
-  ldl_dsolve(n, work, a + w.diagonal());
-  ldl_ltsolve(n, work, l_ptr, l_idx, l_values);
-  ldl_permt(n, rhs, work, perm);
+  const LdlAnalysis* analysis = t_scope != nullptr ? t_scope->analysis().get() : nullptr;
+  if (analysis == nullptr || analysis->factor.n() != n) return;  // no factorization to use
+  const Workspace w(analysis->factor, iw[0]);
+  const std::vector<int>& perm = analysis->perm;
+  for (int k = 0; k < n; ++k) work[k] = rhs[perm[k]];
+  analysis->factor.Solve(a + w.panels(), a + w.diagonal(), work, a + w.work());
+  for (int k = 0; k < n; ++k) rhs[perm[k]] = work[k];
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
-// A sparse LDL^T factorization of IPOPT's KKT systems (SuiteSparse's LDL with a CAMD ordering),
+// A sparse LDL^T factorization of IPOPT's KKT systems (a CAMD ordering, SuiteSparse LDL's
+// symbolic factorization, and the supernodal numerical factorization of supernodal_ldl.h),
 // offered to IPOPT through the MA27 entry points of its HSL loader. Private to mcdpr::ipopt.
 //
 // Why: Debian's IPOPT 3.11 ships MUMPS as its only linear solver, and MUMPS spends about 4 ms of
 // bookkeeping per factorization of the planner's 5600-row KKT systems, whose factor holds fewer
-// than 40 000 numbers; LDL factors them in about 0.4 ms (docs/benchmarks.md).
+// than 40 000 numbers; they are factored here in under 0.4 ms (docs/benchmarks.md).
 //
 // How it stays stable without pivoting: IPOPT's augmented system has the blocks
 // [x | s | y_c | y_d] (free variables, slacks of the inequality rows, equality rows, inequality
