@@ -442,13 +442,13 @@ struct WrenchMarginElement {
   // W+ d2 plus + W- d2 minus + sum_axis C_axis d2 n_axis (W+-: the weights of the facet's rows of
   // each sign, C the vertices weighted by their rows). Each piece is differentiated on the few
   // variables it depends on: a cable's direction on the platform's and its base's 5, a facet's
-  // normal on 7, a cable's share of the support on 10, where ad::Jet2<K> of Evaluate carries all
-  // K = 3 + 3M + 1 through every operation (six times the work for four cables).
+  // normal on 7 (ad::Jet2), a cable's share of the support on 10 by the chain rule through the
+  // scalar n.u_l, where ad::Jet2<K> of Evaluate carries all K = 3 + 3M + 1 through every
+  // operation.
   void WeightedHessian(int, const double* v, const double* w,
                        Eigen::Matrix<double, kVars, kVars>* hessian) const {
     using J5 = ad::Jet2<5>;
     using J7 = ad::Jet2<7>;
-    using J10 = ad::Jet2<10>;
     auto base_x = [](int j) { return 3 + 2 * j; };
     hessian->setZero();
     const ad::V3<J5> p(J5::Variable(v[0], 0), J5::Variable(v[1], 1), J5::Variable(v[2], 2));
@@ -458,7 +458,6 @@ struct WrenchMarginElement {
                        exit_height[j])
                  .u;
     }
-    auto smooth = [](const J10& c) { return ad::SmoothPositivePart(c, kFacetSmoothing); };
     const int nv = static_cast<int>(vertices.size());
     int r = 0;
     for (int a = 0; a < M; ++a) {
@@ -480,16 +479,44 @@ struct WrenchMarginElement {
         ad::AddHessian(n.x, along.x(), n_vars, hessian);
         ad::AddHessian(n.y, along.y(), n_vars, hessian);
         ad::AddHessian(n.z, along.z(), n_vars, hessian);
-        // Each other cable's share of both supports, locals: the normal's 7, base l's 2, tau_l.
-        const ad::V3<J10> n10 = ad::Lift<10>(n, {0, 1, 2, 3, 4, 5, 6});
+        // Each other cable's share of both supports, through c = n.u_l: plus gets
+        // c lo + (tau_l - lo) P(c), minus (tau_l - lo) P(-c) - c lo (P the smooth positive
+        // part), so their weighted Hessian is alpha d2c + beta dc dc' + delta (e_tau dc' + dc
+        // e_tau'). Locals: the normal's 7, base l's 2, tau_l.
         for (int l = 0; l < M; ++l) {
           if (l == a || l == b) continue;
-          const ad::V3<J10> ul = ad::Lift<10>(u[l], {0, 1, 2, 7, 8});
-          const J10 lo(tension_min), hi = J10::Variable(v[3 + 2 * M + l], 9);
-          J10 plus, minus;
-          SupportBothSigns(
-              n10, [&](int) -> const ad::V3<J10>& { return ul; }, &lo, &hi, 1, -1, -1, smooth,
-              &plus, &minus);
+          using Vec10 = Eigen::Matrix<double, 10, 1>;
+          Vec10 dc = Vec10::Zero();
+          Eigen::Matrix<double, 10, 10> d2c = Eigen::Matrix<double, 10, 10>::Zero();
+          double c = 0;
+          for (int k = 0; k < 3; ++k) {
+            const J7& nk = k == 0 ? n.x : k == 1 ? n.y : n.z;
+            const J5& uk = k == 0 ? u[l].x : k == 1 ? u[l].y : u[l].z;
+            c += nk.a * uk.a;
+            Vec10 dn = Vec10::Zero(), du = Vec10::Zero();
+            dn.head<7>() = nk.g;
+            du.head<3>() = uk.g.head<3>();
+            du.segment<2>(7) = uk.g.tail<2>();
+            dc += uk.a * dn + nk.a * du;
+            d2c.topLeftCorner<7, 7>() += uk.a * nk.HessianMatrix();
+            const Eigen::Matrix<double, 5, 5> hu = nk.a * uk.HessianMatrix();
+            constexpr std::array<int, 5> kU{0, 1, 2, 7, 8};
+            for (int r = 0; r < 5; ++r) {
+              for (int q = 0; q < 5; ++q) d2c(kU[r], kU[q]) += hu(r, q);
+            }
+            d2c += dn * du.transpose() + du * dn.transpose();
+          }
+          const double width = v[3 + 2 * M + l] - tension_min;
+          const double e2 = kFacetSmoothing * kFacetSmoothing;
+          auto slope = [&](double x) { return 0.5 * (1 + x / std::sqrt(x * x + e2)); };
+          auto curvature = [&](double x) { return 0.5 * e2 / std::pow(x * x + e2, 1.5); };
+          const double alpha = plus_weight * (tension_min + width * slope(c)) -
+                               minus_weight * (tension_min + width * slope(-c));
+          const double beta = width * (plus_weight * curvature(c) + minus_weight * curvature(-c));
+          const double delta = plus_weight * slope(c) - minus_weight * slope(-c);
+          Eigen::Matrix<double, 10, 10> h = alpha * d2c + beta * dc * dc.transpose();
+          h.row(9) += delta * dc.transpose();
+          h.col(9) += delta * dc;
           const std::array<int, 10> vars{0,
                                          1,
                                          2,
@@ -500,8 +527,9 @@ struct WrenchMarginElement {
                                          base_x(l),
                                          base_x(l) + 1,
                                          3 + 2 * M + l};
-          ad::AddHessian(plus, plus_weight, vars, hessian);
-          ad::AddHessian(minus, minus_weight, vars, hessian);
+          for (int r = 0; r < 10; ++r) {
+            for (int q = 0; q < 10; ++q) (*hessian)(vars[r], vars[q]) += h(r, q);
+          }
         }
       }
     }
