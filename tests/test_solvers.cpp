@@ -586,7 +586,10 @@ TEST(LdlKkt, SolvesSharingAMemoryAnalyseAPatternOnceAndGiveTheSameResults) {
   SolverOptions shared;
   shared.memory = std::make_shared<SolverMemory>();
   using Kept = std::shared_ptr<detail::LdlAnalysis>;
-  auto kept = [&] { return detail::IpoptMemoryOf(shared.memory.get())->analysis; };
+  auto kept = [&] {
+    const auto& analyses = detail::IpoptMemoryOf(shared.memory.get())->analyses;
+    return analyses.empty() ? nullptr : analyses.front();
+  };
   auto same = [](const SolverResult& a, const SolverResult& b) {
     EXPECT_EQ(a.status, b.status);
     EXPECT_EQ(a.iterations, b.iterations);
@@ -600,7 +603,10 @@ TEST(LdlKkt, SolvesSharingAMemoryAnalyseAPatternOnceAndGiveTheSameResults) {
   EXPECT_EQ(kept(), of_hs71);  // analysed once
   same(SolveWithIpopt(linear, shared), linear_alone);
   EXPECT_NE(kept(), of_hs71);
+  // Back to the first pattern: its analysis is remembered beside the other one.
   same(SolveWithIpopt(hs71, shared), hs71_alone);
+  EXPECT_EQ(kept(), of_hs71);
+  EXPECT_EQ(detail::IpoptMemoryOf(shared.memory.get())->analyses.size(), 2u);
 }
 
 TEST(LdlKkt, NoEntryPointIsLeftBehindAfterASolve) {

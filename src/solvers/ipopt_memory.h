@@ -4,6 +4,7 @@
 
 #include <IpIpoptApplication.hpp>
 #include <memory>
+#include <vector>
 
 #include "ldl_kkt_solver.h"
 #include "mcdpr/nlp/solver.h"
@@ -11,8 +12,10 @@
 namespace mcdpr::detail {
 
 struct IpoptMemory {
-  // The LDL analysis of the last solve's KKT pattern.
-  std::shared_ptr<LdlAnalysis> analysis;
+  // The LDL analyses of the last solves' KKT patterns, most recent first: a replanner's horizons
+  // alternate between a few shapes.
+  static constexpr std::size_t kAnalyses = 4;
+  std::vector<std::shared_ptr<LdlAnalysis>> analyses;
   // The last quiet solve's application (print_level 0: it has no journal), reused with its
   // options cleared: building one registers every IPOPT option, about 0.2 ms a solve.
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;

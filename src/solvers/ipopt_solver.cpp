@@ -331,14 +331,14 @@ SolverResult SolveOnce(const nlp::Problem& problem, const SolverOptions& options
   Ipopt::SmartPtr<ProblemAdapter> adapter = new ProblemAdapter(problem, options, result);
   std::optional<detail::LdlSolveScope> ldl;
   if (UsesLdl(options)) ldl.emplace(BlocksOf(problem));
-  if (ldl && memory && memory->analysis) ldl->Keep(memory->analysis);
+  if (ldl && memory) ldl->Remember(memory->analyses);
   // IPOPT's own linear solver when not LDL: the caller's, else its default, MUMPS.
   result.linear_solver = ldl ? "ldl" : OptionValue(options, "linear_solver").value_or("mumps");
   std::optional<detail::SilencedTimersScope> silenced;
   if (!HasOption(options, "max_cpu_time")) silenced.emplace();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(adapter);
   if (ldl) trouble = ldl->trouble();
-  if (ldl && memory && ldl->analysis()) memory->analysis = ldl->analysis();
+  if (ldl && memory) memory->analyses = ldl->Recent(detail::IpoptMemory::kAnalyses);
   if (reuse_app) memory->app = app;
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
   result.message = ReturnName(status);

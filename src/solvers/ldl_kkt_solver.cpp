@@ -253,8 +253,9 @@ void Ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*
   auto fail = [&](int code) { *iflag = info[0] = code; };
   if (n < 1) return fail(kBadOrder);
   if (nz < 0 || !IndicesValid(n, nz, irn, icn)) return fail(kBadEntries);
-  const LdlAnalysis* analysis = t_scope != nullptr ? t_scope->analysis().get() : nullptr;
-  if (analysis != nullptr && analysis->For(t_scope->blocks(), n, nz, irn, icn)) {
+  if (t_scope == nullptr) return fail(kBadOrder);
+  const LdlAnalysis* analysis = t_scope->Find(n, nz, irn, icn);
+  if (analysis != nullptr) {
     std::copy(analysis->perm.begin(), analysis->perm.end(), ikeep);
   } else {
     Columns full = FullColumns(n, nz, irn, icn);
@@ -311,10 +312,10 @@ void Ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double*
     info[0] = kHandOver;
     return;
   }
+  LdlAnalysis* found = t_scope->Find(n, nz, irn, icn, ikeep);
   LdlAnalysis& analysis =
-      t_scope->analysis() != nullptr &&
-              t_scope->analysis()->For(t_scope->blocks(), n, nz, irn, icn, ikeep)
-          ? *t_scope->analysis()
+      found != nullptr
+          ? *found
           : t_scope->Keep(std::make_shared<LdlAnalysis>(t_scope->blocks(), n, nz, irn, icn, ikeep,
                                                         FullColumns(n, nz, irn, icn)));
   const SupernodalLdl& factor = analysis.factor;
@@ -390,6 +391,24 @@ LdlSolveScope::~LdlSolveScope() { t_scope = previous_; }
 LdlAnalysis& LdlSolveScope::Keep(std::shared_ptr<LdlAnalysis> analysis) {
   analysis_ = std::move(analysis);
   return *analysis_;
+}
+
+LdlAnalysis* LdlSolveScope::Find(int n, int nz, const int* irn, const int* icn, const int* perm) {
+  if (analysis_ && analysis_->For(blocks_, n, nz, irn, icn, perm)) return analysis_.get();
+  for (const std::shared_ptr<LdlAnalysis>& earlier : earlier_) {
+    if (earlier && earlier->For(blocks_, n, nz, irn, icn, perm)) return &Keep(earlier);
+  }
+  return nullptr;
+}
+
+std::vector<std::shared_ptr<LdlAnalysis>> LdlSolveScope::Recent(std::size_t count) const {
+  std::vector<std::shared_ptr<LdlAnalysis>> recent;
+  if (analysis_) recent.push_back(analysis_);
+  for (const std::shared_ptr<LdlAnalysis>& earlier : earlier_) {
+    if (recent.size() >= count) break;
+    if (earlier && earlier != analysis_) recent.push_back(earlier);
+  }
+  return recent;
 }
 
 void LdlSolveScope::Refuse(std::string reason) {

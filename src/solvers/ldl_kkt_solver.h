@@ -27,6 +27,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace mcdpr::detail {
 
@@ -71,10 +72,19 @@ class LdlSolveScope {
   // Returns whether `tolerance` is larger than the first one the scope saw.
   bool AsksForMoreAccuracy(double tolerance);
   // The analysis of the solve's KKT pattern, kept for its factorizations (IPOPT's pattern and
-  // ordering do not change within a solve) and, through Keep and analysis(), for later solves of
-  // the same pattern: their analysis then only checks that the pattern is the same.
+  // ordering do not change within a solve).
   const std::shared_ptr<LdlAnalysis>& analysis() const { return analysis_; }
   LdlAnalysis& Keep(std::shared_ptr<LdlAnalysis> analysis);
+  // Analyses of earlier solves (most recent first): the solve's analysis is one of them when its
+  // pattern is one of theirs, and then only checks that the pattern is the same.
+  void Remember(std::vector<std::shared_ptr<LdlAnalysis>> earlier) {
+    earlier_ = std::move(earlier);
+  }
+  // The current analysis, or the remembered one for this pattern (and, given, this ordering),
+  // made current; null when there is none.
+  LdlAnalysis* Find(int n, int nz, const int* irn, const int* icn, const int* perm = nullptr);
+  // The current analysis and the remembered ones, most recent first, at most `count`.
+  std::vector<std::shared_ptr<LdlAnalysis>> Recent(std::size_t count) const;
 
  private:
   LdlAsMa27 hook_;
@@ -83,6 +93,7 @@ class LdlSolveScope {
   std::optional<std::string> trouble_;
   double first_tolerance_ = -1;
   std::shared_ptr<LdlAnalysis> analysis_;
+  std::vector<std::shared_ptr<LdlAnalysis>> earlier_;
 };
 
 }  // namespace mcdpr::detail
