@@ -39,7 +39,7 @@ constexpr int kHandOver = -7;
 
 // A pivot below this fraction of the terms it is the sum of is within a few roundings of them:
 // its value and its sign are noise. (The planner's factorizations on the bundled scenarios keep
-// at least 7e-15, 32 roundings; docs/reliability.md.)
+// at least 2.7e-15, 12 roundings; docs/formulation.md.)
 constexpr double kCancellation = 4 * DBL_EPSILON;
 
 // Where the factorization keeps the arrays its solves read (and its work arrays) inside the two
