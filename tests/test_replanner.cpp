@@ -93,6 +93,24 @@ TEST(Replanner, IsDeterministic) {
   for (std::size_t k = 0; k < a.second.size(); ++k) ASSERT_EQ(a.second[k].x, b.second[k].x) << k;
 }
 
+// Within the task's last two intervals the platform's spline has more conditions than unknowns
+// (the acceleration at the start, rest at the end): the replanner keeps the motion
+// without a solve, and still revises it with three intervals to go.
+TEST(Replanner, KeepsTheMotionOfTheTasksLastTwoIntervalsWithoutASolve) {
+  const MotionPlan& plan = ScenarioOnePlan();
+  Replanner replanner(plan.scenario, plan.plan, SolveWithIpopt, Deterministic());
+  const double two_left = replanner.motion().duration() - 2 * plan.scenario.task.dt;
+  const double three_left = two_left - 0.5;
+  const ReplanRecord three =
+      replanner.Replan(three_left, replanner.motion().StateAt(three_left), {});
+  EXPECT_EQ(three.horizon_nodes, 4);
+  EXPECT_GT(three.iterations, 0);
+  const ReplanRecord two = replanner.Replan(two_left, replanner.motion().StateAt(two_left), {});
+  EXPECT_EQ(two.outcome, ReplanOutcome::kKeptPrevious) << two.reason;
+  EXPECT_EQ(two.iterations, 0);
+  EXPECT_NE(two.reason.find("too few"), std::string::npos) << two.reason;
+}
+
 // A replan that cannot meet its deadline takes the fallback: the current motion while it keeps
 // clear of the predicted obstacles until a later replan could still stop the robot, else a stop
 // that keeps the wrench constraints.

@@ -59,6 +59,11 @@ constexpr double kRoundProgress = 0.5;
 
 // The shortest first interval of a horizon, in steps.
 constexpr double kShortestFirst = 0.2;
+// A horizon that ends the task needs this many intervals: over two, the platform's spline has per
+// axis two free unknowns (node 1's position and velocity) for three conditions (the acceleration at
+// node 0, its continuity at node 1, rest at the end), so its rows are dependent and, as the
+// measured state is never exactly the plan's, inconsistent.
+constexpr int kFewestIntervalsToEnd = 3;
 
 // How often the motion is checked between the horizon's points, s.
 constexpr double kCheckStep = 0.05;
@@ -391,7 +396,11 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
         std::clamp(w.right_acceleration, -b.max_wheel_acceleration, b.max_wheel_acceleration);
   }
   bool solved = false;
-  if (next < end + 1e-9 && intervals >= 1) {
+  if (to_end && intervals < kFewestIntervalsToEnd) {
+    r.reason = "the task ends within " + std::to_string(intervals) +
+               (intervals == 1 ? " interval" : " intervals") +
+               ", too few to revise its motion from the measured state";
+  } else {
     TranscriptionSpec spec = TaskSpec(s);
     spec.num_nodes = intervals + 1;
     spec.dt = step_;
@@ -532,8 +541,6 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
         now.rows.emplace(keys[row], row);
       last_ = std::move(shared);
     }
-  } else {
-    r.reason = "the task ends within a fifth of a step";
   }
   if (solved) {
     r.outcome = ReplanOutcome::kReplanned;
