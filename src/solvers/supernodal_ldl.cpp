@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "../common/buckets.h"
+
 extern "C" {
 #include <suitesparse/ldl.h>
 }
@@ -44,21 +46,14 @@ SupernodalLdl::SupernodalLdl(int n, const int* col_ptr, const int* row_idx, cons
   }
   first_.push_back(n);
   const int count = supernodes();
-  // The supernodal elimination tree: t is a child of the supernode of its last column's parent.
-  std::vector<int> child_ptr(count + 1, 0), children;
+  // The supernodal elimination tree: t is a child of the supernode of its last column's parent
+  // (the roots in an extra group, `count`).
+  std::vector<int> up(count);
   for (int t = 0; t < count; ++t) {
-    const int up = parent[first_[t + 1] - 1];
-    if (up >= 0) ++child_ptr[super_of_[up] + 1];
+    const int p = parent[first_[t + 1] - 1];
+    up[t] = p >= 0 ? super_of_[p] : count;
   }
-  for (int s = 0; s < count; ++s) child_ptr[s + 1] += child_ptr[s];
-  children.resize(child_ptr[count]);
-  {
-    std::vector<int> cursor(child_ptr.begin(), child_ptr.end() - 1);
-    for (int t = 0; t < count; ++t) {
-      const int up = parent[first_[t + 1] - 1];
-      if (up >= 0) children[cursor[super_of_[up]]++] = t;
-    }
-  }
+  const Buckets children = BucketBy(up, count + 1);
   // A supernode's rows below its columns: those of A's columns and of its children's rows.
   std::vector<int> mark(n, -1), below;
   rows_ptr_.push_back(0);
@@ -73,8 +68,8 @@ SupernodalLdl::SupernodalLdl(int n, const int* col_ptr, const int* row_idx, cons
     for (int c = f; c <= last; ++c) {
       for (int q = col_ptr[perm[c]]; q < col_ptr[perm[c] + 1]; ++q) add(inverse[row_idx[q]]);
     }
-    for (int q = child_ptr[s]; q < child_ptr[s + 1]; ++q) {
-      const int t = children[q], nt = first_[t + 1] - first_[t];
+    for (int q = children.start[s]; q < children.start[s + 1]; ++q) {
+      const int t = children.order[q], nt = first_[t + 1] - first_[t];
       for (int i = rows_ptr_[t] + nt; i < rows_ptr_[t + 1]; ++i) add(rows_[i]);
     }
     std::sort(below.begin(), below.end());
