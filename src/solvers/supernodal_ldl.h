@@ -7,12 +7,13 @@
 // system), where dense kernels (Eigen's) do the same arithmetic several times faster. CHOLMOD's
 // supernodal factorization is LL' only, which needs a positive definite matrix; these are
 // indefinite. LDL's symbolic factorization (elimination tree and column counts) still gives the
-// structure here (elimination tree, column counts).
+// structure here.
 //
 // Left-looking: supernode s gathers A's columns into a dense panel (its diagonal block and the
 // rows below it), subtracts the update of every earlier supernode whose rows meet its columns,
 // and factors the panel in blocks. The pivots are A's (no pivoting), in the given order; the
-// factorization stops at the first pivot that is zero or not finite, as LDL's does.
+// factorization stops at the first pivot that is exactly zero, as LDL's does (a pivot that is not
+// finite is left to the caller's checks).
 #pragma once
 
 #include <vector>
@@ -42,8 +43,8 @@ class SupernodalLdl {
 
   // Factors in place: `panels` holds P A P' as scattered through Slot (zero elsewhere) and
   // becomes L (unit diagonal implied; the diagonal places hold D); `d` receives D. Returns the
-  // number of pivots computed before the first zero or non-finite one (n when there is none);
-  // the columns of L before it are complete.
+  // number of pivots computed before the first zero one (n when there is none); the columns of L
+  // before it are complete.
   int Factor(double* panels, double* d, double* scratch, int* int_scratch) const;
 
   // x := (L D L')^-1 x, x in the permuted order; `work` holds n doubles.
