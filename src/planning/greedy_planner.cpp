@@ -143,7 +143,7 @@ Walk WalkSteps(const Scenario& s, const WrenchModel& model, const PlannerOptions
     if (current.violation > 0 && walk.stuck < 0) walk.stuck = i;
     walk.nodes.push_back(x);
     if ((options.on_iteration &&
-         !options.on_iteration({i, current.score, current.violation, 0, elapsed()})) ||
+         !options.on_iteration({i, current.score, current.violation, 0, elapsed(), {}})) ||
         options.stopped()) {
       walk.complete = false;
       break;

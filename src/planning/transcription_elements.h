@@ -124,14 +124,17 @@ struct TippingElement {
     const auto [j, o] = Which(e);
     const TippingModel& model = tipping[j];
     const ad::V3<T> u = MakeCable(ad::V3<T>(v[0], v[1], v[2]), v[3], v[4], model.exit_height).u;
-    HeadingDirection<T> facing;
-    if constexpr (L::kHeadingVariables) {
-      facing = DirectionOf(v[6]);
-    } else {
-      facing = {T(heading[j].c), T(heading[j].s)};
-    }
     out[0] = model.edges[o].gravity_moment +
-             TippingCableCoefficient(model, model.edges[o], u, facing) * v[5];
+             TippingCableCoefficient(model, model.edges[o], u, Facing(j, v)) * v[5];
+  }
+  // Base j's heading: its variable, or the fixed one.
+  template <class T>
+  HeadingDirection<T> Facing(int j, const T* v) const {
+    if constexpr (L::kHeadingVariables) {
+      return DirectionOf(v[6]);
+    } else {
+      return {T(heading[j].c), T(heading[j].s)};
+    }
   }
   // The row is a + b(u, theta) tau with u the cable's direction (of the platform's and the base's
   // 5 variables), linear in tau: its Hessian is tau d2 b plus the cross terms of tau with db.
@@ -149,13 +152,8 @@ struct TippingElement {
         MakeCable(ad::V3<J5>(J5::Variable(v[0], 0), J5::Variable(v[1], 1), J5::Variable(v[2], 2)),
                   J5::Variable(v[3], 3), J5::Variable(v[4], 4), model.exit_height)
             .u;
-    HeadingDirection<J5> facing;
-    if constexpr (L::kHeadingVariables) {
-      facing = {J5(std::cos(v[6])), J5(std::sin(v[6]))};
-    } else {
-      facing = {J5(heading[j].c), J5(heading[j].s)};
-    }
-    const J5 b = TippingCableCoefficient(model, edge, u, facing);
+    const HeadingDirection<double> turn = Facing(j, v);
+    const J5 b = TippingCableCoefficient(model, edge, u, HeadingDirection<J5>{turn.c, turn.s});
     const double tau = v[5];
     hessian->setZero();
     for (int r = 0; r < 5; ++r) {
@@ -166,8 +164,7 @@ struct TippingElement {
     // A worst-case coefficient does not depend on the heading.
     if constexpr (L::kHeadingVariables) {
       if (model.heading == TippingHeading::kWorstCase) return;
-      const double ex = facing.c.a * edge.direction.x() - facing.s.a * edge.direction.y();
-      const double ey = facing.s.a * edge.direction.x() + facing.c.a * edge.direction.y();
+      const auto [ex, ey] = TurnedEdgeDirection(edge, turn);
       const J5 b_theta = (u.x * ex + u.y * ey) * (-model.exit_height);
       for (int r = 0; r < 5; ++r) (*hessian)(6, r) = (*hessian)(r, 6) = w[0] * tau * b_theta.g[r];
       (*hessian)(6, 5) = (*hessian)(5, 6) = w[0] * b_theta.a;

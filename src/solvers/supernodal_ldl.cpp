@@ -92,18 +92,15 @@ SupernodalLdl::SupernodalLdl(int n, const int* col_ptr, const int* row_idx, cons
 long SupernodalLdl::Slot(int i, int j) const {
   int r = inverse_[i], c = inverse_[j];
   if (r < c) std::swap(r, c);
-  const int s = super_of_[c], f = first_[s], ns = first_[s + 1] - f;
-  const long nr = rows_ptr_[s + 1] - rows_ptr_[s];
+  const auto [f, ns, nr, rows, start] = Get(super_of_[c]);
   long at = r - f;
   if (r >= f + ns) {
-    const int* begin = rows_.data() + rows_ptr_[s] + ns;
-    const int* end = rows_.data() + rows_ptr_[s + 1];
-    const int* it = std::lower_bound(begin, end, r);
-    if (it == end || *it != r)
+    const int* it = std::lower_bound(rows + ns, rows + nr, r);
+    if (it == rows + nr || *it != r)
       throw std::logic_error("SupernodalLdl: an entry of A outside the pattern of L");
-    at = ns + (it - begin);
+    at = it - rows;
   }
-  return panel_ptr_[s] + (c - f) * nr + at;
+  return start + static_cast<long>(c - f) * nr + at;
 }
 
 int SupernodalLdl::Factor(double* panels, double* d, double* scratch, int* int_scratch) const {
@@ -113,6 +110,13 @@ int SupernodalLdl::Factor(double* panels, double* d, double* scratch, int* int_s
   int* next = head + count;      // the linked lists through head
   int* position = next + count;  // per supernode: its first row not yet used in an update
   std::fill_n(head, count, -1);
+  // Supernode u's update goes next to the supernode of its row at `from`.
+  const auto link = [&](int u, const int* rows_u, int from) {
+    position[u] = from;
+    const int to = super_of_[rows_u[from]];
+    next[u] = head[to];
+    head[to] = u;
+  };
   for (int s = 0; s < count; ++s) {
     const auto [f, ns, nr, rows, start] = Get(s);
     double* panel = panels + start;
@@ -151,12 +155,7 @@ int SupernodalLdl::Factor(double* panels, double* d, double* scratch, int* int_s
           for (int ii = jj; ii < m; ++ii) target[map[rows_u[r1 + ii]]] -= c(ii, jj);
         }
       }
-      position[u] = r2;
-      if (r2 < nr_u) {
-        const int to = super_of_[rows_u[r2]];
-        next[u] = head[to];
-        head[to] = u;
-      }
+      if (r2 < nr_u) link(u, rows_u, r2);
     }
     // The panel itself, kBlock columns at a time.
     for (int cb = 0; cb < ns; cb += kBlock) {
@@ -183,12 +182,7 @@ int SupernodalLdl::Factor(double* panels, double* d, double* scratch, int* int_s
         for (int i = c + 1; i < nr; ++i) l_c[i] /= pivot;
       }
     }
-    if (ns < nr) {
-      position[s] = ns;
-      const int to = super_of_[rows[ns]];
-      next[s] = head[to];
-      head[to] = s;
-    }
+    if (ns < nr) link(s, rows, ns);
   }
   return n_;
 }

@@ -8,6 +8,7 @@
 // (c - p) x u = (c - a) x u when u is parallel to a - p. The base stays down while m_oj <= 0.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -46,6 +47,13 @@ HeadingDirection<T> DirectionOf(const T& heading) {
   return {cos(heading), sin(heading)};
 }
 
+// Edge o's direction e_o (x, y in F0) turned by the base heading.
+template <class T>
+std::array<T, 2> TurnedEdgeDirection(const TippingEdge& edge, const HeadingDirection<T>& heading) {
+  return {heading.c * edge.direction.x() - heading.s * edge.direction.y(),
+          heading.s * edge.direction.x() + heading.c * edge.direction.y()};
+}
+
 // Cable coefficient b_o of edge o for the cable direction u (F0) and the base heading:
 // m_o = a_o + b_o t, with the edge direction e_o turned by the heading (a_o and d_o do not change
 // when the base turns). With kWorstCase it is the largest b_o over all headings of the base, so
@@ -58,8 +66,7 @@ T TippingCableCoefficient(const TippingModel& model, const TippingEdge& edge, co
   if (model.heading == TippingHeading::kWorstCase) {
     return vertical + model.exit_height * sqrt(u.x * u.x + u.y * u.y);
   }
-  const T ex = heading.c * edge.direction.x() - heading.s * edge.direction.y();
-  const T ey = heading.s * edge.direction.x() + heading.c * edge.direction.y();
+  const auto [ex, ey] = TurnedEdgeDirection(edge, heading);
   return vertical + model.exit_height * (ex * u.y - ey * u.x);
 }
 
