@@ -474,20 +474,24 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     // residual (a horizon that cannot be met stalls instead of spending the whole budget), within
     // max_iterations and the deadline. Most replans are taken at their first check.
     struct Assessment {
-      std::optional<DriveMotion> motion;  // the plan revised from `time` on by the iterate
+      std::optional<DriveMotion>
+          motion;  // the plan revised from `time` on by the iterate, if built
       Residuals residuals;
       std::optional<std::string> broken;  // what the motion breaks, if anything
     };
+    // The revised motion is built only for an iterate whose motion is continuous.
     auto assess = [&](const double* x) {
       Assessment a;
+      a.residuals = ResidualsAt(*problem, std::span(x, problem->num_variables()));
+      if (a.residuals.equality > kContinuityTolerance) {
+        a.broken = "the continuity of the motion between the nodes (an equality row off by " +
+                   detail::FormatNumber(a.residuals.equality, 3) + ")";
+        return a;
+      }
       a.motion = motion_;
       a.motion->Override(time, DriveProfile(s.robot, DriveNodesOf(now.layout, x),
                                             DriveRatesOf(now.layout, x), step_, first_dt));
-      a.residuals = ResidualsAt(*problem, std::span(x, problem->num_variables()));
-      a.broken = a.residuals.equality > kContinuityTolerance
-                     ? "the continuity of the motion between the nodes (an equality row off by " +
-                           detail::FormatNumber(a.residuals.equality, 3) + ")"
-                     : FirstViolation(s, model_, *a.motion, time, horizon_end);
+      a.broken = FirstViolation(s, model_, *a.motion, time, horizon_end);
       return a;
     };
     std::optional<Assessment> last;  // of the last iterate checked

@@ -46,12 +46,11 @@ struct Multipliers {
   }
 };
 
-// What a solver keeps from one solve for the next solve of a problem of the same sparsity (with
-// IPOPT and LDL: the ordering and symbolic factorization of its KKT systems, and IPOPT's
-// application object), so that a sequence of solves of one problem structure (a replanner's)
-// analyses it once. Hand the same object to
-// those solves, one solve at a time; a solve of another structure forms its own and replaces it.
-// The results are those of solves without it, bit for bit.
+// What a solver keeps from one solve for later solves of problems of the same sparsity (with
+// IPOPT and LDL: the ordering and symbolic factorization of the KKT systems of the last few
+// structures, and IPOPT's application object), so that a sequence of solves over a few problem
+// structures (a replanner's) analyses each once. Hand the same object to those solves, one solve
+// at a time. The results are those of solves without it, bit for bit.
 struct SolverMemory {
   std::any kept;  // the solver's own, opaque to the caller
 };
