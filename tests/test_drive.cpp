@@ -98,13 +98,19 @@ TEST(DriveKinematics, PoseHessianEqualsSecondOrderAutomaticDifferentiation) {
     const double h = trial % 2 ? 0.75 : 0.3;
     for (double s : {0.0, 0.5, 1.0}) {
       const double wx = weight(rng), wy = weight(rng);
-      const auto closed =
-          drive::PoseHessian(seeded(static_cast<ad::Jet1<K>*>(nullptr)), g, h, s, wx, wy);
+      // The members' Hessian in the variables' order: x and y (0, 1) have none.
+      const drive::PoseHessian::Mat members = drive::PoseHessian(b, g, h, s).Weighted(wx, wy);
+      constexpr int kAt[drive::PoseHessian::kMembers] = {2, 3, 5, 7, 9, 4, 6, 8, 10};
+      Eigen::Matrix<double, K, K> hessian = Eigen::Matrix<double, K, K>::Zero();
+      for (int a = 0; a < drive::PoseHessian::kMembers; ++a) {
+        for (int c = 0; c < drive::PoseHessian::kMembers; ++c)
+          hessian(kAt[a], kAt[c]) = members(a, c);
+      }
       const drive::Pose2<ad::Jet2<K>> pose =
           drive::PoseAt(seeded(static_cast<ad::Jet2<K>*>(nullptr)), g, h, s);
       const Eigen::Matrix<double, K, K> automatic =
           wx * pose.x.HessianMatrix() + wy * pose.y.HessianMatrix();
-      EXPECT_LE((closed - automatic).cwiseAbs().maxCoeff(),
+      EXPECT_LE((hessian - automatic).cwiseAbs().maxCoeff(),
                 1e-12 * std::max(1.0, automatic.cwiseAbs().maxCoeff()))
           << "trial " << trial << " s " << s;
       EXPECT_EQ(pose.theta.HessianMatrix().cwiseAbs().maxCoeff(), 0.0);  // theta is affine

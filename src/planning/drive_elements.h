@@ -168,17 +168,20 @@ struct BasePathElement {
     out[2] = v[13] - pose.theta;
   }
   // The outputs are affine in x, y (v[0], v[1]) and the target (v[11..13]): only the heading and
-  // the eight wheel ends (v[2..10]) have second derivatives.
+  // the eight wheel ends, drive::PoseHessian's members at kMember, have second derivatives
+  // (in closed form).
+  static constexpr std::array<int, drive::PoseHessian::kMembers> kMember = {2, 3, 5, 7, 9,
+                                                                            4, 6, 8, 10};
   void WeightedHessian(int e, const double* v, const double* w,
                        Eigen::Matrix<double, kVars, kVars>* hessian) const {
-    constexpr int kCurved = 9, kFirst = 2;
-    using J = ad::Jet1<kCurved>;
-    std::array<J, 11> seeded{J(v[0]), J(v[1])};
-    for (int k = 0; k < kCurved; ++k) seeded[kFirst + k] = J::Variable(v[kFirst + k], k);
+    const drive::PoseHessian::Mat c = drive::PoseHessian(IntervalFrom(v), geometry[Base(e)],
+                                                         layout.Length(Interval(e)), Fraction(e))
+                                          .Weighted(w[0], w[1]);
     hessian->setZero();
-    hessian->template block<kCurved, kCurved>(kFirst, kFirst) =
-        -drive::PoseHessian(IntervalFrom(seeded.data()), geometry[Base(e)],
-                            layout.Length(Interval(e)), Fraction(e), w[0], w[1]);
+    for (int a = 0; a < drive::PoseHessian::kMembers; ++a) {
+      for (int b = 0; b < drive::PoseHessian::kMembers; ++b)
+        (*hessian)(kMember[a], kMember[b]) = -c(a, b);
+    }
   }
   std::string Label(int e, int r) const {
     const char* what[3] = {"x", "y", "heading"};

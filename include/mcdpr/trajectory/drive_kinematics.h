@@ -1,6 +1,7 @@
 // The motion of the differential-drive formulation between two nodes, written once on any scalar
-// type: the NLP constrains it (with exact derivatives through ad::Jet1 / ad::Jet2) and the motion
-// profile samples the very same functions, so the plan and the commands cannot disagree.
+// type: the NLP constrains it (with exact derivatives through ad::Jet1, and the pose's Hessian in
+// closed form, PoseHessian) and the motion profile samples the very same functions, so the
+// plan and the commands cannot disagree.
 //
 // On an interval [t_k, t_k + h], with s = (t - t_k) / h in [0, 1]:
 //   - every platform axis and every drive wheel's angular speed is the cubic Hermite polynomial of
@@ -134,28 +135,82 @@ Pose2<T> PoseAt(const BaseInterval<T>& b, const WheelGeometry& g, double h, doub
   return out;
 }
 
-// wx d2x + wy d2y of PoseAt's (x, y) with respect to K variables of which every member of `b` is
-// an affine function (seeded as ad::Jet1<K>; the heading has no second derivatives then). In
-// closed form: at each quadrature node the integrand v cos(theta) of x has the Hessian
-// -sin(theta) (dv dtheta^T + dtheta dv^T) - v cos(theta) dtheta dtheta^T, as v and theta are
-// affine; ad::Jet2 through the quadrature costs about twenty times more.
-template <int K>
-Eigen::Matrix<double, K, K> PoseHessian(const BaseInterval<ad::Jet1<K>>& b, const WheelGeometry& g,
-                                        double h, double s, double wx, double wy) {
-  using J = ad::Jet1<K>;
-  Eigen::Matrix<double, K, K> out = Eigen::Matrix<double, K, K>::Zero();
-  if (s <= 0) return out;
-  const HermiteEnds<J> v = b.Speed(g), w = b.TurnRate(g);
-  ForEachQuadratureNode(h, s, [&](double at, double weight) {
-    const J speed = HermiteValue(v, h, at);
-    const J theta = b.theta + HermiteIntegral(w, h, at);
-    const double c = std::cos(theta.a), sn = std::sin(theta.a);
-    const double cross = weight * (wy * c - wx * sn);
-    const double curvature = -weight * speed.a * (wx * c + wy * sn);
-    out.noalias() += cross * (speed.g * theta.g.transpose() + theta.g * speed.g.transpose()) +
-                     curvature * (theta.g * theta.g.transpose());
-  });
-  return out;
-}
+// PoseAt's weighted Hessian in closed form with respect to the interval's members that enter it
+// nonlinearly: theta_k and the eight wheel ends, in the order (theta_k, left p0 v0 p1 v1, right
+// p0 v0 p1 v1) (x and y enter with slope 1). At a quadrature node the speed v and the heading
+// theta are affine in these members, with gradients c_v (0, H, H) and (1, -c_w Q, c_w Q): H and Q
+// are the Hermite value and integral bases there, c_v = r / 2, c_w = r / b. So the Hessian is a
+// few sums over the nodes of cos(theta) and sin(theta) times products of H and Q, assembled once
+// per interval; ad::Jet2 through the quadrature, or outer products of the gradients at every
+// node, cost several times more.
+class PoseHessian {
+ public:
+  static constexpr int kMembers = 9;
+  using Mat = Eigen::Matrix<double, kMembers, kMembers>;
+  PoseHessian(const BaseInterval<double>& b, const WheelGeometry& g, double h, double s)
+      : b_(b), g_(g), cv_(0.5 * g.radius), cw_(g.radius / g.separation), h_(h), s_(s) {}
+
+  // wx d2x + wy d2y over the members (the heading is affine in them: no second derivatives).
+  Mat Weighted(double wx, double wy) const {
+    // The node sums of the cross term f' (grad v grad theta' + grad theta grad v') and of the
+    // curvature term v f'' grad theta grad theta', f = wx cos(theta) + wy sin(theta).
+    Eigen::Matrix4d p = Eigen::Matrix4d::Zero(), r = p;
+    Eigen::Vector4d pv = Eigen::Vector4d::Zero(), rv = pv;
+    double r0 = 0;
+    ForEachNode([&](const Node& n) {
+      const double cross = n.weight * (wy * n.cos - wx * n.sin);
+      const double curvature = -n.weight * n.speed * (wx * n.cos + wy * n.sin);
+      p.noalias() += (cross * n.value_basis) * n.integral_basis.transpose();
+      pv += cross * n.value_basis;
+      r.noalias() += (curvature * n.integral_basis) * n.integral_basis.transpose();
+      rv += curvature * n.integral_basis;
+      r0 += curvature;
+    });
+    const Eigen::Matrix4d sym = cv_ * cw_ * (p + p.transpose());
+    const Eigen::Matrix4d anti = cv_ * cw_ * (p - p.transpose()), rr = cw_ * cw_ * r;
+    Mat c;
+    c(0, 0) = r0;
+    c.block<1, 4>(0, 1) = (cv_ * pv - cw_ * rv).transpose();
+    c.block<1, 4>(0, 5) = (cv_ * pv + cw_ * rv).transpose();
+    c.block<4, 4>(1, 1) = rr - sym;
+    c.block<4, 4>(5, 5) = rr + sym;
+    c.block<4, 4>(1, 5) = anti - rr;
+    c.block<4, 1>(1, 0) = c.block<1, 4>(0, 1).transpose();
+    c.block<4, 1>(5, 0) = c.block<1, 4>(0, 5).transpose();
+    c.block<4, 4>(5, 1) = c.block<4, 4>(1, 5).transpose();
+    return c;
+  }
+
+ private:
+  struct Node {
+    double weight, speed, cos, sin;
+    Eigen::Vector4d value_basis, integral_basis;
+  };
+  // HermiteValue's and HermiteIntegral's coefficients of (p0, v0, p1, v1) at fraction s.
+  Eigen::Vector4d ValueBasis(double s) const {
+    const double s2 = s * s, s3 = s2 * s;
+    return {2 * s3 - 3 * s2 + 1, h_ * (s3 - 2 * s2 + s), 3 * s2 - 2 * s3, h_ * (s3 - s2)};
+  }
+  Eigen::Vector4d IntegralBasis(double s) const {
+    const double s2 = s * s, s3 = s2 * s, s4 = s3 * s;
+    return h_ * Eigen::Vector4d(s4 / 2 - s3 + s, h_ * (s4 / 4 - 2 * s3 / 3 + s2 / 2), s3 - s4 / 2,
+                                h_ * (s4 / 4 - s3 / 3));
+  }
+  // PoseAt's quadrature nodes, with its speed and heading there.
+  template <class F>
+  void ForEachNode(F&& f) const {
+    if (s_ <= 0) return;
+    const HermiteEnds<double> v = b_.Speed(g_), w = b_.TurnRate(g_);
+    ForEachQuadratureNode(h_, s_, [&](double at, double weight) {
+      const double theta = b_.theta + HermiteIntegral(w, h_, at);
+      f(Node{weight, HermiteValue(v, h_, at), std::cos(theta), std::sin(theta), ValueBasis(at),
+             IntegralBasis(at)});
+    });
+  }
+
+  BaseInterval<double> b_;
+  WheelGeometry g_;
+  double cv_, cw_, h_, s_;
+};
 
 }  // namespace mcdpr::drive
