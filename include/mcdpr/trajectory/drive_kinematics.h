@@ -20,6 +20,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "mcdpr/autodiff/jet.h"
@@ -32,11 +33,16 @@ struct HermiteEnds {
   T p0, v0, p1, v1;
 };
 
+// The coefficients of (p0, v0, p1, v1) in HermiteValue at s.
+inline std::array<double, 4> HermiteValueBasis(double h, double s) {
+  const double s2 = s * s, s3 = s2 * s;
+  return {2 * s3 - 3 * s2 + 1, h * (s3 - 2 * s2 + s), 3 * s2 - 2 * s3, h * (s3 - s2)};
+}
+
 template <class T>
 T HermiteValue(const HermiteEnds<T>& e, double h, double s) {
-  const double s2 = s * s, s3 = s2 * s;
-  return (2 * s3 - 3 * s2 + 1) * e.p0 + (h * (s3 - 2 * s2 + s)) * e.v0 + (3 * s2 - 2 * s3) * e.p1 +
-         (h * (s3 - s2)) * e.v1;
+  const std::array<double, 4> c = HermiteValueBasis(h, s);
+  return c[0] * e.p0 + c[1] * e.v0 + c[2] * e.p1 + c[3] * e.v1;
 }
 
 template <class T>
@@ -52,12 +58,16 @@ T HermiteAcceleration(const HermiteEnds<T>& e, double h, double s) {
          ((6 * s - 2) / h) * e.v1;
 }
 
-// Integral over [0, s h].
+// Integral over [0, s h]: h times the sum of these coefficients times (p0, v0, p1, v1).
+inline std::array<double, 4> HermiteIntegralBasis(double h, double s) {
+  const double s2 = s * s, s3 = s2 * s, s4 = s3 * s;
+  return {s4 / 2 - s3 + s, h * (s4 / 4 - 2 * s3 / 3 + s2 / 2), s3 - s4 / 2, h * (s4 / 4 - s3 / 3)};
+}
+
 template <class T>
 T HermiteIntegral(const HermiteEnds<T>& e, double h, double s) {
-  const double s2 = s * s, s3 = s2 * s, s4 = s3 * s;
-  return h * ((s4 / 2 - s3 + s) * e.p0 + (h * (s4 / 4 - 2 * s3 / 3 + s2 / 2)) * e.v0 +
-              (s3 - s4 / 2) * e.p1 + (h * (s4 / 4 - s3 / 3)) * e.v1);
+  const std::array<double, 4> c = HermiteIntegralBasis(h, s);
+  return h * (c[0] * e.p0 + c[1] * e.v0 + c[2] * e.p1 + c[3] * e.v1);
 }
 
 // The two inner Bezier control points of the cubic (the outer ones are p0 and p1).
@@ -186,16 +196,6 @@ class PoseHessian {
     double weight, speed, cos, sin;
     Eigen::Vector4d value_basis, integral_basis;
   };
-  // HermiteValue's and HermiteIntegral's coefficients of (p0, v0, p1, v1) at fraction s.
-  Eigen::Vector4d ValueBasis(double s) const {
-    const double s2 = s * s, s3 = s2 * s;
-    return {2 * s3 - 3 * s2 + 1, h_ * (s3 - 2 * s2 + s), 3 * s2 - 2 * s3, h_ * (s3 - s2)};
-  }
-  Eigen::Vector4d IntegralBasis(double s) const {
-    const double s2 = s * s, s3 = s2 * s, s4 = s3 * s;
-    return h_ * Eigen::Vector4d(s4 / 2 - s3 + s, h_ * (s4 / 4 - 2 * s3 / 3 + s2 / 2), s3 - s4 / 2,
-                                h_ * (s4 / 4 - s3 / 3));
-  }
   // PoseAt's quadrature nodes, with its speed and heading there.
   template <class F>
   void ForEachNode(F&& f) const {
@@ -203,8 +203,9 @@ class PoseHessian {
     const HermiteEnds<double> v = b_.Speed(g_), w = b_.TurnRate(g_);
     ForEachQuadratureNode(h_, s_, [&](double at, double weight) {
       const double theta = b_.theta + HermiteIntegral(w, h_, at);
-      f(Node{weight, HermiteValue(v, h_, at), std::cos(theta), std::sin(theta), ValueBasis(at),
-             IntegralBasis(at)});
+      f(Node{weight, HermiteValue(v, h_, at), std::cos(theta), std::sin(theta),
+             Eigen::Vector4d(HermiteValueBasis(h_, at).data()),
+             h_ * Eigen::Vector4d(HermiteIntegralBasis(h_, at).data())});
     });
   }
 
