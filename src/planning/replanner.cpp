@@ -474,8 +474,8 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     // residual (a horizon that cannot be met stalls instead of spending the whole budget), within
     // max_iterations and the deadline. Most replans are taken at their first check.
     struct Assessment {
-      std::optional<DriveMotion>
-          motion;  // the plan revised from `time` on by the iterate, if built
+      // The plan revised from `time` on by the iterate, if built.
+      std::optional<DriveMotion> motion;
       Residuals residuals;
       std::optional<std::string> broken;  // what the motion breaks, if anything
     };

@@ -128,6 +128,17 @@ void ForEachQuadratureNode(double h, double s, F&& f) {
   }
 }
 
+// Calls f(at, weight, speed, heading) at each node of the pose's quadrature over [0, s h], for a
+// base starting at heading `theta` with speed v and turn rate w (BaseInterval::Speed, TurnRate).
+template <class T, class F>
+void ForEachPoseNode(const T& theta, const HermiteEnds<T>& v, const HermiteEnds<T>& w, double h,
+                     double s, F&& f) {
+  ForEachQuadratureNode(h, s, [&](double at, double weight) {
+    const T speed = HermiteValue(v, h, at);
+    f(at, weight, speed, theta + HermiteIntegral(w, h, at));
+  });
+}
+
 // The base pose at fraction s of the interval.
 template <class T>
 Pose2<T> PoseAt(const BaseInterval<T>& b, const WheelGeometry& g, double h, double s) {
@@ -136,9 +147,7 @@ Pose2<T> PoseAt(const BaseInterval<T>& b, const WheelGeometry& g, double h, doub
   const HermiteEnds<T> v = b.Speed(g), w = b.TurnRate(g);
   Pose2<T> out{b.x, b.y, b.theta + HermiteIntegral(w, h, s)};
   if (s <= 0) return out;
-  ForEachQuadratureNode(h, s, [&](double at, double weight) {
-    const T speed = HermiteValue(v, h, at);
-    const T theta = b.theta + HermiteIntegral(w, h, at);
+  ForEachPoseNode(b.theta, v, w, h, s, [&](double, double weight, const T& speed, const T& theta) {
     out.x = out.x + weight * (speed * cos(theta));
     out.y = out.y + weight * (speed * sin(theta));
   });
@@ -158,7 +167,7 @@ class PoseHessian {
   static constexpr int kMembers = 9;
   using Mat = Eigen::Matrix<double, kMembers, kMembers>;
   PoseHessian(const BaseInterval<double>& b, const WheelGeometry& g, double h, double s)
-      : b_(b), g_(g), cv_(0.5 * g.radius), cw_(g.radius / g.separation), h_(h), s_(s) {}
+      : b_(b), g_(g), h_(h), s_(s) {}
 
   // wx d2x + wy d2y over the members (the heading is affine in them: no second derivatives).
   Mat Weighted(double wx, double wy) const {
@@ -176,12 +185,13 @@ class PoseHessian {
       rv += curvature * n.integral_basis;
       r0 += curvature;
     });
-    const Eigen::Matrix4d sym = cv_ * cw_ * (p + p.transpose());
-    const Eigen::Matrix4d anti = cv_ * cw_ * (p - p.transpose()), rr = cw_ * cw_ * r;
+    const double cv = 0.5 * g_.radius, cw = g_.radius / g_.separation;
+    const Eigen::Matrix4d sym = cv * cw * (p + p.transpose());
+    const Eigen::Matrix4d anti = cv * cw * (p - p.transpose()), rr = cw * cw * r;
     Mat c;
     c(0, 0) = r0;
-    c.block<1, 4>(0, 1) = (cv_ * pv - cw_ * rv).transpose();
-    c.block<1, 4>(0, 5) = (cv_ * pv + cw_ * rv).transpose();
+    c.block<1, 4>(0, 1) = (cv * pv - cw * rv).transpose();
+    c.block<1, 4>(0, 5) = (cv * pv + cw * rv).transpose();
     c.block<4, 4>(1, 1) = rr - sym;
     c.block<4, 4>(5, 5) = rr + sym;
     c.block<4, 4>(1, 5) = anti - rr;
@@ -200,18 +210,17 @@ class PoseHessian {
   template <class F>
   void ForEachNode(F&& f) const {
     if (s_ <= 0) return;
-    const HermiteEnds<double> v = b_.Speed(g_), w = b_.TurnRate(g_);
-    ForEachQuadratureNode(h_, s_, [&](double at, double weight) {
-      const double theta = b_.theta + HermiteIntegral(w, h_, at);
-      f(Node{weight, HermiteValue(v, h_, at), std::cos(theta), std::sin(theta),
-             Eigen::Vector4d(HermiteValueBasis(h_, at).data()),
-             h_ * Eigen::Vector4d(HermiteIntegralBasis(h_, at).data())});
-    });
+    ForEachPoseNode(b_.theta, b_.Speed(g_), b_.TurnRate(g_), h_, s_,
+                    [&](double at, double weight, double speed, double theta) {
+                      f(Node{weight, speed, std::cos(theta), std::sin(theta),
+                             Eigen::Vector4d(HermiteValueBasis(h_, at).data()),
+                             h_ * Eigen::Vector4d(HermiteIntegralBasis(h_, at).data())});
+                    });
   }
 
   BaseInterval<double> b_;
   WheelGeometry g_;
-  double cv_, cw_, h_, s_;
+  double h_, s_;
 };
 
 }  // namespace mcdpr::drive
