@@ -63,6 +63,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 # -Wrestrict: GCC 12 false positives inside std::string concatenation (GCC PR 105329).
 set(MCDPR_WARNINGS -Wall -Wextra -Wpedantic -Wno-restrict)
@@ -80,6 +81,7 @@ add_library(mcdpr_core
   src/wrench/traction.cpp
   src/model/resample.cpp
   src/nlp/problem.cpp
+  src/nlp/parallel.cpp
   src/nlp/solver.cpp
   src/planning/keep_out_region.cpp
   src/planning/transcription.cpp
@@ -106,7 +108,7 @@ set_target_properties(mcdpr_core PROPERTIES EXPORT_NAME core)
 add_library(mcdpr::core ALIAS mcdpr_core)
 target_include_directories(mcdpr_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(mcdpr_core PUBLIC Eigen3::Eigen)
+target_link_libraries(mcdpr_core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)
 # The headers use std::span and concepts: whoever includes them compiles as C++20.
 target_compile_features(mcdpr_core PUBLIC cxx_std_20)
 target_compile_options(mcdpr_core PRIVATE ${MCDPR_WARNINGS})

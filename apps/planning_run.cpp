@@ -83,8 +83,8 @@ void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
       ->check(kWholeNumber)
       ->check(CLI::Range(1, kMaxStarts));
   cmd.add_option("--threads", o.threads,
-                 "Threads the starts run on (default: the cores available); the plan does not "
-                 "depend on it")
+                 "Threads the starts run on, those they leave free evaluating each start's NLP "
+                 "(default: the cores available); the plan does not depend on it")
       ->check(kWholeNumber)
       ->check(CLI::Range(1, 1024));
   cmd.add_flag("-q,--quiet", o.quiet, "No progress lines on stderr");

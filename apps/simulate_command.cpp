@@ -264,6 +264,11 @@ void AddSimulateCommand(CLI::App& app, std::function<int()>& run) {
                   "as it passes them, else the solve goes on (default 4)")
       ->check(kWholeNumber)
       ->check(CLI::Range(1, 100));
+  cmd->add_option("--threads", o->replanner.threads,
+                  "Threads a replan evaluates its NLP on (default: the cores available); the "
+                  "replans do not depend on it")
+      ->check(kWholeNumber)
+      ->check(CLI::Range(1, 1024));
   cmd->add_option("--actual-obstacles", o->actual,
                   "Scenario file whose moving obstacles move as they really do (default: as "
                   "the plan's scenario predicts)");

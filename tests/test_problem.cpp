@@ -1,8 +1,11 @@
 // The NLP assembly refuses malformed blocks and bounds with a message naming them; the Element
-// concept rejects a type that lacks a member; MCDPR_THROW_UNLESS shows the offending values.
+// concept rejects a type that lacks a member; MCDPR_THROW_UNLESS shows the offending values; an
+// evaluation spread over threads gives the same numbers bit for bit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
@@ -10,6 +13,7 @@
 
 #include "mcdpr/common/throw.h"
 #include "mcdpr/nlp/element_component.h"
+#include "mcdpr/nlp/parallel.h"
 #include "mcdpr/nlp/problem.h"
 
 namespace mcdpr {
@@ -180,6 +184,88 @@ TEST(ElementConcept, AcceptsAnElementAndRejectsIncompleteOnes) {
   static_assert(!nlp::ComponentElement<int>);
   nlp::ElementComponent<GoodElement> block("good", GoodElement{});
   EXPECT_EQ(block.HessianNonzeros(), 1);
+}
+
+// Two smooth rows over three neighbouring variables, shifted by `shift` so that blocks differ and
+// their Hessian entries overlap (summed into shared places).
+struct Wave {
+  static constexpr int kVars = 3;
+  int elements = 0, shift = 0, variables = 1;
+  int num_elements() const { return elements; }
+  int rows_per_element() const { return 2; }
+  void Variables(int e, int* index) const {
+    for (int k = 0; k < 3; ++k) index[k] = (e + shift + k) % variables;
+  }
+  void RowBounds(int, int, double* lo, double* hi) const { *lo = -1, *hi = 1; }
+  template <class T>
+  void Evaluate(int e, const T* v, T* out) const {
+    using std::cos, std::sin;
+    out[0] = sin(v[0] * v[1] + 0.1 * e) + v[2] * v[2] * v[0];
+    out[1] = cos(v[2] - v[0]) * v[1] + 0.3 * v[0] * v[0] * v[0];
+  }
+  std::string Label(int, int) const { return "wave"; }
+};
+
+nlp::Problem WaveProblem(int elements, int blocks) {
+  nlp::Problem problem;
+  problem.AddVariables("x", elements + 2);
+  for (int b = 0; b < blocks; ++b) {
+    problem.AddConstraint(std::make_unique<nlp::ElementComponent<Wave>>(
+        "wave" + std::to_string(b), Wave{elements + 5 * b, b, elements + 2}));
+  }
+  problem.AddCost(std::make_unique<nlp::ElementComponent<Wave>>(
+      "cost", Wave{elements, 1, elements + 2}, nlp::Sum::kYes));
+  return problem;
+}
+
+struct Evaluation {
+  std::vector<double> g, jacobian, hessian;
+};
+
+Evaluation Evaluate(const nlp::Problem& problem, std::span<const double> x, double weight) {
+  Evaluation r;
+  r.g.resize(problem.num_constraints());
+  r.jacobian.resize(problem.JacobianNonzeros());
+  r.hessian.resize(problem.HessianNonzeros());
+  std::vector<double> multipliers(problem.num_constraints());
+  for (std::size_t k = 0; k < multipliers.size(); ++k)
+    multipliers[k] = std::sin(1.7 * static_cast<double>(k) + weight);
+  problem.Constraints(x, r.g);
+  problem.JacobianValues(x, r.jacobian);
+  problem.HessianValues(x, weight, multipliers, r.hessian);
+  return r;
+}
+
+TEST(ParallelEvaluation, GivesTheSameNumbersBitForBitOnAnyThreads) {
+  const int elements = 40;
+  nlp::Problem problem = WaveProblem(elements, 9);
+  std::vector<double> x(problem.num_variables());
+  for (std::size_t k = 0; k < x.size(); ++k) x[k] = 0.3 * std::cos(static_cast<double>(k));
+  const Evaluation serial = Evaluate(problem, x, 0.7);
+  // Overlapping blocks make the Hessian's summation order matter: one at a time and with
+  // partial sums differ at rounding level, so equality here is the order's.
+  for (int threads : {2, 3, 8}) {
+    problem.set_block_runner(nlp::ThreadedBlockRunner(threads));
+    for (int repeat = 0; repeat < 20; ++repeat) {
+      const Evaluation parallel = Evaluate(problem, x, 0.7);
+      ASSERT_EQ(parallel.g, serial.g) << threads;
+      ASSERT_EQ(parallel.jacobian, serial.jacobian) << threads;
+      ASSERT_EQ(parallel.hessian, serial.hessian) << threads;
+    }
+  }
+  EXPECT_FALSE(nlp::ThreadedBlockRunner(1));  // one thread: the blocks in order, no arena
+}
+
+TEST(ParallelEvaluation, RunsEveryBlockOnceAndPassesABlocksExceptionOn) {
+  const nlp::BlockRunner runner = nlp::ThreadedBlockRunner(2);
+  std::vector<std::atomic<int>> calls(50);
+  runner(50, [&](int b) { ++calls[b]; });
+  for (int b = 0; b < 50; ++b) EXPECT_EQ(calls[b].load(), 1) << b;
+  EXPECT_THROW(runner(10,
+                      [](int b) {
+                        if (b == 7) throw std::invalid_argument("block 7");
+                      }),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -75,10 +75,13 @@ TEST(Replanner, RefusesBadOptionsAndAPlanWithoutRates) {
   EXPECT_THROW(Replanner(plan.scenario, points, SolveWithIpopt, {}), std::invalid_argument);
 }
 
+// The same replans bit for bit, run again and on any number of threads.
 TEST(Replanner, IsDeterministic) {
   const MotionPlan& plan = ScenarioOnePlan();
-  const auto run = [&] {
-    Replanner replanner(plan.scenario, plan.plan, SolveWithIpopt, Deterministic());
+  const auto run = [&](int threads) {
+    ReplannerOptions options = Deterministic();
+    options.threads = threads;
+    Replanner replanner(plan.scenario, plan.plan, SolveWithIpopt, options);
     std::vector<int> iterations;
     for (double t : {16.5, 17.0, 17.5}) {
       std::vector<MovingObstacle> seen;
@@ -87,10 +90,15 @@ TEST(Replanner, IsDeterministic) {
     }
     return std::make_pair(iterations, replanner.motion().Sample(100, 16.5));
   };
-  const auto a = run(), b = run();
-  EXPECT_EQ(a.first, b.first);
-  ASSERT_EQ(a.second.size(), b.second.size());
-  for (std::size_t k = 0; k < a.second.size(); ++k) ASSERT_EQ(a.second[k].x, b.second[k].x) << k;
+  // Again, and on one, two and three threads (the blocks of each evaluation spread over them).
+  const auto a = run(1);
+  for (int threads : {1, 2, 3}) {
+    const auto b = run(threads);
+    EXPECT_EQ(a.first, b.first) << threads;
+    ASSERT_EQ(a.second.size(), b.second.size());
+    for (std::size_t k = 0; k < a.second.size(); ++k)
+      ASSERT_EQ(a.second[k].x, b.second[k].x) << threads << " threads, sample " << k;
+  }
 }
 
 // Within the task's last two intervals the platform's spline has more conditions than unknowns

@@ -64,7 +64,10 @@ void Problem::AddConstraint(std::unique_ptr<Component> constraint) {
   CheckPattern(*constraint, "constraint block");
   row_offset_.push_back(num_rows_);
   num_rows_ += constraint->rows();
+  jacobian_offset_.push_back(jacobian_nonzeros_);
+  jacobian_nonzeros_ += constraint->JacobianNonzeros();
   constraints_.push_back(std::move(constraint));
+  constraint_order_ = CostliestFirst(false);
   hessian_ready_ = false;
 }
 
@@ -141,17 +144,40 @@ void Problem::ObjectiveGradient(std::span<const double> x, std::span<double> gra
   }
 }
 
-void Problem::Constraints(std::span<const double> x, std::span<double> g) const {
-  for (std::size_t c = 0; c < constraints_.size(); ++c) {
-    constraints_[c]->Values(x, g.subspan(row_offset_[c], constraints_[c]->rows()));
+std::vector<int> Problem::CostliestFirst(bool with_costs) const {
+  std::vector<const Component*> blocks;
+  if (with_costs) {
+    for (const auto& c : costs_) blocks.push_back(c.get());
   }
+  for (const auto& c : constraints_) blocks.push_back(c.get());
+  std::vector<int> order(blocks.size());
+  for (std::size_t b = 0; b < order.size(); ++b) order[b] = static_cast<int>(b);
+  // Nonzeros stand for the cost; ties keep the blocks' order.
+  const auto size = [&](int b) {
+    return static_cast<long>(blocks[b]->JacobianNonzeros()) + blocks[b]->HessianNonzeros();
+  };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return size(a) > size(b); });
+  return order;
 }
 
-int Problem::JacobianNonzeros() const {
-  int n = 0;
-  for (const auto& c : constraints_) n += c->JacobianNonzeros();
-  return n;
+void Problem::ForEachBlock(const std::vector<int>& order,
+                           const std::function<void(int)>& body) const {
+  if (runner_ && order.size() > 1) {
+    // The costliest blocks first, so that the last ones to start are short: the threads then
+    // finish close together.
+    runner_(static_cast<int>(order.size()), [&](int k) { body(order[k]); });
+    return;
+  }
+  for (std::size_t b = 0; b < order.size(); ++b) body(static_cast<int>(b));
 }
+
+void Problem::Constraints(std::span<const double> x, std::span<double> g) const {
+  ForEachBlock(constraint_order_, [&](int c) {
+    constraints_[c]->Values(x, g.subspan(row_offset_[c], constraints_[c]->rows()));
+  });
+}
+
+int Problem::JacobianNonzeros() const { return jacobian_nonzeros_; }
 
 void Problem::JacobianStructure(std::span<int> rows, std::span<int> cols) const {
   int at = 0;
@@ -165,12 +191,10 @@ void Problem::JacobianStructure(std::span<int> rows, std::span<int> cols) const 
 }
 
 void Problem::JacobianValues(std::span<const double> x, std::span<double> values) const {
-  int at = 0;
-  for (const auto& c : constraints_) {
-    const int nnz = c->JacobianNonzeros();
-    c->JacobianValues(x, values.subspan(at, nnz));
-    at += nnz;
-  }
+  ForEachBlock(constraint_order_, [&](int c) {
+    constraints_[c]->JacobianValues(
+        x, values.subspan(jacobian_offset_[c], constraints_[c]->JacobianNonzeros()));
+  });
 }
 
 void Problem::BuildHessianMap() const {
@@ -180,11 +204,13 @@ void Problem::BuildHessianMap() const {
     for (const auto& c : *list) total += c->HessianNonzeros();
   }
   std::vector<int> rows(total), cols(total);
+  hessian_offset_.clear();
   int at = 0;
   for (const auto* list : {&costs_, &constraints_}) {
     for (const auto& c : *list) {
       const int nnz = c->HessianNonzeros();
       c->HessianStructure(std::span(rows).subspan(at, nnz), std::span(cols).subspan(at, nnz));
+      hessian_offset_.push_back(at);
       at += nnz;
     }
   }
@@ -216,6 +242,7 @@ void Problem::BuildHessianMap() const {
     }
   }
   hessian_scratch_.resize(total);
+  hessian_order_ = CostliestFirst(true);
   hessian_ready_ = true;
 }
 
@@ -234,18 +261,16 @@ void Problem::HessianValues(std::span<const double> x, double objective_factor,
                             std::span<const double> multipliers, std::span<double> values) const {
   BuildHessianMap();
   const std::span<double> scratch(hessian_scratch_);
-  int at = 0;
-  for (const auto& c : costs_) {
-    const int nnz = c->HessianNonzeros();
-    c->HessianValues(x, std::span(&objective_factor, 1), scratch.subspan(at, nnz));
-    at += nnz;
-  }
-  for (std::size_t c = 0; c < constraints_.size(); ++c) {
-    const int nnz = constraints_[c]->HessianNonzeros();
-    constraints_[c]->HessianValues(x, multipliers.subspan(row_offset_[c], constraints_[c]->rows()),
-                                   scratch.subspan(at, nnz));
-    at += nnz;
-  }
+  const int costs = static_cast<int>(costs_.size());
+  ForEachBlock(hessian_order_, [&](int b) {
+    const Component& block = b < costs ? *costs_[b] : *constraints_[b - costs];
+    const std::span<double> out = scratch.subspan(hessian_offset_[b], block.HessianNonzeros());
+    if (b < costs) {
+      block.HessianValues(x, std::span(&objective_factor, 1), out);
+    } else {
+      block.HessianValues(x, multipliers.subspan(row_offset_[b - costs], block.rows()), out);
+    }
+  });
   std::fill(values.begin(), values.end(), 0.0);
   for (std::size_t k = 0; k < hessian_slot_.size(); ++k) values[hessian_slot_[k]] += scratch[k];
 }

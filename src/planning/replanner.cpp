@@ -6,12 +6,14 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 #include <unordered_map>
 
 #include "../common/buckets.h"
 #include "../common/format.h"
 #include "mcdpr/common/throw.h"
 #include "mcdpr/model/geometry.h"
+#include "mcdpr/nlp/parallel.h"
 #include "mcdpr/planning/plan_check.h"
 #include "mcdpr/planning/transcription.h"
 
@@ -222,6 +224,7 @@ std::string ReplannerOptions::Validate() const {
   if (!(horizon_s >= period_s && horizon_s <= 60)) return "horizon must be in [period, 60] s";
   if (!(deadline_s >= 0 && deadline_s <= 60)) return "deadline must be in [0, 60] s";
   if (max_iterations < 1 || max_iterations > 10000) return "max_iterations must be in 1..10000";
+  if (threads < 0 || threads > 1024) return "threads must be in 0..1024";
   if (round_iterations < 1 || round_iterations > max_iterations)
     return "round_iterations must be in 1..max_iterations";
   if (!(tolerance > 0 && tolerance < 1)) return "tolerance must be in (0, 1)";
@@ -328,6 +331,9 @@ Replanner::Replanner(Scenario scenario, const Plan& plan, NlpSolver solver,
       motion_(DriveProfile(scenario_.robot, plan.nodes, plan.drive, plan.dt)) {
   if (const std::string bad = options_.Validate(); !bad.empty())
     throw std::invalid_argument("replanner: " + bad);
+  runner_ = nlp::ThreadedBlockRunner(options_.threads > 0
+                                         ? options_.threads
+                                         : static_cast<int>(std::thread::hardware_concurrency()));
   // The horizon's nodes after its first are the plan's (its waypoints among them).
   step_ = plan.dt;
   for (const Waypoint& w : scenario_.task.waypoints)
@@ -431,6 +437,7 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     Solve& now = *shared;
     const std::unique_ptr<nlp::Problem> problem =
         BuildDriveTranscription(s, model_, spec, &now.layout);
+    problem->set_block_runner(runner_);
 
     std::span<double> x0 = problem->initial_point();
     FillDriveInitialPoint(s, model_, now.layout, nodes, rates, x0);

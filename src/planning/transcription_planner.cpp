@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "../common/format.h"
+#include "mcdpr/nlp/parallel.h"
 #include "mcdpr/planning/drive_transcription.h"
 #include "mcdpr/planning/greedy_planner.h"
 #include "mcdpr/planning/initial_guess.h"
@@ -113,7 +114,13 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
   const int starts = options.warm_start   ? 1
                      : options.starts > 0 ? options.starts
                                           : DefaultStarts(formulation_);
-  if (starts == 1) return SolveStart(s, model, options, 0, true);
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  // The threads the starts leave free evaluate each start's NLP.
+  const nlp::BlockRunner runner =
+      nlp::ThreadedBlockRunner(threads / std::max(1, std::min(threads, starts)));
+  if (starts == 1) return SolveStart(s, model, options, 0, true, runner);
 
   // Each start writes only its own slot and every solve is deterministic, so the choice below
   // sees the same plans whatever the number of threads and the order they finish in.
@@ -124,7 +131,7 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
     for (int k = next++; k < starts; k = next++) {
       try {
         const auto begin = std::chrono::steady_clock::now();
-        plans[k] = SolveStart(s, model, options, k, false);
+        plans[k] = SolveStart(s, model, options, k, false, runner);
         const double wall =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         plans[k].starts = {{k, plans[k].initial_guess, plans[k].status, plans[k].objective,
@@ -135,9 +142,6 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
       }
     }
   };
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   std::vector<std::thread> pool;
   for (int t = 1; t < std::min(threads, starts); ++t) pool.emplace_back(work);
   work();
@@ -160,7 +164,8 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
 
 Plan TranscriptionPlanner::SolveStart(const Scenario& s, const WrenchModel& model,
                                       const PlannerOptions& options, int start,
-                                      bool report_iterations) const {
+                                      bool report_iterations,
+                                      const nlp::BlockRunner& runner) const {
   // Every solve of this start goes through here, so that its plan records each hand-over.
   std::vector<std::string> hand_overs;
   const NlpSolver solver = [this, &hand_overs](const nlp::Problem& p, const SolverOptions& o) {
@@ -176,6 +181,7 @@ Plan TranscriptionPlanner::SolveStart(const Scenario& s, const WrenchModel& mode
   const std::unique_ptr<nlp::Problem> problem =
       drive ? BuildDriveTranscription(s, model, spec, &drive_layout)
             : BuildTranscription(s, model, spec, &layout);
+  problem->set_block_runner(runner);
   InitialGuess guess;
   if (options.warm_start) {
     guess = {*options.warm_start, "warm start"};

@@ -5,9 +5,11 @@
 // Thread safety: building (AddVariables, AddConstraint, AddCost, SetBounds, initial_point) is
 // not thread-safe. Once built, a Problem is not safe to evaluate from several threads at once:
 // the evaluations share scratch buffers. Build one Problem per thread instead (the blocks
-// themselves are stateless).
+// themselves are stateless). One evaluation may itself spread its blocks over threads (see
+// BlockRunner); its results are the same bit for bit, whatever the threads.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -37,6 +39,12 @@ class VariableSet {
   int offset_, size_;
   std::vector<double> lower_, upper_;
 };
+
+// Runs body(0) .. body(count - 1), each once, on any threads, and returns when all have
+// returned: how a Problem may evaluate its blocks concurrently (nlp/parallel.h has one on
+// threads). Each block writes its own part of the output, and the parts are summed afterwards in
+// a fixed order, so the threads change no result.
+using BlockRunner = std::function<void(int count, const std::function<void(int)>& body)>;
 
 class Problem {
  public:
@@ -84,6 +92,11 @@ class Problem {
   void HessianValues(std::span<const double> x, double objective_factor,
                      std::span<const double> multipliers, std::span<double> values) const;
 
+  // How the evaluations of the constraints, their Jacobian and the Hessian run their blocks
+  // (empty, the default: one after the other on the calling thread). The runner must outlive
+  // the evaluations.
+  void set_block_runner(BlockRunner runner) { runner_ = std::move(runner); }
+
   // The constraint block holding global row `row`, and the row inside it.
   const Component& ConstraintOfRow(int row, int* local_row) const;
 
@@ -99,7 +112,9 @@ class Problem {
   // Merging of the blocks' Hessian entries, built on first use.
   void BuildHessianMap() const;
   mutable bool hessian_ready_ = false;
-  mutable std::vector<int> hessian_slot_;  // block entry k -> merged entry
+  mutable std::vector<int> hessian_slot_;    // block entry k -> merged entry
+  mutable std::vector<int> hessian_offset_;  // per cost term, then constraint: its first entry
+  mutable std::vector<int> hessian_order_;   // CostliestFirst(true)
   mutable std::vector<int> hessian_rows_, hessian_cols_;
   mutable std::vector<double> hessian_scratch_;
 
@@ -107,8 +122,17 @@ class Problem {
   std::vector<std::vector<int>> cost_cols_;
   mutable std::vector<double> cost_scratch_;
 
+  // Runs body over the blocks with runner_ in `order`, or in their own order without one.
+  void ForEachBlock(const std::vector<int>& order, const std::function<void(int)>& body) const;
+  // The blocks (the cost terms first when with_costs, then the constraints), costliest first.
+  std::vector<int> CostliestFirst(bool with_costs) const;
+  BlockRunner runner_;
+  std::vector<int> constraint_order_;
+
   std::vector<int> row_offset_;
+  std::vector<int> jacobian_offset_;  // per constraint block: its first Jacobian entry
   int num_rows_ = 0;
+  int jacobian_nonzeros_ = 0;
 };
 
 }  // namespace mcdpr::nlp

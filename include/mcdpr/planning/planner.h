@@ -51,8 +51,9 @@ struct PlannerOptions {
   std::function<bool(const IterationInfo&)> on_iteration;
   // Without a warm start: solve from this many initial guesses (initial_guess.h's variants) and
   // keep the best plan that holds every constraint (the lowest objective; the lowest start on a
-  // tie), on up to `threads` threads. The plan does not depend on `threads`. starts 0: the
-  // planner's default (DefaultStarts of its formulation); threads 0: the cores available.
+  // tie), on up to `threads` threads; the threads the starts leave free evaluate the starts'
+  // NLPs (nlp/parallel.h). The plan does not depend on `threads`. starts 0: the planner's
+  // default (DefaultStarts of its formulation); threads 0: the cores available.
   int starts = 0;
   int threads = 1;
   // Called as each start ends, from the thread that solved it (so it must be thread-safe).

@@ -58,6 +58,9 @@ struct ReplannerOptions {
   // IPOPT tol of the horizon solve: its cost is the distance to the plan, whose optimality
   // matters little; feasibility is held to 1e-7 and the motion checked independently.
   double tolerance = 1e-3;
+  // Threads one replan evaluates its NLP's blocks on (constraints, Jacobian, Hessian), 0: the
+  // cores available. The replans do not depend on it, bit for bit.
+  int threads = 0;
   // Empty: the exact Hessian (a warm-started solve converges in a few Newton steps).
   std::optional<Hessian> hessian;
   std::vector<std::pair<std::string, std::string>> extra;  // further solver options
@@ -119,6 +122,7 @@ class Replanner {
   // once.
   std::shared_ptr<SolverMemory> solver_memory_ = std::make_shared<SolverMemory>();
   ReplannerOptions options_;
+  nlp::BlockRunner runner_;  // of options_.threads, kept from one replan to the next
   DriveMotion motion_;
   double step_ = 0;                                            // the plan's dt, s
   std::vector<std::pair<double, Eigen::Vector3d>> waypoints_;  // task time -> platform position

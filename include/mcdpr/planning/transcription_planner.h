@@ -36,9 +36,10 @@ class TranscriptionPlanner : public Planner {
   Plan Solve(const Scenario& scenario, const PlannerOptions& options) const override;
 
  private:
-  // The plan from one start: the warm start, or the routed guess's variant `start`.
+  // The plan from one start: the warm start, or the routed guess's variant `start`; the main
+  // solve evaluates its NLP's blocks with `runner`.
   Plan SolveStart(const Scenario& scenario, const WrenchModel& model, const PlannerOptions& options,
-                  int start, bool report_iterations) const;
+                  int start, bool report_iterations, const nlp::BlockRunner& runner) const;
 
   NlpSolver solver_;
   Formulation formulation_;
