@@ -36,7 +36,7 @@ class Workers {
   ~Workers() {
     {
       std::lock_guard lock(sleep_mutex_);
-      stop_ = true;
+      stop_.store(true);
     }
     wake_.notify_all();
     for (std::thread& t : threads_) t.join();
@@ -87,13 +87,14 @@ class Workers {
     for (;;) {
       const auto until = std::chrono::steady_clock::now() + kSpin;
       for (int spins = 1; !live(); ++spins) {
+        if (stop_.load()) return;
         Pause();
         if (spins % 256 == 0 && std::chrono::steady_clock::now() > until) {
           std::unique_lock lock(sleep_mutex_);
           ++sleepers_;
-          wake_.wait(lock, [&] { return stop_ || live(); });
+          wake_.wait(lock, [&] { return stop_.load() || live(); });
           --sleepers_;
-          if (stop_) return;
+          if (stop_.load()) return;
         }
       }
       seen = generation_.load();
@@ -117,7 +118,7 @@ class Workers {
   std::mutex sleep_mutex_;
   std::condition_variable wake_;
   int sleepers_ = 0;
-  bool stop_ = false;
+  std::atomic<bool> stop_{false};  // set under sleep_mutex_, read while spinning too
 };
 
 }  // namespace
