@@ -29,20 +29,34 @@ void Run(benchmark::State& state, const Planner& planner, const char* file, int 
   state.counters["planned"] = Planned(plan.status);
 }
 
+// On the cores available, as `mcdpr plan` (one start: its NLP's blocks evaluated on them all).
+PlannerOptions OnTheCores() {
+  PlannerOptions options;
+  options.threads = 0;
+  return options;
+}
+
 void DriveBenchmark(benchmark::State& state, const char* file, int refine) {
-  Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kDrive), file, refine);
+  Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kDrive), file, refine, OnTheCores());
+}
+
+// The same on one thread: what the evaluations on the other cores save.
+void DriveOneThreadBenchmark(benchmark::State& state, const char* file) {
+  PlannerOptions options;
+  options.threads = 1;
+  Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kDrive), file, 1, options);
 }
 
 // The drive formulation with its exact Hessian instead of the default L-BFGS.
 void DriveExactBenchmark(benchmark::State& state, const char* file, int refine) {
-  PlannerOptions options;
+  PlannerOptions options = OnTheCores();
   options.solver.hessian = Hessian::kExact;
   Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kDrive), file, refine, options);
 }
 
 // One start (the routed guess), as the paper's own transcription.
 void PaperBenchmark(benchmark::State& state, const char* file, int refine) {
-  PlannerOptions options;
+  PlannerOptions options = OnTheCores();
   options.starts = 1;
   Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kPaper), file, refine, options);
 }
@@ -63,6 +77,9 @@ BENCHMARK_CAPTURE(DriveBenchmark, scenario1, "mopick_scenario1.yaml", 1)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK_CAPTURE(DriveBenchmark, scenario2, "mopick_scenario2.yaml", 1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(DriveOneThreadBenchmark, scenario1_1thread, "mopick_scenario1.yaml")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK_CAPTURE(DriveBenchmark, scenario1_Nx4, "mopick_scenario1.yaml", 4)
