@@ -118,9 +118,8 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
                           ? options.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   // The threads the starts leave free evaluate each start's NLP.
-  const nlp::BlockRunner runner =
-      nlp::ThreadedBlockRunner(threads / std::max(1, std::min(threads, starts)));
-  if (starts == 1) return SolveStart(s, model, options, 0, true, runner);
+  const int evaluation_threads = threads / std::max(1, std::min(threads, starts));
+  if (starts == 1) return SolveStart(s, model, options, 0, true, evaluation_threads);
 
   // Each start writes only its own slot and every solve is deterministic, so the choice below
   // sees the same plans whatever the number of threads and the order they finish in.
@@ -131,7 +130,7 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
     for (int k = next++; k < starts; k = next++) {
       try {
         const auto begin = std::chrono::steady_clock::now();
-        plans[k] = SolveStart(s, model, options, k, false, runner);
+        plans[k] = SolveStart(s, model, options, k, false, evaluation_threads);
         const double wall =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         plans[k].starts = {{k, plans[k].initial_guess, plans[k].status, plans[k].objective,
@@ -164,8 +163,7 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
 
 Plan TranscriptionPlanner::SolveStart(const Scenario& s, const WrenchModel& model,
                                       const PlannerOptions& options, int start,
-                                      bool report_iterations,
-                                      const nlp::BlockRunner& runner) const {
+                                      bool report_iterations, int evaluation_threads) const {
   // Every solve of this start goes through here, so that its plan records each hand-over.
   std::vector<std::string> hand_overs;
   const NlpSolver solver = [this, &hand_overs](const nlp::Problem& p, const SolverOptions& o) {
@@ -181,7 +179,8 @@ Plan TranscriptionPlanner::SolveStart(const Scenario& s, const WrenchModel& mode
   const std::unique_ptr<nlp::Problem> problem =
       drive ? BuildDriveTranscription(s, model, spec, &drive_layout)
             : BuildTranscription(s, model, spec, &layout);
-  problem->set_block_runner(runner);
+  // Its own runner: the starts' solves run at once, each evaluation on its own threads.
+  problem->set_block_runner(nlp::ThreadedBlockRunner(evaluation_threads));
   InitialGuess guess;
   if (options.warm_start) {
     guess = {*options.warm_start, "warm start"};

@@ -37,9 +37,9 @@ class TranscriptionPlanner : public Planner {
 
  private:
   // The plan from one start: the warm start, or the routed guess's variant `start`; the main
-  // solve evaluates its NLP's blocks with `runner`.
+  // solve evaluates its NLP's blocks on `evaluation_threads` threads.
   Plan SolveStart(const Scenario& scenario, const WrenchModel& model, const PlannerOptions& options,
-                  int start, bool report_iterations, const nlp::BlockRunner& runner) const;
+                  int start, bool report_iterations, int evaluation_threads) const;
 
   NlpSolver solver_;
   Formulation formulation_;
