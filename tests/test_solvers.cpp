@@ -446,6 +446,26 @@ TEST(LdlKkt, IpoptReachesTheSameOptimumAsWithMumps) {
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(with_ldl.x[i], with_mumps.x[i], 1e-7);
 }
 
+// With limited_memory_aug_solver=extended IPOPT puts L-BFGS's low-rank update into the system
+// as 2 x history extra rows between the slacks and the constraint rows; LDL orders them last.
+TEST(LdlKkt, TakesIpoptsExtendedLimitedMemorySystem) {
+  const nlp::Problem p = Hs71(25);
+  SolverOptions extended;
+  extended.hessian = Hessian::kLimitedMemory;
+  extended.extra = {{"limited_memory_aug_solver", "extended"}};
+  SolverOptions mumps = extended;
+  mumps.extra.push_back({"linear_solver", "mumps"});
+  const SolverResult with_ldl = SolveWithIpopt(p, extended);
+  const SolverResult with_mumps = SolveWithIpopt(p, mumps);
+  ASSERT_EQ(with_ldl.status, SolverStatus::kSolved) << with_ldl.message;
+  EXPECT_EQ(with_ldl.linear_solver, "ldl");
+  EXPECT_EQ(with_ldl.hand_over, "");
+  ASSERT_EQ(with_mumps.status, SolverStatus::kSolved) << with_mumps.message;
+  EXPECT_GT(with_ldl.iterations, 3);  // enough for the update to have rows
+  EXPECT_NEAR(with_ldl.objective, 17.0140173, 1e-6);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(with_ldl.x[i], with_mumps.x[i], 1e-6);
+}
+
 TEST(LdlKkt, IpoptsRestorationPhaseFactorsToo) {
   // On the sphere x'x = 40 the product x1 x2 x3 x4 is at most 100 (every x = sqrt(10)), so
   // >= 700 is out of reach: IPOPT enters its restoration phase and declares the problem locally

@@ -63,23 +63,27 @@ struct Workspace {
 };
 
 // Membership of each row in the constrained ordering: 0 slacks, 1 free variables and inequality
-// rows, 2 equality rows. Empty when n is not the size of the NLP's augmented system, or when a
-// slack is not tied to its inequality row alone (a layout this code does not know).
+// rows, 2 equality rows, 3 the rows IPOPT adds after the slacks for L-BFGS's low-rank update
+// (limited_memory_aug_solver=extended: dense, so last). Empty when n is smaller than the NLP's
+// augmented system, or when a slack is not tied to its inequality row alone (a layout this code
+// does not know).
 std::vector<int> OrderingSets(int n, const std::vector<int>& col_ptr,
                               const std::vector<int>& row_idx) {
   if (t_scope == nullptr) return {};
   const long primal = t_scope->blocks().free_variables, mc = t_scope->blocks().equalities,
              md = t_scope->blocks().inequalities;
-  if (n != primal + 2 * md + mc) return {};
+  const long extra = n - (primal + 2 * md + mc);
+  if (extra < 0) return {};
   std::vector<int> sets(n, 1);
   for (long t = 0; t < md; ++t) {
-    const long slack = primal + t, row = primal + md + mc + t;
+    const long slack = primal + t, row = primal + md + extra + mc + t;
     sets[slack] = 0;
     for (int q = col_ptr[slack]; q < col_ptr[slack + 1]; ++q) {
       if (row_idx[q] != slack && row_idx[q] != row) return {};
     }
   }
-  std::fill(sets.begin() + primal + md, sets.begin() + primal + md + mc, 2);
+  std::fill(sets.begin() + primal + md, sets.begin() + primal + md + extra, 3);
+  std::fill(sets.begin() + primal + md + extra, sets.begin() + primal + md + extra + mc, 2);
   return sets;
 }
 

@@ -11,8 +11,10 @@
 // rows). The ordering eliminates every slack first (pivot Sigma_s + delta_w > 0), which leaves
 // each inequality row with the negative pivot -delta_c - 1 / (Sigma_s + delta_w); the free
 // variables and inequality rows follow in fill-reducing order, and each equality row comes right
-// after a variable it ties (its own diagonal is -delta_c, often zero). The signs of D give the
-// inertia IPOPT asks for (Sylvester's law).
+// after a variable it ties (its own diagonal is -delta_c, often zero). With
+// limited_memory_aug_solver=extended, IPOPT adds after the slacks 2 x history rows for L-BFGS's
+// low-rank update, dense over the variables; they come last. The signs of D give the inertia
+// IPOPT asks for (Sylvester's law).
 //
 // How it cannot fail silently: a factorization is refused, and the solve must be done again with
 // MUMPS (which pivots), when a pivot is not finite, when a pivot is within a few roundings of the
