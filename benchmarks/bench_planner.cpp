@@ -1,7 +1,7 @@
 // Whole plans: scenario 1, scenario 2, and scenario 1 on finer grids (N-1 times 2, 4, 8, dt
 // divided alike, waypoints at the same times), by the direct transcription of both formulations
-// (drive: differential-drive bases and the motion between the nodes, with L-BFGS and with the
-// exact Hessian; paper: Eqs. 9-19) and by
+// (drive: differential-drive bases and the motion between the nodes, with L-BFGS, with L-BFGS in
+// IPOPT's extended KKT system and with the exact Hessian; paper: Eqs. 9-19) and by
 // the greedy baseline. Reports wall time, solver iterations (greedy: coordinate sweeps),
 // objective.
 #include <benchmark/benchmark.h>
@@ -47,6 +47,14 @@ void DriveOneThreadBenchmark(benchmark::State& state, const char* file) {
   Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kDrive), file, 1, options);
 }
 
+// L-BFGS's update as rows of the KKT system (IPOPT's extended system) instead of the default
+// Sherman-Morrison back solves.
+void DriveExtendedBenchmark(benchmark::State& state, const char* file, int refine) {
+  PlannerOptions options = OnTheCores();
+  options.solver.extra = {{"limited_memory_aug_solver", "extended"}};
+  Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kDrive), file, refine, options);
+}
+
 // The drive formulation with its exact Hessian instead of the default L-BFGS.
 void DriveExactBenchmark(benchmark::State& state, const char* file, int refine) {
   PlannerOptions options = OnTheCores();
@@ -83,6 +91,15 @@ BENCHMARK_CAPTURE(DriveOneThreadBenchmark, scenario1_1thread, "mopick_scenario1.
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK_CAPTURE(DriveBenchmark, scenario1_Nx4, "mopick_scenario1.yaml", 4)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(DriveExtendedBenchmark, scenario1, "mopick_scenario1.yaml", 1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(DriveExtendedBenchmark, scenario2, "mopick_scenario2.yaml", 1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(DriveExtendedBenchmark, scenario1_Nx4, "mopick_scenario1.yaml", 4)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK_CAPTURE(DriveExactBenchmark, scenario1, "mopick_scenario1.yaml", 1)
