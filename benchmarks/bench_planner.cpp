@@ -36,15 +36,11 @@ PlannerOptions OnTheCores() {
   return options;
 }
 
-void DriveBenchmark(benchmark::State& state, const char* file, int refine) {
-  Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kDrive), file, refine, OnTheCores());
-}
-
-// The same on one thread: what the evaluations on the other cores save.
-void DriveOneThreadBenchmark(benchmark::State& state, const char* file) {
+// threads 1: what the evaluations on the other cores save.
+void DriveBenchmark(benchmark::State& state, const char* file, int refine, int threads = 0) {
   PlannerOptions options;
-  options.threads = 1;
-  Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kDrive), file, 1, options);
+  options.threads = threads;
+  Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kDrive), file, refine, options);
 }
 
 // L-BFGS's update as rows of the KKT system (IPOPT's extended system) instead of the default
@@ -87,7 +83,7 @@ BENCHMARK_CAPTURE(DriveBenchmark, scenario1, "mopick_scenario1.yaml", 1)
 BENCHMARK_CAPTURE(DriveBenchmark, scenario2, "mopick_scenario2.yaml", 1)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(DriveOneThreadBenchmark, scenario1_1thread, "mopick_scenario1.yaml")
+BENCHMARK_CAPTURE(DriveBenchmark, scenario1_1thread, "mopick_scenario1.yaml", 1, 1)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK_CAPTURE(DriveBenchmark, scenario1_Nx4, "mopick_scenario1.yaml", 4)

@@ -1,5 +1,6 @@
 #include "mcdpr/nlp/parallel.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -122,6 +123,10 @@ class Workers {
 };
 
 }  // namespace
+
+int ThreadsOrCores(int threads) {
+  return threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
 
 BlockRunner ThreadedBlockRunner(int threads) {
   if (threads <= 1) return {};

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 #include <unordered_map>
 
 #include "../common/buckets.h"
@@ -331,9 +330,7 @@ Replanner::Replanner(Scenario scenario, const Plan& plan, NlpSolver solver,
       motion_(DriveProfile(scenario_.robot, plan.nodes, plan.drive, plan.dt)) {
   if (const std::string bad = options_.Validate(); !bad.empty())
     throw std::invalid_argument("replanner: " + bad);
-  runner_ = nlp::ThreadedBlockRunner(options_.threads > 0
-                                         ? options_.threads
-                                         : static_cast<int>(std::thread::hardware_concurrency()));
+  runner_ = nlp::ThreadedBlockRunner(nlp::ThreadsOrCores(options_.threads));
   // The horizon's nodes after its first are the plan's (its waypoints among them).
   step_ = plan.dt;
   for (const Waypoint& w : scenario_.task.waypoints)

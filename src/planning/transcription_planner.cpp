@@ -114,9 +114,7 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
   const int starts = options.warm_start   ? 1
                      : options.starts > 0 ? options.starts
                                           : DefaultStarts(formulation_);
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = nlp::ThreadsOrCores(options.threads);
   // The threads the starts leave free evaluate each start's NLP.
   const int evaluation_threads = threads / std::max(1, std::min(threads, starts));
   if (starts == 1) return SolveStart(s, model, options, 0, true, evaluation_threads);

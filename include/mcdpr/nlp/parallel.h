@@ -17,4 +17,8 @@ namespace mcdpr::nlp {
 // second core does while the caller factors the KKT system.
 BlockRunner ThreadedBlockRunner(int threads);
 
+// `threads` when it is positive, else the cores available (at least 1): what a `threads` option
+// of 0 means.
+int ThreadsOrCores(int threads);
+
 }  // namespace mcdpr::nlp
