@@ -1,7 +1,8 @@
 // Whole plans: scenario 1, scenario 2, and scenario 1 on finer grids (N-1 times 2, 4, 8, dt
 // divided alike, waypoints at the same times), by the direct transcription of both formulations
-// (drive: differential-drive bases and the motion between the nodes, with L-BFGS, with L-BFGS in
-// IPOPT's extended KKT system and with the exact Hessian; paper: Eqs. 9-19) and by
+// (drive: differential-drive bases and the motion between the nodes, with L-BFGS in IPOPT's
+// extended KKT system, with IPOPT's default Sherman-Morrison L-BFGS and with the exact Hessian;
+// paper: Eqs. 9-19) and by
 // the greedy baseline. Reports wall time, solver iterations (greedy: coordinate sweeps),
 // objective.
 #include <benchmark/benchmark.h>
@@ -43,11 +44,11 @@ void DriveBenchmark(benchmark::State& state, const char* file, int refine, int t
   Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kDrive), file, refine, options);
 }
 
-// L-BFGS's update as rows of the KKT system (IPOPT's extended system) instead of the default
-// Sherman-Morrison back solves.
-void DriveExtendedBenchmark(benchmark::State& state, const char* file, int refine) {
+// L-BFGS's update through IPOPT's default Sherman-Morrison back solves instead of as rows of the
+// KKT system (mcdpr's choice with LDL).
+void DriveShermanMorrisonBenchmark(benchmark::State& state, const char* file, int refine) {
   PlannerOptions options = OnTheCores();
-  options.solver.extra = {{"limited_memory_aug_solver", "extended"}};
+  options.solver.extra = {{"limited_memory_aug_solver", "sherman-morrison"}};
   Run(state, TranscriptionPlanner(SolveWithIpopt, Formulation::kDrive), file, refine, options);
 }
 
@@ -89,13 +90,13 @@ BENCHMARK_CAPTURE(DriveBenchmark, scenario1_1thread, "mopick_scenario1.yaml", 1,
 BENCHMARK_CAPTURE(DriveBenchmark, scenario1_Nx4, "mopick_scenario1.yaml", 4)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(DriveExtendedBenchmark, scenario1, "mopick_scenario1.yaml", 1)
+BENCHMARK_CAPTURE(DriveShermanMorrisonBenchmark, scenario1, "mopick_scenario1.yaml", 1)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(DriveExtendedBenchmark, scenario2, "mopick_scenario2.yaml", 1)
+BENCHMARK_CAPTURE(DriveShermanMorrisonBenchmark, scenario2, "mopick_scenario2.yaml", 1)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(DriveExtendedBenchmark, scenario1_Nx4, "mopick_scenario1.yaml", 4)
+BENCHMARK_CAPTURE(DriveShermanMorrisonBenchmark, scenario1_Nx4, "mopick_scenario1.yaml", 4)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK_CAPTURE(DriveExactBenchmark, scenario1, "mopick_scenario1.yaml", 1)

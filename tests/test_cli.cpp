@@ -635,9 +635,10 @@ TEST(CliPlan, SigintStopsEveryLongPhaseWithinASecond) {
       {"plan", crowded_file, "-o", out, "--formulation", "paper", "--no-plots"},
       {"plan", kExamples + "/mopick_scenario2.yaml", "-o", out, "--planner", "greedy", "--repairs",
        "0", "--no-plots", "--rate", "1240"},
-      // 1 s into the motion's phases or into writing its files (which the run then takes back).
+      // 1 s into the motion's phases or into writing its files (which the run then takes back):
+      // the whole run takes 1.2-1.9 s by the machine's speed.
       {"plan", kExamples + "/mopick_scenario2.yaml", "-o", out, "--planner", "greedy", "--repairs",
-       "0", "--no-plots", "--rate", "700"},
+       "0", "--no-plots", "--rate", "1100"},
       {"evaluate", kExamples + "/mopick_scenario1.yaml", "--configs", csv},
       // 1.4 million points: the map (0.5 s), then the CSV text (about 3 s).
       {"workspace", kExamples + "/mopick_scenario1.yaml", "-o", out, "--resolution", "0.005",

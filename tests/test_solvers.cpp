@@ -466,6 +466,30 @@ TEST(LdlKkt, TakesIpoptsExtendedLimitedMemorySystem) {
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(with_ldl.x[i], with_mumps.x[i], 1e-6);
 }
 
+// With LDL, an L-BFGS solve uses the extended system unless the user asks otherwise: the same
+// iterates, bit for bit, as when it is asked for, and not those of IPOPT's own default.
+TEST(LdlKkt, LimitedMemorySolvesUseTheExtendedSystemByDefault) {
+  const nlp::Problem p = Hs71(25);
+  // Every iterate's coordinates, in order.
+  const auto iterates = [&p](std::vector<std::pair<std::string, std::string>> extra) {
+    SolverOptions options;
+    options.hessian = Hessian::kLimitedMemory;
+    options.extra = std::move(extra);
+    std::vector<double> seen;
+    options.on_iteration = [&seen](const IterationInfo& it) {
+      seen.insert(seen.end(), it.x.begin(), it.x.end());
+      return true;
+    };
+    EXPECT_EQ(SolveWithIpopt(p, options).status, SolverStatus::kSolved);
+    return seen;
+  };
+  const std::vector<double> by_default = iterates({});
+  EXPECT_GT(by_default.size(), 4u * 4);
+  EXPECT_EQ(by_default, iterates({{"limited_memory_aug_solver", "extended"}}));
+  // The two systems round differently, so this test can tell them apart.
+  EXPECT_NE(by_default, iterates({{"limited_memory_aug_solver", "sherman-morrison"}}));
+}
+
 TEST(LdlKkt, IpoptsRestorationPhaseFactorsToo) {
   // On the sphere x'x = 40 the product x1 x2 x3 x4 is at most 100 (every x = sqrt(10)), so
   // >= 700 is out of reach: IPOPT enters its restoration phase and declares the problem locally

@@ -201,8 +201,8 @@ Plan TranscriptionPlanner::SolveStart(const Scenario& s, const WrenchModel& mode
   SolverOptions solve_options = options.solver;
   // The drive NLP's Lagrangian is indefinite almost everywhere (the unicycle rows, the margins):
   // with its exact Hessian IPOPT corrects the inertia at nearly every iteration and factors a
-  // denser system. L-BFGS takes fewer iterations at a third of the cost each (scenario 1: 151
-  // against 207, 3.6 s against 12.6 s; docs/benchmarks.md). The paper's NLP is the other way round.
+  // denser system. L-BFGS takes fewer iterations at about 60 % of the cost each (scenario 1: 151
+  // against 194, 1.7 s against 3.7 s; docs/benchmarks.md). The paper's NLP is the other way round.
   if (!solve_options.hessian)
     solve_options.hessian = drive ? Hessian::kLimitedMemory : Hessian::kExact;
   if (options.warm_start) solve_options.warm_multipliers = options.warm_start_multipliers;

@@ -251,8 +251,14 @@ std::string Configure(Ipopt::IpoptApplication& app, const SolverOptions& options
   // the transcription's KKT systems (docs/benchmarks.md). A later `extra` entry overrides it.
   o.SetIntegerValue("mumps_pivot_order", 6);
   if (options.print_level >= 5) o.SetStringValue("print_timing_statistics", "yes");
-  if (options.hessian == Hessian::kLimitedMemory)
+  if (options.hessian == Hessian::kLimitedMemory) {
     o.SetStringValue("hessian_approximation", "limited-memory");
+    // L-BFGS's low-rank update as 2 x history rows of the KKT system, factored with it, instead
+    // of IPOPT's default of several extra back solves an iteration through Sherman-Morrison:
+    // LDL orders those dense rows last. Scenario 1's drive plan: 0.15 s of back solves against
+    // 0.6-0.87 s (docs/benchmarks.md).
+    if (UsesLdl(options)) o.SetStringValue("limited_memory_aug_solver", "extended");
+  }
   if (warm_start) {
     // The primal point and the multipliers of a nearby solve: start from both instead of
     // estimating the multipliers afresh.
