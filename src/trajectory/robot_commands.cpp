@@ -63,9 +63,6 @@ void IntegrateUnicycle(Eigen::Vector2d& position, double& heading, double v, dou
   heading += turn;
 }
 
-BaseTracker::BaseTracker(const BaseSpec& base, const std::vector<MotionSample>& samples, int j)
-    : base_(base), samples_(samples), j_(j) {}
-
 double BaseTracker::InitialHeading() const {
   const std::optional<Eigen::Vector2d> d =
       PointAway(samples_, j_, Config::BaseOf(samples_.front().x, j_), 0,
@@ -102,9 +99,6 @@ BaseCommand BaseTracker::Step(std::size_t k, const Eigen::Vector2d& position, do
   SetWheels(base_, c);
   return c;
 }
-
-DriveTracker::DriveTracker(const BaseSpec& base, const std::vector<MotionSample>& samples, int j)
-    : base_(base), samples_(samples), j_(j) {}
 
 double DriveTracker::InitialHeading() const { return samples_.front().x[Config::Heading(j_)]; }
 

@@ -75,19 +75,28 @@ class WheelController {
   virtual BaseCommand Step(std::size_t k, const Eigen::Vector2d& position, double heading) = 0;
 };
 
-// The tracking controller of a path (above). samples: the reference motion (kept by reference:
-// it must outlive the tracker); j: the base.
-class BaseTracker : public WheelController {
+// A controller of base j along a sampled reference motion. samples: kept by reference (it must
+// outlive the controller).
+class SampledController : public WheelController {
  public:
-  BaseTracker(const BaseSpec& base, const std::vector<MotionSample>& samples, int j);
+  SampledController(const BaseSpec& base, const std::vector<MotionSample>& samples, int j)
+      : base_(base), samples_(samples), j_(j) {}
+
+ protected:
+  const BaseSpec& base_;
+  const std::vector<MotionSample>& samples_;
+  int j_;
+};
+
+// The tracking controller of a path (above).
+class BaseTracker : public SampledController {
+ public:
+  using SampledController::SampledController;
   // The direction of the first 3 cm of the base's path.
   double InitialHeading() const override;
   BaseCommand Step(std::size_t k, const Eigen::Vector2d& position, double heading) override;
 
  private:
-  const BaseSpec& base_;
-  const std::vector<MotionSample>& samples_;
-  int j_;
   bool backward_ = false;
 };
 
@@ -95,17 +104,12 @@ class BaseTracker : public WheelController {
 // rate that carry the planned pose at t_k to the one at t_k+1 along an arc (its feedforward),
 // plus a unicycle tracking feedback on the pose error in the base frame (Kanayama et al. 1990):
 //   v = v_ff cos(e_theta) + k_x e_x,   w = w_ff + v_ff k_y e_y + k_theta sin(e_theta).
-class DriveTracker : public WheelController {
+class DriveTracker : public SampledController {
  public:
-  DriveTracker(const BaseSpec& base, const std::vector<MotionSample>& samples, int j);
+  using SampledController::SampledController;
   // The plan's start heading.
   double InitialHeading() const override;
   BaseCommand Step(std::size_t k, const Eigen::Vector2d& position, double heading) override;
-
- private:
-  const BaseSpec& base_;
-  const std::vector<MotionSample>& samples_;
-  int j_;
 };
 
 std::unique_ptr<WheelController> MakeWheelController(BaseMotion motion, const BaseSpec& base,
