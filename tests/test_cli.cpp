@@ -636,7 +636,7 @@ TEST(CliPlan, SigintStopsEveryLongPhaseWithinASecond) {
       {"plan", kExamples + "/mopick_scenario2.yaml", "-o", out, "--planner", "greedy", "--repairs",
        "0", "--no-plots", "--rate", "1240"},
       // 1 s into the motion's phases or into writing its files (which the run then takes back):
-      // the whole run takes 1.2-1.9 s by the machine's speed.
+      // the whole run took 1.17-1.21 s on docs/benchmarks.md's machine in its fast spell.
       {"plan", kExamples + "/mopick_scenario2.yaml", "-o", out, "--planner", "greedy", "--repairs",
        "0", "--no-plots", "--rate", "1100"},
       {"evaluate", kExamples + "/mopick_scenario1.yaml", "--configs", csv},
