@@ -11,6 +11,7 @@
 #include "mcdpr/planning/plan_metrics.h"
 #include "mcdpr/planning/platform_path.h"
 #include "mcdpr/planning/transcription_planner.h"
+#include "mcdpr/planning/waypoint_reach.h"
 #include "mcdpr/solvers/ipopt_solver.h"
 #include "test_robots.h"
 
@@ -149,8 +150,13 @@ TEST(Greedy, BasesTooSlowToFollowAreInfeasibleAtTheStepTheyFallBehind) {
   s.planner.max_speed_base = 0.01;
   const Plan plan = GreedyPlanner().Solve(s, {});
   EXPECT_EQ(plan.status, PlanStatus::kInfeasible);
-  ASSERT_FALSE(plan.violations.empty());
-  const int step = plan.violations.front().step;
+  // The reach test finds before the walk the waypoints they cannot get to in time...
+  const std::vector<Violation> reach = UnreachableWaypoints(s);
+  ASSERT_FALSE(reach.empty());
+  EXPECT_EQ(plan.violations.front().message, reach.front().message);
+  // ...and the walk stops where they fall behind: its first violation is at that step.
+  ASSERT_GT(plan.violations.size(), reach.size());
+  const int step = plan.violations[reach.size()].step;
   EXPECT_GT(step, 1);
   EXPECT_NE(plan.solver.message.find("no admissible base move at step " + std::to_string(step)),
             std::string::npos)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <random>
 #include <span>
 #include <thread>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "mcdpr/planning/initial_guess.h"
 #include "mcdpr/planning/plan_check.h"
 #include "mcdpr/planning/transcription_planner.h"
+#include "mcdpr/planning/waypoint_reach.h"
 #include "mcdpr/solvers/ipopt_solver.h"
 #include "mcdpr/trajectory/motion_planning.h"
 #include "test_robots.h"
@@ -112,9 +114,109 @@ TEST(Planner, WaypointOutOfReachIsInfeasibleWithTheReason) {
   const Scenario s = testing::WithUnreachableWaypoint(Load("mopick_scenario1.yaml"));
   const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, {});
   EXPECT_EQ(plan.status, PlanStatus::kInfeasible);
+  // Its 0.6 m cables keep the bases from P1 in time too (the reach tests come waypoint by
+  // waypoint); P2 is out of reach whatever they do.
+  const auto named = [&](const std::string& m) {
+    return std::any_of(plan.violations.begin(), plan.violations.end(),
+                       [&](const Violation& v) { return v.message == m; });
+  };
+  EXPECT_TRUE(named("waypoint P2 (step 32): cable 1 length >= 0.7 m > length_max 0.6 m"));
+}
+
+// Wheels that accelerate at 0.05 rad/s^2 (0.4 cm/s^2 at the rim) cannot bring the bases within
+// their cables' reach of the waypoints in time: the planner says so at once, with the base and
+// the distances, instead of spending IPOPT's 3000 iterations (36 s) to end `failed`.
+TEST(Planner, WaypointTheBasesCannotDriveToInTimeIsInfeasibleAtOnce) {
+  Scenario s = Load("mopick_scenario1.yaml");
+  for (BaseSpec& b : s.robot.bases) b.max_wheel_acceleration = 0.05;
+  const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, {});
+  EXPECT_EQ(plan.status, PlanStatus::kInfeasible);
+  EXPECT_EQ(plan.solver.iterations, 0);
   ASSERT_FALSE(plan.violations.empty());
   EXPECT_EQ(plan.violations[0].message,
-            "waypoint P2 (step 32): cable 1 length >= 0.7 m > length_max 0.6 m");
+            "waypoint P1 (step 8): base M1 must travel >= 0.0544 m from its start for cable 1 to "
+            "reach it, > 0.0241 m within its speed and wheel acceleration bounds in 5.25 s");
+  EXPECT_EQ(plan.violations[0].kind, ViolationKind::kSpeed);
+  EXPECT_EQ(plan.violations[0].component, Config::Base(0, 0));
+  // The paper's point bases have no acceleration bound: the same task is not refused for them.
+  EXPECT_TRUE(UnreachableWaypoints(s, Formulation::kPaper).empty());
+}
+
+TEST(Planner, WaypointThePlatformCannotReachInTimeIsInfeasibleAtOnce) {
+  Scenario s = Load("mopick_scenario1.yaml");
+  s.planner.max_speed_platform = 0.005;
+  for (const Formulation f : {Formulation::kDrive, Formulation::kPaper}) {
+    const Plan plan = TranscriptionPlanner(SolveWithIpopt, f).Solve(s, {});
+    EXPECT_EQ(plan.status, PlanStatus::kInfeasible) << ToString(f);
+    EXPECT_EQ(plan.solver.iterations, 0) << ToString(f);
+    ASSERT_FALSE(plan.violations.empty());
+    EXPECT_EQ(plan.violations[0].message,
+              "waypoint P1 (step 8): platform travel along x 1.6 m since the start > 0.0262 m at "
+              "max_speed 0.005 m/s in 5.25 s");
+  }
+}
+
+// A base held back from one waypoint to the next by its speed alone. With 1 m cables the bases,
+// all starting on the edge of P1's reach nearest P2 (so that they reach P1 where they stand),
+// must cover the 1.08 m between the reaches of P1 and P2 in the 18 s between them, while the
+// paper's point bases do 0.967 m at sqrt(2) x 0.038 m/s. From the start, in 23.25 s, they could.
+TEST(Planner, WaypointABaseCannotReachFromThePreviousOneIsNamed) {
+  Scenario s = Load("mopick_scenario1.yaml");
+  s.robot.cables.length_max = 1.0;
+  s.planner.max_speed_base = 0.038;
+  const Eigen::Vector2d p1 = s.task.waypoints[0].position.head<2>();
+  const Eigen::Vector2d p2 = s.task.waypoints[1].position.head<2>();
+  const double dz = s.robot.bases[0].exit_height - s.task.waypoints[0].position.z();
+  for (BaseSpec& b : s.robot.bases) b.start = p1 + std::sqrt(1 - dz * dz) * (p2 - p1).normalized();
+  const std::vector<Violation> v = UnreachableWaypoints(s, Formulation::kPaper);
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_EQ(v[0].message,
+            "waypoint P2 (step 32): base M1 must travel >= 1.08 m from the reach of waypoint P1 "
+            "for cable 1 to reach it, > 0.967 m within max_speed in 18 s");
+  // 0.047 m/s covers it.
+  s.planner.max_speed_base = 0.047;
+  EXPECT_TRUE(UnreachableWaypoints(s, Formulation::kPaper).empty());
+}
+
+TEST(Planner, BundledTasksPassTheReachTests) {
+  for (const char* file :
+       {"mopick_scenario1.yaml", "mopick_scenario2.yaml", "crossing_actual.yaml"}) {
+    for (const Formulation f : {Formulation::kDrive, Formulation::kPaper}) {
+      for (const Violation& v : UnreachableWaypoints(Load(file), f))
+        ADD_FAILURE() << file << " " << ToString(f) << ": " << v.message;
+    }
+  }
+  const Scenario six = testing::WithRingOfBases(Load("mopick_scenario2.yaml"), 6, 0.9);
+  EXPECT_TRUE(UnreachableWaypoints(six, Formulation::kDrive).empty());
+}
+
+// The bound is the distance of full acceleration then full speed: no speed profile with |a| <= A
+// and |v| <= V from rest goes farther (random bang profiles, clamped), and it is reached.
+TEST(Planner, FarthestFromRestBoundsEveryBoundedProfile) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double v = 0.05 + unit(rng), a = 0.01 + 2 * unit(rng), t = 0.1 + 20 * unit(rng);
+    const int steps = 2000;
+    const double h = t / steps;
+    double speed = 0, distance = 0, full = 0, full_speed = 0;
+    for (int k = 0; k < steps; ++k) {
+      const double accel = a * (2 * unit(rng) - 1);
+      const double next = std::clamp(speed + accel * h, -v, v);
+      distance += 0.5 * (speed + next) * h;
+      speed = next;
+      const double full_next = std::min(full_speed + a * h, v);
+      full += 0.5 * (full_speed + full_next) * h;
+      full_speed = full_next;
+    }
+    const double bound = FarthestFromRest(t, v, a);
+    EXPECT_LE(std::abs(distance), bound * (1 + 1e-9)) << trial;
+    // The full profile's distance, up to the trapezoid's error at the step where it stops
+    // accelerating.
+    EXPECT_NEAR(full, bound, a * h * h) << trial;
+  }
+  EXPECT_DOUBLE_EQ(FarthestFromRest(2, 1, 0.25), 0.5);  // still accelerating: a t^2 / 2
+  EXPECT_DOUBLE_EQ(FarthestFromRest(6, 1, 0.5), 5);     // at full speed from 2 s: v t - v^2 / 2a
 }
 
 TEST(Planner, SixBases) {

@@ -9,7 +9,7 @@
 #include "mcdpr/model/geometry.h"
 #include "mcdpr/planning/plan_check.h"
 #include "mcdpr/planning/platform_path.h"
-#include "mcdpr/planning/transcription_planner.h"
+#include "mcdpr/planning/waypoint_reach.h"
 
 namespace mcdpr {
 namespace {
@@ -177,7 +177,8 @@ Plan GreedyPlanner::Solve(const Scenario& s, const PlannerOptions& options) cons
   };
   const WrenchModel model = WrenchModelOf(s);
   std::vector<Violation> blocked = UnreachableWaypoints(s);
-  // Finer moves cannot bring a waypoint into the cables' reach: walk once.
+  // Finer moves cannot make a waypoint reachable that no motion within the limits reaches: walk
+  // once.
   const int max_levels = blocked.empty() ? settings_.max_levels : settings_.levels;
   const std::vector<Eigen::Vector3d> platform =
       PlatformPath(s, options.tightening.speed_scale, &blocked);

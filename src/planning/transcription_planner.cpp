@@ -6,18 +6,15 @@
 #include <exception>
 #include <thread>
 
-#include "../common/format.h"
 #include "mcdpr/nlp/parallel.h"
 #include "mcdpr/planning/drive_transcription.h"
 #include "mcdpr/planning/greedy_planner.h"
 #include "mcdpr/planning/initial_guess.h"
 #include "mcdpr/planning/transcription.h"
+#include "mcdpr/planning/waypoint_reach.h"
 
 namespace mcdpr {
 namespace {
-
-// Three significant digits: messages name the values, the plan file keeps them exactly.
-std::string Num(double v) { return detail::FormatNumber(v, 3); }
 
 constexpr double kKeyPoseTolerance = 1e-4;
 
@@ -81,28 +78,11 @@ std::optional<Refusal> TranscriptionRefusal(const Scenario& s, Formulation formu
   return std::nullopt;
 }
 
-std::vector<Violation> UnreachableWaypoints(const Scenario& s) {
-  std::vector<Violation> out;
-  for (const Waypoint& w : s.task.waypoints) {
-    for (int j = 0; j < s.robot.num_bases(); ++j) {
-      // Every cable reaches down from its exit height: it is at least that much long.
-      const double shortest = std::abs(s.robot.bases[j].exit_height - w.position.z());
-      if (shortest > s.robot.cables.length_max) {
-        out.push_back({w.step, ViolationKind::kCableLength, shortest - s.robot.cables.length_max,
-                       "waypoint " + w.name + " (step " + std::to_string(w.step) + "): cable " +
-                           std::to_string(j + 1) + " length >= " + Num(shortest) +
-                           " m > length_max " + Num(s.robot.cables.length_max) + " m"});
-      }
-    }
-  }
-  return out;
-}
-
 Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& options) const {
   const WrenchModel model = WrenchModelOf(s);
 
   // A waypoint out of the cables' reach is infeasible whatever the bases do: no solve needed.
-  const std::vector<Violation> unreachable = UnreachableWaypoints(s);
+  const std::vector<Violation> unreachable = UnreachableWaypoints(s, formulation_);
   if (!unreachable.empty()) {
     Plan plan = MakePlan(s, model, StraightFormationGuess(s).nodes);
     plan.planner = name();

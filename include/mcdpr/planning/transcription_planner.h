@@ -61,8 +61,4 @@ inline constexpr long long kMaxJacobianNonzeros = 5'000'000;
 std::optional<Refusal> TranscriptionRefusal(const Scenario& scenario,
                                             Formulation formulation = Formulation::kDrive);
 
-// Violations that no plan can avoid, found before solving (e.g. a waypoint below the cables'
-// reach): "waypoint P2 (step 32): cable 3 length >= 0.7 m > length_max 0.6 m".
-std::vector<Violation> UnreachableWaypoints(const Scenario& scenario);
-
 }  // namespace mcdpr

@@ -1,0 +1,118 @@
+#include "mcdpr/planning/waypoint_reach.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "../common/format.h"
+#include "mcdpr/model/configuration.h"
+
+namespace mcdpr {
+namespace {
+
+std::string Num(double v) { return detail::FormatNumber(v, 3); }
+
+// A bound broken by more than rounding: the tests compare sums of the scenario's own numbers.
+bool Exceeds(double needed, double allowed) { return needed > allowed * (1 + 1e-9) + 1e-9; }
+
+// The horizontal distances from waypoint position p at which base j's cable reaches p:
+// length_min <= |A_j - p| <= length_max with A_j at the exit height.
+struct Reach {
+  double inner = 0, outer = 0;  // m
+};
+Reach ReachOf(const Scenario& s, int j, const Eigen::Vector3d& p) {
+  const double dz = s.robot.bases[j].exit_height - p.z();
+  const CableLimits& c = s.robot.cables;
+  return {std::sqrt(std::max(0.0, c.length_min * c.length_min - dz * dz)),
+          std::sqrt(std::max(0.0, c.length_max * c.length_max - dz * dz))};
+}
+
+// The least distance from `from` to a point of the reach of p.
+double DistanceToReach(const Reach& r, const Eigen::Vector2d& from, const Eigen::Vector3d& p) {
+  const double rho = (from - p.head<2>()).norm();
+  return std::max({0.0, rho - r.outer, r.inner - rho});
+}
+
+}  // namespace
+
+double FarthestFromRest(double t, double v, double a) {
+  if (a * t <= v) return 0.5 * a * t * t;
+  return v * t - v * v / (2 * a);
+}
+
+std::vector<Violation> UnreachableWaypoints(const Scenario& s, Formulation formulation) {
+  std::vector<Violation> out;
+  const bool drive = formulation == Formulation::kDrive;
+  const std::string bounds = drive ? "its speed and wheel acceleration bounds" : "max_speed";
+  const int p = s.robot.num_bases();
+  // The previous waypoint (none: the start) and its time.
+  const Waypoint* previous = nullptr;
+  for (const Waypoint& w : s.task.waypoints) {
+    const std::string where = "waypoint " + w.name + " (step " + std::to_string(w.step) + "): ";
+    const double t = (w.step - 1) * s.task.dt;
+    const double t0 = previous ? (previous->step - 1) * s.task.dt : 0.0;
+    const std::string since = previous ? "waypoint " + previous->name : "the start";
+    bool vertical = true;
+    for (int j = 0; j < p; ++j) {
+      // Every cable reaches down from its exit height: it is at least that much long.
+      const double shortest = std::abs(s.robot.bases[j].exit_height - w.position.z());
+      if (shortest > s.robot.cables.length_max) {
+        vertical = false;
+        out.push_back({w.step, ViolationKind::kCableLength, shortest - s.robot.cables.length_max,
+                       where + "cable " + std::to_string(j + 1) + " length >= " + Num(shortest) +
+                           " m > length_max " + Num(s.robot.cables.length_max) + " m"});
+      }
+    }
+    const Eigen::Vector3d from = previous ? previous->position : s.task.start;
+    const double v_platform = s.planner.max_speed_platform;
+    for (int a = 0; a < 3; ++a) {
+      const double travel = std::abs(w.position[a] - from[a]), allowed = v_platform * (t - t0);
+      if (!Exceeds(travel, allowed)) continue;
+      out.push_back({w.step, ViolationKind::kSpeed, travel - allowed,
+                     where + "platform travel along " + "xyz"[a] + " " + Num(travel) + " m since " +
+                         since + " > " + Num(allowed) + " m at max_speed " + Num(v_platform) +
+                         " m/s in " + Num(t - t0) + " s",
+                     -1, Config::Platform(a)});
+    }
+    if (!vertical) {
+      previous = &w;
+      continue;
+    }
+    for (int j = 0; j < p; ++j) {
+      const BaseSpec& b = s.robot.bases[j];
+      const double speed =
+          drive ? std::min(s.planner.max_speed_base, b.wheel_radius * b.max_wheel_speed)
+                : std::sqrt(2.0) * s.planner.max_speed_base;
+      const Reach reach = ReachOf(s, j, w.position);
+      const std::string base = "base " + b.name + " must travel >= ";
+      const std::string cable = " for cable " + std::to_string(j + 1) + " to reach it, > ";
+      // From rest at its start.
+      const double needed = DistanceToReach(reach, b.start, w.position);
+      const double allowed =
+          drive ? FarthestFromRest(t, speed, b.wheel_radius * b.max_wheel_acceleration) : speed * t;
+      if (Exceeds(needed, allowed)) {
+        out.push_back({w.step, ViolationKind::kSpeed, needed - allowed,
+                       where + base + Num(needed) + " m from its start" + cable + Num(allowed) +
+                           " m within " + bounds + " in " + Num(t) + " s",
+                       -1, Config::Base(j, 0)});
+        continue;
+      }
+      // From anywhere in the reach of the previous waypoint, at up to full speed.
+      if (!previous) continue;
+      const Reach before = ReachOf(s, j, previous->position);
+      const double gap = std::max(
+          0.0, (w.position - previous->position).head<2>().norm() - before.outer - reach.outer);
+      if (Exceeds(gap, speed * (t - t0))) {
+        out.push_back({w.step, ViolationKind::kSpeed, gap - speed * (t - t0),
+                       where + base + Num(gap) + " m from the reach of " + since + cable +
+                           Num(speed * (t - t0)) + " m within " + bounds + " in " + Num(t - t0) +
+                           " s",
+                       -1, Config::Base(j, 0)});
+      }
+    }
+    previous = &w;
+  }
+  return out;
+}
+
+}  // namespace mcdpr
