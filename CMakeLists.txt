@@ -94,7 +94,7 @@ add_library(mcdpr_core
   src/planning/greedy_planner.cpp
   src/planning/plan_metrics.cpp
   src/planning/transcription_planner.cpp
-  src/planning/waypoint_reach.cpp
+  src/planning/task_precheck.cpp
   src/planning/replanner.cpp
   src/trajectory/cubic_spline.cpp
   src/trajectory/motion_profile.cpp

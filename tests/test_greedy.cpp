@@ -11,7 +11,7 @@
 #include "mcdpr/planning/plan_metrics.h"
 #include "mcdpr/planning/platform_path.h"
 #include "mcdpr/planning/transcription_planner.h"
-#include "mcdpr/planning/waypoint_reach.h"
+#include "mcdpr/planning/task_precheck.h"
 #include "mcdpr/solvers/ipopt_solver.h"
 #include "test_robots.h"
 
@@ -151,7 +151,7 @@ TEST(Greedy, BasesTooSlowToFollowAreInfeasibleAtTheStepTheyFallBehind) {
   const Plan plan = GreedyPlanner().Solve(s, {});
   EXPECT_EQ(plan.status, PlanStatus::kInfeasible);
   // The reach test finds before the walk the waypoints they cannot get to in time...
-  const std::vector<Violation> reach = UnreachableWaypoints(s);
+  const std::vector<Violation> reach = PrecheckTask(s);
   ASSERT_FALSE(reach.empty());
   EXPECT_EQ(plan.violations.front().message, reach.front().message);
   // ...and the walk stops where they fall behind: its first violation is at that step.

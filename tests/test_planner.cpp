@@ -13,10 +13,11 @@
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/resample.h"
 #include "mcdpr/planning/drive_transcription.h"
+#include "mcdpr/planning/greedy_planner.h"
 #include "mcdpr/planning/initial_guess.h"
 #include "mcdpr/planning/plan_check.h"
+#include "mcdpr/planning/task_precheck.h"
 #include "mcdpr/planning/transcription_planner.h"
-#include "mcdpr/planning/waypoint_reach.h"
 #include "mcdpr/solvers/ipopt_solver.h"
 #include "mcdpr/trajectory/motion_planning.h"
 #include "test_robots.h"
@@ -139,7 +140,27 @@ TEST(Planner, WaypointTheBasesCannotDriveToInTimeIsInfeasibleAtOnce) {
   EXPECT_EQ(plan.violations[0].kind, ViolationKind::kSpeed);
   EXPECT_EQ(plan.violations[0].component, Config::Base(0, 0));
   // The paper's point bases have no acceleration bound: the same task is not refused for them.
-  EXPECT_TRUE(UnreachableWaypoints(s, Formulation::kPaper).empty());
+  EXPECT_TRUE(PrecheckTask(s, Formulation::kPaper).empty());
+}
+
+// Four cables of at most 2 N cannot hold a 9.81 N platform anywhere: no solve (it took IPOPT
+// 3000 iterations and 4 min to end `failed`).
+TEST(Planner, CablesTooWeakForThePlatformAreInfeasibleAtOnce) {
+  Scenario s = Load("mopick_scenario1.yaml");
+  s.robot.cables.tension_max = 2.0;
+  for (const Formulation f : {Formulation::kDrive, Formulation::kPaper}) {
+    const Plan plan = TranscriptionPlanner(SolveWithIpopt, f).Solve(s, {});
+    EXPECT_EQ(plan.status, PlanStatus::kInfeasible) << ToString(f);
+    EXPECT_EQ(plan.solver.iterations, 0) << ToString(f);
+    ASSERT_FALSE(plan.violations.empty());
+    EXPECT_EQ(plan.violations[0].message,
+              "step 2: capacity margin < 0 wherever the platform is: 4 cables x tension_max 2 N = "
+              "8 N < the platform's weight 9.81 N + the vertical disturbance 0 N");
+    EXPECT_EQ(plan.violations[0].kind, ViolationKind::kCapacityMargin);
+  }
+  EXPECT_EQ(GreedyPlanner().Solve(s, {}).status, PlanStatus::kInfeasible);
+  s.robot.cables.tension_max = 2.5;  // 10 N lift it
+  EXPECT_TRUE(PrecheckTask(s).empty());
 }
 
 TEST(Planner, WaypointThePlatformCannotReachInTimeIsInfeasibleAtOnce) {
@@ -168,26 +189,26 @@ TEST(Planner, WaypointABaseCannotReachFromThePreviousOneIsNamed) {
   const Eigen::Vector2d p2 = s.task.waypoints[1].position.head<2>();
   const double dz = s.robot.bases[0].exit_height - s.task.waypoints[0].position.z();
   for (BaseSpec& b : s.robot.bases) b.start = p1 + std::sqrt(1 - dz * dz) * (p2 - p1).normalized();
-  const std::vector<Violation> v = UnreachableWaypoints(s, Formulation::kPaper);
+  const std::vector<Violation> v = PrecheckTask(s, Formulation::kPaper);
   ASSERT_EQ(v.size(), 4u);
   EXPECT_EQ(v[0].message,
             "waypoint P2 (step 32): base M1 must travel >= 1.08 m from the reach of waypoint P1 "
             "for cable 1 to reach it, > 0.967 m within max_speed in 18 s");
   // 0.047 m/s covers it.
   s.planner.max_speed_base = 0.047;
-  EXPECT_TRUE(UnreachableWaypoints(s, Formulation::kPaper).empty());
+  EXPECT_TRUE(PrecheckTask(s, Formulation::kPaper).empty());
 }
 
-TEST(Planner, BundledTasksPassTheReachTests) {
+TEST(Planner, BundledTasksPassThePrecheck) {
   for (const char* file :
        {"mopick_scenario1.yaml", "mopick_scenario2.yaml", "crossing_actual.yaml"}) {
     for (const Formulation f : {Formulation::kDrive, Formulation::kPaper}) {
-      for (const Violation& v : UnreachableWaypoints(Load(file), f))
+      for (const Violation& v : PrecheckTask(Load(file), f))
         ADD_FAILURE() << file << " " << ToString(f) << ": " << v.message;
     }
   }
   const Scenario six = testing::WithRingOfBases(Load("mopick_scenario2.yaml"), 6, 0.9);
-  EXPECT_TRUE(UnreachableWaypoints(six, Formulation::kDrive).empty());
+  EXPECT_TRUE(PrecheckTask(six, Formulation::kDrive).empty());
 }
 
 // The bound is the distance of full acceleration then full speed: no speed profile with |a| <= A

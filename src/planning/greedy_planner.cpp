@@ -9,7 +9,7 @@
 #include "mcdpr/model/geometry.h"
 #include "mcdpr/planning/plan_check.h"
 #include "mcdpr/planning/platform_path.h"
-#include "mcdpr/planning/waypoint_reach.h"
+#include "mcdpr/planning/task_precheck.h"
 
 namespace mcdpr {
 namespace {
@@ -176,7 +176,7 @@ Plan GreedyPlanner::Solve(const Scenario& s, const PlannerOptions& options) cons
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   };
   const WrenchModel model = WrenchModelOf(s);
-  std::vector<Violation> blocked = UnreachableWaypoints(s);
+  std::vector<Violation> blocked = PrecheckTask(s);
   // Finer moves cannot make a waypoint reachable that no motion within the limits reaches: walk
   // once.
   const int max_levels = blocked.empty() ? settings_.max_levels : settings_.levels;

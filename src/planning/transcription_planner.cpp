@@ -10,8 +10,8 @@
 #include "mcdpr/planning/drive_transcription.h"
 #include "mcdpr/planning/greedy_planner.h"
 #include "mcdpr/planning/initial_guess.h"
+#include "mcdpr/planning/task_precheck.h"
 #include "mcdpr/planning/transcription.h"
-#include "mcdpr/planning/waypoint_reach.h"
 
 namespace mcdpr {
 namespace {
@@ -81,12 +81,12 @@ std::optional<Refusal> TranscriptionRefusal(const Scenario& s, Formulation formu
 Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& options) const {
   const WrenchModel model = WrenchModelOf(s);
 
-  // A waypoint out of the cables' reach is infeasible whatever the bases do: no solve needed.
-  const std::vector<Violation> unreachable = UnreachableWaypoints(s, formulation_);
+  // What no plan can do needs no solve (task_precheck.h).
+  const std::vector<Violation> unreachable = PrecheckTask(s, formulation_);
   if (!unreachable.empty()) {
     Plan plan = MakePlan(s, model, StraightFormationGuess(s).nodes);
     plan.planner = name();
-    plan.initial_guess = "straight formation (not solved: a waypoint is out of reach)";
+    plan.initial_guess = "straight formation (not solved: the task fails a test before solving)";
     plan.status = PlanStatus::kInfeasible;
     plan.violations.insert(plan.violations.begin(), unreachable.begin(), unreachable.end());
     return plan;

@@ -1,4 +1,4 @@
-#include "mcdpr/planning/waypoint_reach.h"
+#include "mcdpr/planning/task_precheck.h"
 
 #include <algorithm>
 #include <cmath>
@@ -40,11 +40,23 @@ double FarthestFromRest(double t, double v, double a) {
   return v * t - v * v / (2 * a);
 }
 
-std::vector<Violation> UnreachableWaypoints(const Scenario& s, Formulation formulation) {
+std::vector<Violation> PrecheckTask(const Scenario& s, Formulation formulation) {
   std::vector<Violation> out;
+  // Each cable's force has a vertical part of at most tension_max.
+  const int p = s.robot.num_bases();
+  const double lift = p * s.robot.cables.tension_max;
+  const double weight = s.robot.platform_mass * s.robot.gravity;
+  const double demand = weight + std::abs(s.task.disturbance.z());
+  if (Exceeds(demand, lift)) {
+    out.push_back({2, ViolationKind::kCapacityMargin, demand - lift,
+                   "step 2: capacity margin < 0 wherever the platform is: " + std::to_string(p) +
+                       " cables x tension_max " + Num(s.robot.cables.tension_max) +
+                       " N = " + Num(lift) + " N < the platform's weight " + Num(weight) +
+                       " N + the vertical disturbance " + Num(std::abs(s.task.disturbance.z())) +
+                       " N"});
+  }
   const bool drive = formulation == Formulation::kDrive;
   const std::string bounds = drive ? "its speed and wheel acceleration bounds" : "max_speed";
-  const int p = s.robot.num_bases();
   // The previous waypoint (none: the start) and its time.
   const Waypoint* previous = nullptr;
   for (const Waypoint& w : s.task.waypoints) {
