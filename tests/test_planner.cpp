@@ -143,21 +143,27 @@ TEST(Planner, WaypointTheBasesCannotDriveToInTimeIsInfeasibleAtOnce) {
   EXPECT_TRUE(PrecheckTask(s, Formulation::kPaper).empty());
 }
 
+// Both formulations refuse the task before solving, `first` the first violation they name.
+void ExpectInfeasibleBeforeSolving(const Scenario& s, const std::string& first) {
+  for (const Formulation f : {Formulation::kDrive, Formulation::kPaper}) {
+    const Plan plan = TranscriptionPlanner(SolveWithIpopt, f).Solve(s, {});
+    EXPECT_EQ(plan.status, PlanStatus::kInfeasible) << ToString(f);
+    EXPECT_EQ(plan.solver.iterations, 0) << ToString(f);
+    ASSERT_FALSE(plan.violations.empty()) << ToString(f);
+    EXPECT_EQ(plan.violations[0].message, first) << ToString(f);
+  }
+}
+
 // Four cables of at most 2 N cannot hold a 9.81 N platform anywhere: no solve (it took IPOPT
 // 3000 iterations and 4 min to end `failed`).
 TEST(Planner, CablesTooWeakForThePlatformAreInfeasibleAtOnce) {
   Scenario s = Load("mopick_scenario1.yaml");
   s.robot.cables.tension_max = 2.0;
-  for (const Formulation f : {Formulation::kDrive, Formulation::kPaper}) {
-    const Plan plan = TranscriptionPlanner(SolveWithIpopt, f).Solve(s, {});
-    EXPECT_EQ(plan.status, PlanStatus::kInfeasible) << ToString(f);
-    EXPECT_EQ(plan.solver.iterations, 0) << ToString(f);
-    ASSERT_FALSE(plan.violations.empty());
-    EXPECT_EQ(plan.violations[0].message,
-              "step 2: capacity margin < 0 wherever the platform is: 4 cables x tension_max 2 N = "
-              "8 N < the platform's weight 9.81 N + the vertical disturbance 0 N");
-    EXPECT_EQ(plan.violations[0].kind, ViolationKind::kCapacityMargin);
-  }
+  ExpectInfeasibleBeforeSolving(
+      s,
+      "step 2: capacity margin < 0 wherever the platform is: 4 cables x tension_max 2 N = 8 N < "
+      "the platform's weight 9.81 N + the vertical disturbance 0 N");
+  EXPECT_EQ(PrecheckTask(s)[0].kind, ViolationKind::kCapacityMargin);
   EXPECT_EQ(GreedyPlanner().Solve(s, {}).status, PlanStatus::kInfeasible);
   s.robot.cables.tension_max = 2.5;  // 10 N lift it
   EXPECT_TRUE(PrecheckTask(s).empty());
@@ -166,15 +172,10 @@ TEST(Planner, CablesTooWeakForThePlatformAreInfeasibleAtOnce) {
 TEST(Planner, WaypointThePlatformCannotReachInTimeIsInfeasibleAtOnce) {
   Scenario s = Load("mopick_scenario1.yaml");
   s.planner.max_speed_platform = 0.005;
-  for (const Formulation f : {Formulation::kDrive, Formulation::kPaper}) {
-    const Plan plan = TranscriptionPlanner(SolveWithIpopt, f).Solve(s, {});
-    EXPECT_EQ(plan.status, PlanStatus::kInfeasible) << ToString(f);
-    EXPECT_EQ(plan.solver.iterations, 0) << ToString(f);
-    ASSERT_FALSE(plan.violations.empty());
-    EXPECT_EQ(plan.violations[0].message,
-              "waypoint P1 (step 8): platform travel along x 1.6 m since the start > 0.0262 m at "
-              "max_speed 0.005 m/s in 5.25 s");
-  }
+  ExpectInfeasibleBeforeSolving(
+      s,
+      "waypoint P1 (step 8): platform travel along x 1.6 m since the start > 0.0262 m at "
+      "max_speed 0.005 m/s in 5.25 s");
 }
 
 // A base held back from one waypoint to the next by its speed alone. With 1 m cables the bases,
