@@ -5,7 +5,7 @@
 #include <ostream>
 #include <random>
 
-#include "mcdpr/io/scenario_loader.h"
+#include "examples.h"
 #include "mcdpr/model/geometry.h"
 #include "mcdpr/model/resample.h"
 #include "mcdpr/planning/drive_transcription.h"
@@ -22,9 +22,7 @@
 namespace mcdpr {
 namespace {
 
-Scenario Load(const std::string& file) {
-  return io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/" + file);
-}
+using testing::LoadExample;
 
 drive::BaseInterval<double> RandomInterval(std::mt19937& rng) {
   std::uniform_real_distribution<double> speed(-20, 20), accel(-25, 25), where(-2, 2);
@@ -191,7 +189,7 @@ class EveryDriveBlock : public ::testing::TestWithParam<DriveBlocksCase> {};
 TEST_P(EveryDriveBlock, DerivativesMatchFiniteDifferencesAndPattern) {
   for (const Eigen::Vector3d& disturbance :
        {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.5, 0.3, 1)}) {
-    Scenario s = Resampled(Load(GetParam().file), 5);
+    Scenario s = Resampled(LoadExample(GetParam().file), 5);
     if (GetParam().crossing) s = testing::WithCrossingObstacles(s);
     s.task.disturbance = disturbance;
     const WrenchModel model = WrenchModelOf(s);
@@ -240,7 +238,7 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, EveryDriveBlock,
 
 // No row couples more than one interval: the sparsity stays local (no global spline solve).
 TEST(DriveTranscription, EveryRowTouchesOneIntervalAtMost) {
-  const Scenario s = Resampled(Load("mopick_scenario1.yaml"), 9);
+  const Scenario s = Resampled(LoadExample("mopick_scenario1.yaml"), 9);
   const WrenchModel model = WrenchModelOf(s);
   DriveLayout l;
   const auto problem = BuildDriveTranscription(s, model, TaskSpec(s), &l);
@@ -282,7 +280,7 @@ TEST(DriveTranscription, EveryRowTouchesOneIntervalAtMost) {
 // The plan's motion is its NLP's: at every node the profile is the node, and the wheel speeds
 // and accelerations of the profile stay within their bounds at 1 kHz.
 TEST(DriveProfile, PassesThroughItsNodesWithinItsWheelBounds) {
-  const Scenario s = Load("mopick_scenario1.yaml");
+  const Scenario s = LoadExample("mopick_scenario1.yaml");
   const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, {});
   ASSERT_EQ(plan.status, PlanStatus::kOptimal) << plan.solver.message;
   ASSERT_EQ(plan.drive.size(), plan.nodes.size());
@@ -329,7 +327,7 @@ double LeastMovingClearance(const MotionPlan& m, const Scenario& with_obstacles)
 // plan drives a base into it; knowing its motion, the plan lets it through, at every sample of the
 // motion.
 TEST(MovingObstacles, APlanThatKnowsTheCrossingAvoidsIt) {
-  const Scenario still = Load("mopick_scenario1.yaml");
+  const Scenario still = LoadExample("mopick_scenario1.yaml");
   const Scenario crossing = testing::WithCrossingCart(still);
   const TranscriptionPlanner planner(SolveWithIpopt);
   PlannerOptions options;

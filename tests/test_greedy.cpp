@@ -4,23 +4,21 @@
 
 #include <map>
 
-#include "mcdpr/io/scenario_loader.h"
+#include "examples.h"
 #include "mcdpr/model/geometry.h"
 #include "mcdpr/planning/greedy_planner.h"
 #include "mcdpr/planning/plan_check.h"
 #include "mcdpr/planning/plan_metrics.h"
 #include "mcdpr/planning/platform_path.h"
-#include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/planning/task_precheck.h"
+#include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/solvers/ipopt_solver.h"
 #include "test_robots.h"
 
 namespace mcdpr {
 namespace {
 
-Scenario Load(const std::string& file) {
-  return io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/" + file);
-}
+using testing::LoadExample;
 
 double MaxStep(const std::vector<Eigen::Vector3d>& path, int from, int to, int axis) {
   double out = 0;
@@ -30,7 +28,7 @@ double MaxStep(const std::vector<Eigen::Vector3d>& path, int from, int to, int a
 }
 
 TEST(PlatformPath, EqualStepsThroughTheWaypointsWithoutCaps) {
-  const Scenario s = Load("mopick_scenario1.yaml");
+  const Scenario s = LoadExample("mopick_scenario1.yaml");
   const std::vector<Eigen::Vector3d> path = PlatformPath(s);
   ASSERT_EQ(static_cast<int>(path.size()), s.task.steps);
   EXPECT_EQ(path[0], s.task.start);
@@ -41,7 +39,7 @@ TEST(PlatformPath, EqualStepsThroughTheWaypointsWithoutCaps) {
 }
 
 TEST(PlatformPath, CappedStepsStayWithinTheirCapsAndShareTheRestEvenly) {
-  const Scenario s = Load("mopick_scenario1.yaml");
+  const Scenario s = LoadExample("mopick_scenario1.yaml");
   std::vector<Eigen::VectorXd> scale(s.task.steps, Eigen::VectorXd::Ones(11));
   scale[1].setConstant(0.5);
   scale[2].setConstant(0.8);
@@ -60,7 +58,7 @@ TEST(PlatformPath, CappedStepsStayWithinTheirCapsAndShareTheRestEvenly) {
 }
 
 TEST(PlatformPath, ReportsAWaypointTheCapsCannotReachInTime) {
-  const Scenario s = Load("mopick_scenario1.yaml");
+  const Scenario s = LoadExample("mopick_scenario1.yaml");
   std::vector<Eigen::VectorXd> scale(s.task.steps, Eigen::VectorXd::Constant(Config::Size(4), 0.5));
   std::vector<Violation> blocked;
   const std::vector<Eigen::Vector3d> path = PlatformPath(s, scale, &blocked);
@@ -74,14 +72,15 @@ TEST(PlatformPath, ReportsAWaypointTheCapsCannotReachInTime) {
 const Plan& GreedyPlanOf(const std::string& file) {
   static std::map<std::string, Plan> cache;
   auto it = cache.find(file);
-  if (it == cache.end()) it = cache.emplace(file, GreedyPlanner().Solve(Load(file), {})).first;
+  if (it == cache.end())
+    it = cache.emplace(file, GreedyPlanner().Solve(LoadExample(file), {})).first;
   return it->second;
 }
 
 class BundledGreedy : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(BundledGreedy, WalksToAFeasiblePlanThatPassesTheIndependentCheck) {
-  const Scenario s = Load(GetParam());
+  const Scenario s = LoadExample(GetParam());
   const Plan& plan = GreedyPlanOf(GetParam());
   EXPECT_EQ(plan.status, PlanStatus::kFeasible) << plan.solver.message;
   EXPECT_EQ(plan.planner, "greedy");
@@ -92,7 +91,7 @@ TEST_P(BundledGreedy, WalksToAFeasiblePlanThatPassesTheIndependentCheck) {
 }
 
 TEST_P(BundledGreedy, IsDeterministic) {
-  const Plan again = GreedyPlanner().Solve(Load(GetParam()), {});
+  const Plan again = GreedyPlanner().Solve(LoadExample(GetParam()), {});
   ASSERT_EQ(again.nodes.size(), GreedyPlanOf(GetParam()).nodes.size());
   for (std::size_t i = 0; i < again.nodes.size(); ++i) {
     EXPECT_EQ(again.nodes[i], GreedyPlanOf(GetParam()).nodes[i]) << i;
@@ -101,7 +100,7 @@ TEST_P(BundledGreedy, IsDeterministic) {
 
 // The paper's comparison (Section IV.A, Fig. 5) on the nodes as each planner returns them.
 TEST_P(BundledGreedy, DirectTranscriptionHasTheBetterObjectiveAndMargins) {
-  const Scenario s = Load(GetParam());
+  const Scenario s = LoadExample(GetParam());
   const Plan dt = TranscriptionPlanner(SolveWithIpopt, Formulation::kPaper).Solve(s, {});
   const Plan& greedy = GreedyPlanOf(GetParam());
   ASSERT_EQ(dt.status, PlanStatus::kOptimal);
@@ -129,7 +128,7 @@ INSTANTIATE_TEST_SUITE_P(Examples, BundledGreedy,
 // best of the default three starts has a lower objective, -281.144 against -281.080, from more
 // capacity margin, and its bases travel 20.3 m: more than the greedy planner's; docs/planners.md.)
 TEST(Comparison, DirectTranscriptionBasesTravelLessOnScenarioTwo) {
-  const Scenario s = Load("mopick_scenario2.yaml");
+  const Scenario s = LoadExample("mopick_scenario2.yaml");
   PlannerOptions single;
   single.starts = 1;
   const Plan dt = TranscriptionPlanner(SolveWithIpopt, Formulation::kPaper).Solve(s, single);
@@ -139,14 +138,14 @@ TEST(Comparison, DirectTranscriptionBasesTravelLessOnScenarioTwo) {
 }
 
 TEST(Greedy, SixBases) {
-  const Scenario s = testing::WithRingOfBases(Load("mopick_scenario2.yaml"), 6, 0.9);
+  const Scenario s = testing::WithRingOfBases(LoadExample("mopick_scenario2.yaml"), 6, 0.9);
   const Plan plan = GreedyPlanner().Solve(s, {});
   EXPECT_EQ(plan.status, PlanStatus::kFeasible) << plan.solver.message;
   for (const Violation& v : plan.violations) ADD_FAILURE() << v.message;
 }
 
 TEST(Greedy, BasesTooSlowToFollowAreInfeasibleAtTheStepTheyFallBehind) {
-  Scenario s = Load("mopick_scenario1.yaml");
+  Scenario s = LoadExample("mopick_scenario1.yaml");
   s.planner.max_speed_base = 0.01;
   const Plan plan = GreedyPlanner().Solve(s, {});
   EXPECT_EQ(plan.status, PlanStatus::kInfeasible);
@@ -164,16 +163,19 @@ TEST(Greedy, BasesTooSlowToFollowAreInfeasibleAtTheStepTheyFallBehind) {
 }
 
 TEST(Greedy, WaypointOutOfReachIsInfeasibleWithTheReason) {
-  const Scenario s = testing::WithUnreachableWaypoint(Load("mopick_scenario1.yaml"));
+  const Scenario s = testing::WithUnreachableWaypoint(LoadExample("mopick_scenario1.yaml"));
   const Plan plan = GreedyPlanner().Solve(s, {});
   EXPECT_EQ(plan.status, PlanStatus::kInfeasible);
   ASSERT_FALSE(plan.violations.empty());
+  // The 0.6 m cables break the start's lengths too.
   EXPECT_EQ(plan.violations[0].message,
-            "waypoint P2 (step 32): cable 1 length >= 0.7 m > length_max 0.6 m");
+            "step 1 (the start): cable 1 length 1.2 m > length_max 0.6 m");
+  EXPECT_TRUE(testing::Names(plan.violations,
+                             "waypoint P2 (step 32): cable 1 length >= 0.7 m > length_max 0.6 m"));
 }
 
 TEST(Greedy, HonoursTheTightenedSpeedAndClearanceBounds) {
-  const Scenario s = Load("mopick_scenario2.yaml");
+  const Scenario s = LoadExample("mopick_scenario2.yaml");
   const int n = s.task.steps, p = s.robot.num_bases();
   PlannerOptions options;
   options.tightening.speed_scale.assign(n, Eigen::VectorXd::Constant(Config::Size(p), 0.6));

@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "examples.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/resample.h"
@@ -25,9 +26,7 @@
 namespace mcdpr {
 namespace {
 
-Scenario Load(const std::string& file) {
-  return io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/" + file);
-}
+using testing::LoadExample;
 
 WrenchModel ModelOf(const Scenario& s) { return WrenchModelOf(s); }
 
@@ -36,7 +35,8 @@ const Plan& PlanOf(const std::string& file) {
   static std::map<std::string, Plan> cache;
   auto it = cache.find(file);
   if (it == cache.end()) {
-    it = cache.emplace(file, TranscriptionPlanner(SolveWithIpopt).Solve(Load(file), {})).first;
+    it = cache.emplace(file, TranscriptionPlanner(SolveWithIpopt).Solve(LoadExample(file), {}))
+             .first;
   }
   return it->second;
 }
@@ -44,7 +44,7 @@ const Plan& PlanOf(const std::string& file) {
 class BundledScenario : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(BundledScenario, PlansToOptimalAndPassesTheIndependentCheck) {
-  const Scenario s = Load(GetParam());
+  const Scenario s = LoadExample(GetParam());
   const Plan& plan = PlanOf(GetParam());
   ASSERT_EQ(plan.status, PlanStatus::kOptimal) << plan.solver.message;
   // Re-read the nodes from the written plan file and check them from the scenario alone.
@@ -84,7 +84,7 @@ TEST_P(BundledScenario, PlansToOptimalAndPassesTheIndependentCheck) {
 // Better than where it started, and the same plan when planned again (one test: each test runs
 // in its own process, and a plan of the drive formulation takes seconds).
 TEST_P(BundledScenario, BeatsItsInitialGuessAndIsDeterministic) {
-  const Scenario s = Load(GetParam());
+  const Scenario s = LoadExample(GetParam());
   const WrenchModel model = ModelOf(s);
   const InitialGuess guess = RoutedGuess(s, model, SolveWithIpopt, SolverOptions{});
   const Plan at_guess = MakePlan(s, model, guess.nodes);
@@ -102,7 +102,7 @@ INSTANTIATE_TEST_SUITE_P(Examples, BundledScenario,
                          ::testing::Values("mopick_scenario1.yaml", "mopick_scenario2.yaml"));
 
 TEST(Planner, StraightFormationIsBlockedInScenarioOneYetThePlanIsFeasible) {
-  const Scenario s = Load("mopick_scenario1.yaml");
+  const Scenario s = LoadExample("mopick_scenario1.yaml");
   const std::vector<Violation> straight =
       CheckNodes(s, ModelOf(s), StraightFormationGuess(s).nodes);
   int clearance = 0;
@@ -112,23 +112,20 @@ TEST(Planner, StraightFormationIsBlockedInScenarioOneYetThePlanIsFeasible) {
 }
 
 TEST(Planner, WaypointOutOfReachIsInfeasibleWithTheReason) {
-  const Scenario s = testing::WithUnreachableWaypoint(Load("mopick_scenario1.yaml"));
+  const Scenario s = testing::WithUnreachableWaypoint(LoadExample("mopick_scenario1.yaml"));
   const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, {});
   EXPECT_EQ(plan.status, PlanStatus::kInfeasible);
-  // Its 0.6 m cables keep the bases from P1 in time too (the reach tests come waypoint by
-  // waypoint); P2 is out of reach whatever they do.
-  const auto named = [&](const std::string& m) {
-    return std::any_of(plan.violations.begin(), plan.violations.end(),
-                       [&](const Violation& v) { return v.message == m; });
-  };
-  EXPECT_TRUE(named("waypoint P2 (step 32): cable 1 length >= 0.7 m > length_max 0.6 m"));
+  // Its 0.6 m cables break the start's cable lengths and keep the bases from P1 in time too;
+  // P2 is out of reach whatever they do.
+  EXPECT_TRUE(testing::Names(plan.violations,
+                             "waypoint P2 (step 32): cable 1 length >= 0.7 m > length_max 0.6 m"));
 }
 
 // Wheels that accelerate at 0.05 rad/s^2 (0.4 cm/s^2 at the rim) cannot bring the bases within
 // their cables' reach of the waypoints in time: the planner says so at once, with the base and
 // the distances, instead of spending IPOPT's 3000 iterations (36 s) to end `failed`.
 TEST(Planner, WaypointTheBasesCannotDriveToInTimeIsInfeasibleAtOnce) {
-  Scenario s = Load("mopick_scenario1.yaml");
+  Scenario s = LoadExample("mopick_scenario1.yaml");
   for (BaseSpec& b : s.robot.bases) b.max_wheel_acceleration = 0.05;
   const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, {});
   EXPECT_EQ(plan.status, PlanStatus::kInfeasible);
@@ -157,7 +154,7 @@ void ExpectInfeasibleBeforeSolving(const Scenario& s, const std::string& first) 
 // Four cables of at most 2 N cannot hold a 9.81 N platform anywhere: no solve (it took IPOPT
 // 3000 iterations and 4 min to end `failed`).
 TEST(Planner, CablesTooWeakForThePlatformAreInfeasibleAtOnce) {
-  Scenario s = Load("mopick_scenario1.yaml");
+  Scenario s = LoadExample("mopick_scenario1.yaml");
   s.robot.cables.tension_max = 2.0;
   ExpectInfeasibleBeforeSolving(
       s,
@@ -165,12 +162,28 @@ TEST(Planner, CablesTooWeakForThePlatformAreInfeasibleAtOnce) {
       "the platform's weight 9.81 N + the vertical disturbance 0 N");
   EXPECT_EQ(PrecheckTask(s)[0].kind, ViolationKind::kCapacityMargin);
   EXPECT_EQ(GreedyPlanner().Solve(s, {}).status, PlanStatus::kInfeasible);
-  s.robot.cables.tension_max = 2.5;  // 10 N lift it
+  // 10 N lift it somewhere, though not at the start.
+  s.robot.cables.tension_max = 2.5;
+  const std::vector<Violation> v = PrecheckTask(s);
+  ASSERT_FALSE(v.empty());
+  EXPECT_EQ(v[0].message.rfind("step 1 (the start): capacity margin -", 0), 0u) << v[0].message;
+}
+
+// A 4 kg platform is within the cables' lift (4 x tension_max) but not where it starts: the
+// start's capacity margin is negative, which no plan can change (IPOPT took 3000 iterations and
+// 3.5 min to end `failed`).
+TEST(Planner, StartTheCablesCannotHoldIsInfeasibleAtOnce) {
+  Scenario s = LoadExample("mopick_scenario1.yaml");
+  s.robot.platform_mass = 4.0;
+  ExpectInfeasibleBeforeSolving(s, "step 1 (the start): capacity margin -17.2 N < zero 0 N");
+  EXPECT_EQ(PrecheckTask(s)[0].kind, ViolationKind::kCapacityMargin);
+  EXPECT_EQ(GreedyPlanner().Solve(s, {}).status, PlanStatus::kInfeasible);
+  s.robot.platform_mass = 1.0;
   EXPECT_TRUE(PrecheckTask(s).empty());
 }
 
 TEST(Planner, WaypointThePlatformCannotReachInTimeIsInfeasibleAtOnce) {
-  Scenario s = Load("mopick_scenario1.yaml");
+  Scenario s = LoadExample("mopick_scenario1.yaml");
   s.planner.max_speed_platform = 0.005;
   ExpectInfeasibleBeforeSolving(
       s,
@@ -183,32 +196,39 @@ TEST(Planner, WaypointThePlatformCannotReachInTimeIsInfeasibleAtOnce) {
 // must cover the 1.08 m between the reaches of P1 and P2 in the 18 s between them, while the
 // paper's point bases do 0.967 m at sqrt(2) x 0.038 m/s. From the start, in 23.25 s, they could.
 TEST(Planner, WaypointABaseCannotReachFromThePreviousOneIsNamed) {
-  Scenario s = Load("mopick_scenario1.yaml");
+  Scenario s = LoadExample("mopick_scenario1.yaml");
   s.robot.cables.length_max = 1.0;
   s.planner.max_speed_base = 0.038;
   const Eigen::Vector2d p1 = s.task.waypoints[0].position.head<2>();
   const Eigen::Vector2d p2 = s.task.waypoints[1].position.head<2>();
   const double dz = s.robot.bases[0].exit_height - s.task.waypoints[0].position.z();
   for (BaseSpec& b : s.robot.bases) b.start = p1 + std::sqrt(1 - dz * dz) * (p2 - p1).normalized();
-  const std::vector<Violation> v = PrecheckTask(s, Formulation::kPaper);
+  // The stacked bases break the start's base distances too; the waypoint rule is what is tested.
+  const auto at_p2 = [&] {
+    std::vector<Violation> v = PrecheckTask(s, Formulation::kPaper);
+    v.erase(std::remove_if(v.begin(), v.end(), [](const Violation& x) { return x.step != 32; }),
+            v.end());
+    return v;
+  };
+  const std::vector<Violation> v = at_p2();
   ASSERT_EQ(v.size(), 4u);
   EXPECT_EQ(v[0].message,
             "waypoint P2 (step 32): base M1 must travel >= 1.08 m from the reach of waypoint P1 "
             "for cable 1 to reach it, > 0.967 m within max_speed in 18 s");
   // 0.047 m/s covers it.
   s.planner.max_speed_base = 0.047;
-  EXPECT_TRUE(PrecheckTask(s, Formulation::kPaper).empty());
+  EXPECT_TRUE(at_p2().empty());
 }
 
 TEST(Planner, BundledTasksPassThePrecheck) {
   for (const char* file :
        {"mopick_scenario1.yaml", "mopick_scenario2.yaml", "crossing_actual.yaml"}) {
     for (const Formulation f : {Formulation::kDrive, Formulation::kPaper}) {
-      for (const Violation& v : PrecheckTask(Load(file), f))
+      for (const Violation& v : PrecheckTask(LoadExample(file), f))
         ADD_FAILURE() << file << " " << ToString(f) << ": " << v.message;
     }
   }
-  const Scenario six = testing::WithRingOfBases(Load("mopick_scenario2.yaml"), 6, 0.9);
+  const Scenario six = testing::WithRingOfBases(LoadExample("mopick_scenario2.yaml"), 6, 0.9);
   EXPECT_TRUE(PrecheckTask(six, Formulation::kDrive).empty());
 }
 
@@ -242,7 +262,7 @@ TEST(Planner, FarthestFromRestBoundsEveryBoundedProfile) {
 }
 
 TEST(Planner, SixBases) {
-  const Scenario s = testing::WithRingOfBases(Load("mopick_scenario2.yaml"), 6, 0.9);
+  const Scenario s = testing::WithRingOfBases(LoadExample("mopick_scenario2.yaml"), 6, 0.9);
   const Plan plan = TranscriptionPlanner(SolveWithIpopt).Solve(s, {});
   for (const Violation& v : plan.violations) ADD_FAILURE() << v.message;
   EXPECT_TRUE(plan.status == PlanStatus::kOptimal || plan.status == PlanStatus::kFeasible)
@@ -256,7 +276,7 @@ TEST(Planner, SixBases) {
 }
 
 TEST(Planner, WarmStartFromItsOwnPlanConvergesQuickly) {
-  const Scenario s = Load("mopick_scenario1.yaml");
+  const Scenario s = LoadExample("mopick_scenario1.yaml");
   PlannerOptions options;
   options.warm_start = PlanOf("mopick_scenario1.yaml").nodes;
   options.warm_start_drive = PlanOf("mopick_scenario1.yaml").drive;
@@ -280,7 +300,7 @@ namespace {
 // evaluated from two threads at once. Run under ThreadSanitizer too (docs/reliability.md).
 TEST(Threads, ConcurrentSolvesGiveTheSerialPlans) {
   // Few nodes keep the test short (the drive solve of 13 nodes: 2.7 s).
-  const Scenario s = Resampled(Load("mopick_scenario2.yaml"), 13);
+  const Scenario s = Resampled(LoadExample("mopick_scenario2.yaml"), 13);
   const TranscriptionPlanner paper(SolveWithIpopt, Formulation::kPaper);
   const TranscriptionPlanner drive(SolveWithIpopt, Formulation::kDrive);
   const Plan serial_paper = paper.Solve(s, {}), serial_drive = drive.Solve(s, {});
@@ -301,7 +321,7 @@ TEST(Threads, ConcurrentSolvesGiveTheSerialPlans) {
 }
 
 TEST(Threads, OneBlockEvaluatedFromTwoThreadsAtOnce) {
-  const Scenario s = Resampled(Load("mopick_scenario1.yaml"), 6);
+  const Scenario s = Resampled(LoadExample("mopick_scenario1.yaml"), 6);
   const WrenchModel model = WrenchModelOf(s);
   DriveLayout layout;
   const auto problem = BuildDriveTranscription(s, model, TaskSpec(s), &layout);
@@ -339,7 +359,7 @@ Plan PaperPlan(const std::string& file, int starts, int threads, int nodes = 0) 
   PlannerOptions options;
   options.starts = starts;
   options.threads = threads;
-  const Scenario s = nodes > 0 ? Resampled(Load(file), nodes) : Load(file);
+  const Scenario s = nodes > 0 ? Resampled(LoadExample(file), nodes) : LoadExample(file);
   return TranscriptionPlanner(SolveWithIpopt, Formulation::kPaper).Solve(s, options);
 }
 
@@ -395,7 +415,7 @@ namespace {
 
 // A warm start hands IPOPT the multipliers of the solve it continues, not only its nodes.
 TEST(WarmStart, TheMultipliersOfTheEarlierSolveSaveIterations) {
-  const Scenario s = Load("mopick_scenario2.yaml");
+  const Scenario s = LoadExample("mopick_scenario2.yaml");
   const TranscriptionPlanner paper(SolveWithIpopt, Formulation::kPaper);
   PlannerOptions cold;
   cold.starts = 1;

@@ -6,8 +6,8 @@
 #include <filesystem>
 
 #include "canvas.h"
+#include "examples.h"
 #include "image_check.h"
-#include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/planning/greedy_planner.h"
 #include "mcdpr/planning/plan_metrics.h"
 #include "mcdpr/plotting/figures.h"
@@ -21,8 +21,7 @@ using test::ReadFileBytes;
 class Figures : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    scenario_ = new Scenario(
-        io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario2.yaml"));
+    scenario_ = new Scenario(testing::LoadExample("mopick_scenario2.yaml"));
     const Plan plan = GreedyPlanner().Solve(*scenario_, {});
     motion_ = new MotionPlan(ProfilePlan(*scenario_, plan, 50.0));
     dir_ = ::testing::TempDir() + "/figures";

@@ -5,7 +5,7 @@
 #include <limits>
 #include <memory>
 
-#include "mcdpr/io/scenario_loader.h"
+#include "examples.h"
 #include "mcdpr/nlp/element_component.h"
 #include "mcdpr/planning/plan_check.h"
 #include "mcdpr/planning/transcription_planner.h"
@@ -14,9 +14,7 @@
 namespace mcdpr {
 namespace {
 
-Scenario Load(const std::string& file) {
-  return io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/" + file);
-}
+using testing::LoadExample;
 
 // A plan that says it holds must hold, whatever stopped the solver.
 void ExpectHonest(const Scenario& s, const Plan& plan) {
@@ -32,7 +30,7 @@ void ExpectHonest(const Scenario& s, const Plan& plan) {
 // message names `stop`, and it is honest about its constraints.
 Plan StoppedPlan(const std::string& file, const PlannerOptions& options, const std::string& stop,
                  Formulation formulation = Formulation::kDrive) {
-  const Scenario s = Load(file);
+  const Scenario s = LoadExample(file);
   const Plan plan = TranscriptionPlanner(SolveWithIpopt, formulation).Solve(s, options);
   EXPECT_NE(plan.status, PlanStatus::kOptimal);
   EXPECT_NE(plan.solver.message.find(stop), std::string::npos) << plan.solver.message;

@@ -3,7 +3,7 @@
 // examples/crossing_actual.yaml, who crosses M3's way at t = 16-28 s.
 #include <gtest/gtest.h>
 
-#include "mcdpr/io/scenario_loader.h"
+#include "examples.h"
 #include "mcdpr/model/geometry.h"
 #include "mcdpr/planning/replanner.h"
 #include "mcdpr/planning/transcription_planner.h"
@@ -14,19 +14,17 @@
 namespace mcdpr {
 namespace {
 
-Scenario Load(const std::string& file) {
-  return io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/" + file);
-}
+using testing::LoadExample;
 
 // Scenario 1's default plan, made once for the whole suite.
 const MotionPlan& ScenarioOnePlan() {
   static const MotionPlan plan = PlanMotion(TranscriptionPlanner(SolveWithIpopt),
-                                            Load("mopick_scenario1.yaml"), PlannerOptions{});
+                                            LoadExample("mopick_scenario1.yaml"), PlannerOptions{});
   return plan;
 }
 
 std::vector<MovingObstacle> Person() {
-  return Load("crossing_actual.yaml").environment.moving_obstacles;
+  return LoadExample("crossing_actual.yaml").environment.moving_obstacles;
 }
 
 ReplannerOptions Deterministic() {

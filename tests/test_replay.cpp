@@ -4,6 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "examples.h"
 #include "mcdpr/io/replay.h"
 #include "mcdpr/io/report_html.h"
 #include "mcdpr/io/scenario_loader.h"
@@ -45,8 +46,7 @@ TEST(ReplayIndices, KeepTheReplayRateWithBothEnds) {
 class ReplayOfScenarioOne : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    scenario_ = new Scenario(
-        io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml"));
+    scenario_ = new Scenario(testing::LoadExample("mopick_scenario1.yaml"));
     Scenario& s = *scenario_;
     s.task.steps = 3;
     s.task.waypoints.clear();

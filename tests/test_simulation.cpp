@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 #include <memory>
 
-#include "mcdpr/io/scenario_loader.h"
+#include "examples.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/simulation/simulator.h"
 #include "mcdpr/solvers/ipopt_solver.h"
@@ -19,13 +19,11 @@
 namespace mcdpr {
 namespace {
 
-Scenario Load(const std::string& file) {
-  return io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/" + file);
-}
+using testing::LoadExample;
 
 // A scenario with the bundled robot and no furniture.
 Scenario OpenFloor() {
-  Scenario s = Load("mopick_scenario1.yaml");
+  Scenario s = LoadExample("mopick_scenario1.yaml");
   s.environment.tables.clear();
   s.environment.obstacles.clear();
   return s;
@@ -62,7 +60,7 @@ Eigen::VectorXd LeastNormTensions(const Scenario& s, const Eigen::VectorXd& x) {
 }
 
 TEST(MjcfModel, LoadsWithTheScenariosMassesExitPointsCablesAndWinchLimits) {
-  const Scenario s = Load("mopick_scenario1.yaml");
+  const Scenario s = LoadExample("mopick_scenario1.yaml");
   Eigen::VectorXd x = StartState(s);
   x[Config::Heading(0)] = 0.3;
   x[Config::Heading(3)] = -1;
@@ -178,7 +176,7 @@ TEST(Simulation, APlatformOutsideTheBasesHullShowsAsAFailureNotACrash) {
 // The statics of the start (traction.h) in the summary: the bundled start with its bases parallel
 // to F0 needs a wheel friction of 0.135 at every base (test_traction).
 TEST(Simulation, ReportsTheWheelFrictionEachBaseNeedsAtTheStart) {
-  const Scenario s = Load("mopick_scenario1.yaml");
+  const Scenario s = LoadExample("mopick_scenario1.yaml");
   const Eigen::VectorXd x = StartState(s);
   sim::SimulationOptions options;
   options.settle_time = 0;
@@ -217,7 +215,7 @@ TEST(Simulation, AStartWithoutHoldingTensionsReportsNoTraction) {
 class BundledSimulation : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(BundledSimulation, ValidatesThePlan) {
-  const Scenario s = Load(GetParam());
+  const Scenario s = LoadExample(GetParam());
   const MotionPlan motion = PlanMotion(TranscriptionPlanner(SolveWithIpopt), s, {});
   ASSERT_EQ(motion.plan.status, PlanStatus::kOptimal);
   ASSERT_EQ(motion.base_motion, BaseMotion::kDrive);
@@ -248,7 +246,7 @@ INSTANTIATE_TEST_SUITE_P(Examples, BundledSimulation,
 // MuJoCo moves the cart of WithCrossingCart as a mocap body: the plan made without it drives a
 // base into it; the plan that knows its motion lets it pass and validates.
 TEST(MovingObstacleSimulation, TheCartHitsTheUnawarePlanAndPassesTheAwareOne) {
-  const Scenario still = Load("mopick_scenario1.yaml");
+  const Scenario still = LoadExample("mopick_scenario1.yaml");
   const Scenario crossing = testing::WithCrossingCart(still);
   const TranscriptionPlanner planner(SolveWithIpopt);
   MotionPlan unaware = PlanMotion(planner, still, {});

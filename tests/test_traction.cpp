@@ -5,7 +5,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "mcdpr/io/scenario_loader.h"
+#include "examples.h"
 #include "mcdpr/wrench/tipping.h"
 #include "mcdpr/wrench/traction.h"
 #include "mcdpr/wrench/wrench_model.h"
@@ -13,7 +13,7 @@
 namespace mcdpr {
 namespace {
 
-Scenario Bundled() { return io::LoadScenarioFile(MCDPR_EXAMPLES_DIR "/mopick_scenario1.yaml"); }
+Scenario Bundled() { return testing::LoadExample("mopick_scenario1.yaml"); }
 
 // A pull along the base x axis: the wheels (on the y axis) carry H/2 each, and the moment
 // balance leaves them at most (W - h H / 0.15) / 2 each, so mu = H / (W - h H / 0.15).

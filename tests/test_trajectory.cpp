@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 
+#include "examples.h"
 #include "mcdpr/io/motion_csv.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/planning/plan_check.h"
@@ -57,8 +58,7 @@ TEST(CubicSpline, RejectsBadInput) {
 
 const MotionPlan& Scenario1Motion() {
   static const MotionPlan motion = [] {
-    const Scenario s =
-        io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml");
+    const Scenario s = testing::LoadExample("mopick_scenario1.yaml");
     return PlanMotion(TranscriptionPlanner(SolveWithIpopt), s, {});
   }();
   return motion;
@@ -109,7 +109,7 @@ TEST(RobotCommands, WheelSpeedsStayWithinTheirLimitAndDriveTheReportedPoses) {
 // heading), no feasible tension vector exists, but the winches still get one that holds the
 // platform within their limits.
 TEST(RobotCommands, TheWinchesHoldThePlatformWhereNoFeasibleTensionExists) {
-  Scenario s = io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml");
+  Scenario s = testing::LoadExample("mopick_scenario1.yaml");
   s.robot.tipping_heading = TippingHeading::kWorstCase;
   const WrenchModel model = WrenchModelOf(s);
   const int size = Config::Size(4);
@@ -163,8 +163,7 @@ TEST(RobotCommands, DrivenPathsAreWithinOneCentimetreWhereNoTrackingErrorIsRepor
 // Issue 4: on both bundled scenarios the sampled motion passes every check, the wheel speeds
 // reproducing every base's path within 1 cm among them.
 TEST(MotionPlanning, BundledScenariosMoveFeasiblyBetweenTheNodes) {
-  const Scenario s2 =
-      io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario2.yaml");
+  const Scenario s2 = testing::LoadExample("mopick_scenario2.yaml");
   const MotionPlan m2 = PlanMotion(TranscriptionPlanner(SolveWithIpopt), s2, {});
   for (const MotionPlan* m : {&Scenario1Motion(), &m2}) {
     EXPECT_EQ(m->plan.status, PlanStatus::kOptimal) << m->scenario.name;
@@ -224,7 +223,7 @@ TEST(CommandFiles, CableLengthsAreTheDistancesOfTheSampledStates) {
 TEST(MotionCheck, FindsACornerCutBetweenFeasibleNodes) {
   // Base M1 of scenario 2 steps from one side of box_a (centre (2.6, 2.7), inflated radius
   // 0.6 m) to the other in one long step: both nodes are clear, the motion between is not.
-  Scenario s = io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario2.yaml");
+  Scenario s = testing::LoadExample("mopick_scenario2.yaml");
   s.task.steps = 3;
   s.task.dt = 5.0;
   s.task.waypoints.clear();
@@ -272,8 +271,7 @@ TEST(MotionCheck, FindsACornerCutBetweenFeasibleNodes) {
 }
 
 TEST(MotionCheck, TightenedBoundsReachTheNlp) {
-  const Scenario s =
-      io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml");
+  const Scenario s = testing::LoadExample("mopick_scenario1.yaml");
   const WrenchModel model = WrenchModelOf(s);
   TranscriptionSpec spec = TaskSpec(s);
   const int n = s.task.steps, size = Config::Size(4);

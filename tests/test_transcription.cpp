@@ -5,7 +5,7 @@
 #include <random>
 #include <set>
 
-#include "mcdpr/io/scenario_loader.h"
+#include "examples.h"
 #include "mcdpr/model/resample.h"
 #include "mcdpr/model/validation.h"
 #include "mcdpr/planning/drive_transcription.h"
@@ -19,7 +19,7 @@ namespace mcdpr {
 namespace {
 
 Scenario Small(const std::string& file, const Eigen::Vector3d& disturbance) {
-  Scenario s = io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/" + file);
+  Scenario s = testing::LoadExample(file);
   s = Resampled(s, 6);
   s.task.disturbance = disturbance;
   return s;
@@ -136,7 +136,7 @@ TEST(Transcription, HessianEntriesAreMergedAndLowerTriangular) {
 }  // namespace
 TEST(Transcription, SizeIsMeasuredExactlyAndAnOversizedTaskIsRefused) {
   for (const char* file : {"mopick_scenario1.yaml", "mopick_scenario2.yaml"}) {
-    const Scenario s = io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/" + file);
+    const Scenario s = testing::LoadExample(file);
     const WrenchModel model = WrenchModelOf(s);
     TranscriptionLayout layout;
     const auto nlp = BuildTranscription(s, model, TaskSpec(s), &layout);
@@ -155,8 +155,7 @@ TEST(Transcription, SizeIsMeasuredExactlyAndAnOversizedTaskIsRefused) {
     EXPECT_EQ(drive_size.jacobian_nonzeros, driven->JacobianNonzeros()) << file;
     EXPECT_EQ(drive_size.hessian_nonzeros, driven->HessianNonzeros()) << file;
   }
-  const Scenario s1 =
-      io::LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml");
+  const Scenario s1 = testing::LoadExample("mopick_scenario1.yaml");
   const Scenario eight = Resampled(testing::WithRingOfBases(s1, 8, 1.0), kMaxSteps, 0);
   const std::optional<Refusal> large = TranscriptionRefusal(eight);
   ASSERT_TRUE(large.has_value());

@@ -6,6 +6,8 @@
 
 #include "../common/format.h"
 #include "mcdpr/model/configuration.h"
+#include "mcdpr/planning/plan_check.h"
+#include "mcdpr/wrench/wrench_model.h"
 
 namespace mcdpr {
 namespace {
@@ -55,6 +57,9 @@ std::vector<Violation> PrecheckTask(const Scenario& s, Formulation formulation) 
                        " N + the vertical disturbance " + Num(std::abs(s.task.disturbance.z())) +
                        " N"});
   }
+  // The first node is the scenario's start: what it breaks, every plan breaks.
+  for (Violation& v : CheckPose(s, WrenchModelOf(s), StartState(s), "step 1 (the start)", 1, -1))
+    out.push_back(std::move(v));
   const bool drive = formulation == Formulation::kDrive;
   const std::string bounds = drive ? "its speed and wheel acceleration bounds" : "max_speed";
   // The previous waypoint (none: the start) and its time.

@@ -20,6 +20,8 @@ double FarthestFromRest(double t, double v, double a);
 // The violations no plan can avoid:
 // - the cables, each pulling at most tension_max, cannot lift the platform's weight and the
 //   required wrench's vertical disturbance anywhere (step 2, the first node the plan chooses);
+// - every per-pose constraint the start configuration (task.start, the bases' starts and
+//   start_headings) breaks: "step 1 (the start): capacity margin -12.3 N < zero 0 N";
 // - for every waypoint:
 //   - a cable that cannot reach down or up to it from its exit height: "waypoint P2 (step 32):
 //     cable 3 length >= 0.7 m > length_max 0.6 m";
