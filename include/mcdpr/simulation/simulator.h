@@ -46,8 +46,7 @@ struct SimulationOptions {
     std::vector<MotionSample> samples;
     std::vector<CommandSample> commands;
   };
-  std::function<std::optional<Revision>(std::size_t k, const SimulationSample& measured)>
-      revise;
+  std::function<std::optional<Revision>(std::size_t k, const SimulationSample& measured)> revise;
 };
 
 struct SimulatedBase {
