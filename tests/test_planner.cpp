@@ -166,7 +166,7 @@ TEST(Planner, CablesTooWeakForThePlatformAreInfeasibleAtOnce) {
   s.robot.cables.tension_max = 2.5;
   const std::vector<Violation> v = PrecheckTask(s);
   ASSERT_FALSE(v.empty());
-  EXPECT_EQ(v[0].message.rfind("step 1 (the start): capacity margin -", 0), 0u) << v[0].message;
+  EXPECT_EQ(v[0].message, "step 1 (the start): capacity margin -5.79 N < zero 0 N");
 }
 
 // A 4 kg platform is within the cables' lift (4 x tension_max) but not where it starts: the

@@ -175,7 +175,8 @@ std::vector<Violation> CheckNodes(const Scenario& s, const WrenchModel& model,
       }
     }
     if (i == 0) {
-      // The start is given: only its floor and height are the plan's business.
+      // The start is the task's, not the plan's: the precheck holds it to the per-pose
+      // constraints before planning (task_precheck.h).
       continue;
     }
     const std::vector<Violation> speed =
