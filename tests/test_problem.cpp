@@ -2,10 +2,14 @@
 // concept rejects a type that lacks a member; MCDPR_THROW_UNLESS shows the offending values; an
 // evaluation spread over threads gives the same numbers bit for bit.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <string>
@@ -266,6 +270,34 @@ TEST(ParallelEvaluation, RunsEveryBlockOnceAndPassesABlocksExceptionOn) {
                         if (b == 7) throw std::invalid_argument("block 7");
                       }),
                std::invalid_argument);
+}
+
+// Under an address-space limit most of 200 workers cannot be started. The runner then works with
+// those that could (it deadlocked in the condition variable's destructor before), and with none at
+// all it is the caller alone. Run in a child process, so that the limit stays there; an alarm
+// turns a deadlock into a failure instead of a hung test. Returns the child's exit code.
+[[noreturn]] void RunBlocksUnderAnAddressSpaceLimit() {
+  alarm(30);
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0;
+  statm >> pages;
+  // Room for a few 8 MiB thread stacks, not for 200.
+  const rlim_t limit = static_cast<rlim_t>(pages) * sysconf(_SC_PAGESIZE) + (64L << 20);
+  const rlimit as{limit, limit};
+  if (setrlimit(RLIMIT_AS, &as) != 0) std::_Exit(3);
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    const nlp::BlockRunner runner = nlp::ThreadedBlockRunner(200);
+    std::vector<std::atomic<int>> calls(500);
+    runner(500, [&](int b) { ++calls[b]; });
+    for (int b = 0; b < 500; ++b) {
+      if (calls[b].load() != 1) std::_Exit(4);
+    }
+  }
+  std::_Exit(0);
+}
+
+TEST(ParallelEvaluation, WorksWithTheWorkersTheSystemLetsItStart) {
+  EXPECT_EXIT(RunBlocksUnderAnAddressSpaceLimit(), ::testing::ExitedWithCode(0), "");
 }
 
 }  // namespace

@@ -618,6 +618,42 @@ TEST(LdlKkt, DependentEqualityRowsHandTheSolveOverToMumps) {
   EXPECT_EQ(ldl.iterations, reference.iterations);
 }
 
+// Debian's sequential MUMPS is one instance per process: solves on many threads at once, some
+// MUMPS's from the start and some handed over from LDL, each give the result of the same solve
+// alone, bit for bit (they crashed, or aborted in MUMPS's MPI stand-in, before the solves took
+// turns with it).
+TEST(LdlKkt, ConcurrentSolvesAndHandOversToMumpsGiveTheirSerialResults) {
+  const nlp::Problem dependent = Linear({{{1, 1, 0}, {2, 2, 0}, {0, 1, 1}}, {1, 2, 3}}, {1, 1, 1});
+  const nlp::Problem hs71 = Hs71(25);
+  SolverOptions mumps;
+  mumps.extra = {{"linear_solver", "mumps"}};
+  const SolverResult handed_over = SolveWithIpopt(dependent, {});
+  const SolverResult direct = SolveWithIpopt(hs71, mumps);
+  ASSERT_NE(handed_over.hand_over, "");
+  ASSERT_EQ(direct.status, SolverStatus::kSolved) << direct.message;
+  constexpr int kThreads = 8, kRepeats = 6;
+  std::vector<std::vector<SolverResult>> results(kThreads);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t) {
+    threads.emplace_back([&, t] {
+      for (int r = 0; r < kRepeats; ++r) {
+        results[t].push_back(t % 2 ? SolveWithIpopt(dependent, {}) : SolveWithIpopt(hs71, mumps));
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  for (int t = 0; t < kThreads; ++t) {
+    const SolverResult& serial = t % 2 ? handed_over : direct;
+    for (const SolverResult& r : results[t]) {
+      EXPECT_EQ(r.status, serial.status) << r.message;
+      EXPECT_EQ(r.linear_solver, "mumps");
+      EXPECT_EQ(r.hand_over, serial.hand_over);
+      EXPECT_EQ(r.iterations, serial.iterations);
+      EXPECT_EQ(r.x, serial.x);
+    }
+  }
+}
+
 // Solves that share a SolverMemory analyse a pattern once (and reuse one IPOPT application) and
 // give the solves without it, bit for bit; a problem of another pattern forms its own analysis.
 TEST(LdlKkt, SolvesSharingAMemoryAnalyseAPatternOnceAndGiveTheSameResults) {

@@ -8,6 +8,7 @@
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -31,8 +32,16 @@ inline void Pause() {
 // consistent: at least one of them sees the other's write.)
 class Workers {
  public:
+  // As many of `workers` as the system lets the process start: a thread that cannot be created
+  // (an address-space or process limit) leaves the work to the others. The numbers do not depend
+  // on the count, so fewer workers change only the time.
   explicit Workers(int workers) {
-    for (int w = 0; w < workers; ++w) threads_.emplace_back([this] { Work(); });
+    threads_.reserve(workers);
+    try {
+      for (int w = 0; w < workers; ++w) threads_.emplace_back([this] { Work(); });
+    } catch (const std::system_error&) {
+      // Not rethrown: the workers already started serve the runner.
+    }
   }
   ~Workers() {
     {
@@ -42,6 +51,7 @@ class Workers {
     wake_.notify_all();
     for (std::thread& t : threads_) t.join();
   }
+  int size() const { return static_cast<int>(threads_.size()); }
   Workers(const Workers&) = delete;
   Workers& operator=(const Workers&) = delete;
 
@@ -131,6 +141,7 @@ int ThreadsOrCores(int threads) {
 BlockRunner ThreadedBlockRunner(int threads) {
   if (threads <= 1) return {};
   auto workers = std::make_shared<Workers>(threads - 1);
+  if (workers->size() == 0) return {};
   return [workers](int count, const std::function<void(int)>& body) { workers->Run(count, body); };
 }
 

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <mutex>
 #include <optional>
 
 #include "ipopt_memory.h"
@@ -302,6 +303,15 @@ std::string ValidateIpoptOptions(const SolverOptions& options) {
 
 namespace {
 
+// Debian's IPOPT calls the sequential MUMPS, whose MPI stand-in and Fortran module state are
+// shared by the whole process: two MUMPS instances alive at once on different threads crashed
+// (SIGSEGV, or MPI_ABORT). Every solve that may create one takes this turn first, from creating
+// the IPOPT application to destroying it. LDL solves, the default, run side by side.
+std::mutex& MumpsTurn() {
+  static std::mutex turn;
+  return turn;
+}
+
 // One IPOPT solve. With LDL, `trouble` receives why a factorization was refused, if one was.
 SolverResult SolveOnce(const nlp::Problem& problem, const SolverOptions& options,
                        std::optional<std::string>& trouble) {
@@ -313,8 +323,15 @@ SolverResult SolveOnce(const nlp::Problem& problem, const SolverOptions& options
     return result;
   }
   const auto start = Clock::now();
+  // Declared before the application, so that MUMPS's instance, which the application owns, is
+  // terminated before the turn is given back.
+  std::unique_lock<std::mutex> mumps_turn;
+  const bool ldl_solve = UsesLdl(options);
+  if (!ldl_solve) mumps_turn = std::unique_lock(MumpsTurn());
   detail::IpoptMemory* memory = detail::IpoptMemoryOf(options.memory.get());
-  const bool reuse_app = memory != nullptr && options.print_level == 0;
+  // An application that holds a MUMPS instance is not kept: it would be terminated later, outside
+  // the turn.
+  const bool reuse_app = memory != nullptr && options.print_level == 0 && ldl_solve;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   if (reuse_app && IsValid(memory->app)) {
     app = memory->app;
@@ -336,7 +353,7 @@ SolverResult SolveOnce(const nlp::Problem& problem, const SolverOptions& options
   }
   Ipopt::SmartPtr<ProblemAdapter> adapter = new ProblemAdapter(problem, options, result);
   std::optional<detail::LdlSolveScope> ldl;
-  if (UsesLdl(options)) ldl.emplace(BlocksOf(problem));
+  if (ldl_solve) ldl.emplace(BlocksOf(problem));
   if (ldl && memory) ldl->Remember(memory->analyses);
   // IPOPT's own linear solver when not LDL: the caller's, else its default, MUMPS.
   result.linear_solver = ldl ? "ldl" : OptionValue(options, "linear_solver").value_or("mumps");
