@@ -135,6 +135,7 @@ add_library(mcdpr_io
   src/io/configurations_csv.cpp
   src/io/evaluation_report.cpp
   src/io/atomic_file.cpp
+  src/io/staged_folder.cpp
   src/io/input_file.cpp
   src/io/plan_file.cpp
   src/io/motion_csv.cpp

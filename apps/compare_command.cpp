@@ -5,9 +5,11 @@
 #include <memory>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "mcdpr/io/atomic_file.h"
 #include "mcdpr/io/compare_csv.h"
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/io/staged_folder.h"
 #include "output_folder.h"
 #include "planning_run.h"
 #include "report_run.h"
@@ -124,23 +126,34 @@ int RunCompare(const CompareOptions& o) {
                         MeasurePlan(plan, scenario.robot.num_bases()), runs[k].wall_time_s,
                         LargestWheelAcceleration(runs[k].motion.commands)});
   }
-  const std::filesystem::path dir(o.outdir);
-  std::filesystem::create_directories(dir);
+  // Staged: the comparison appears whole or not at all.
+  io::StagedFolder staged(o.outdir);
+  const std::filesystem::path dir(staged.path());
+  const std::string scenario_text = io::ReadScenarioFile(o.scenario);
   std::vector<std::string> earlier = FigureFiles(kCompareFigures);
-  earlier.insert(earlier.begin(), {"compare.csv", kReportFile});
-  io::RemoveEarlierRun(o.outdir, earlier);
-  for (std::size_t k = 0; k < runs.size(); ++k) {
-    if (!WritePlanFolder((dir / kComparedPlanners[k].name).string(), runs[k], o.scenario,
-                         !o.planning.no_plots)) {
-      std::cerr << "interrupted: the comparison is incomplete (no compare.csv written)\n";
-      return kExitInterrupted;
+  earlier.insert(earlier.begin(), {"compare.csv", "path_length.csv", kReportFile});
+  const bool complete = staged.Writing([&] {
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const std::string name = kComparedPlanners[k].name;
+      const report::PlanFolderOptions folder = {!o.planning.no_plots, runs[k].wall_time_s,
+                                                [] { return !Interrupted(); }};
+      if (!report::WritePlanFiles((dir / name).string(), runs[k].motion, scenario_text, folder))
+        return false;
+      for (const std::string& f : report::PlanFolderFiles()) earlier.push_back(name + "/" + f);
     }
+    io::WriteFileAtomically((dir / "path_length.csv").string(),
+                            io::PathLengthCsv(scenario.robot, scenario.task.dt, compared));
+    WriteReport(dir.string(),
+                CompareReport(dir.string(), scenario, compared, runs, !o.planning.no_plots));
+    io::WriteFileAtomically((dir / "compare.csv").string(),
+                            io::CompareCsv(scenario.robot, compared));
+    return !Interrupted();
+  });
+  if (!complete) {
+    std::cerr << "interrupted: nothing written\n";
+    return kExitInterrupted;
   }
-  io::WriteFileAtomically((dir / "path_length.csv").string(),
-                          io::PathLengthCsv(scenario.robot, scenario.task.dt, compared));
-  WriteReport(o.outdir, CompareReport(o.outdir, scenario, compared, runs, !o.planning.no_plots));
-  // compare.csv last: a folder with a compare.csv holds the whole comparison.
-  io::WriteFileAtomically((dir / "compare.csv").string(), io::CompareCsv(scenario.robot, compared));
+  staged.Commit(earlier);
   for (const PlanningRun& run : runs) PrintPlanSummary(run.motion, run.motion.plan.planner);
   PrintTable(ComparisonTable(scenario.robot, compared));
   // The comparison is the result: each plan's status, violations included, is in the table and

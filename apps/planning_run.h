@@ -71,8 +71,8 @@ PlanningRun RunPlanning(const Planner& planner, const Scenario& task, PlannerOpt
 
 // Writes trajectory.csv, wheels.csv, cables.csv, scenario.yaml (a copy of the scenario file, so
 // that the folder is all `mcdpr simulate` needs), the figures (when `plots`), report.html and,
-// last, plan.json into dir (created). A Ctrl-C before plan.json removes what this run wrote (and
-// dir, if it made it) and returns false: nothing of the run is left.
+// last, plan.json into dir (created), whole or not at all (report::WritePlanFolder). Returns
+// false after a Ctrl-C: nothing of the run is written.
 bool WritePlanFolder(const std::string& dir, const PlanningRun& run,
                      const std::string& scenario_file, bool plots);
 

@@ -12,6 +12,7 @@
 #include "mcdpr/io/atomic_file.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/io/staged_folder.h"
 #include "mcdpr/model/resample.h"
 #include "mcdpr/model/validation.h"
 #include "mcdpr/simulation/closed_loop.h"
@@ -191,31 +192,41 @@ int RunSimulate(const SimulateOptions& o) {
     std::cerr << "interrupted: nothing written\n";
     return kExitInterrupted;
   }
-  const std::filesystem::path dir(o.outdir.empty() ? o.plandir : o.outdir);
-  std::filesystem::create_directories(dir);
+  // Staged: the simulation's files appear whole or not at all.
+  const std::string target = o.outdir.empty() ? o.plandir : o.outdir;
+  io::StagedFolder staged(target);
+  const std::filesystem::path dir(staged.path());
   std::vector<std::string> earlier = FigureFiles(kSimulationFigures);
-  earlier.insert(earlier.begin(), {"sim.json", "replans.csv"});
-  io::RemoveEarlierRun(dir.string(), earlier);
-  io::WriteFileAtomically((dir / "model.xml").string(), r.mjcf);
-  io::WriteFileAtomically((dir / "sim.csv").string(), sim::SimulationCsv(task, r));
+  for (const std::string& f : FigureFiles(kPlanFigures)) earlier.push_back(f);
+  earlier.insert(earlier.begin(), {"sim.json", "sim.csv", "model.xml", "replans.csv", kReportFile});
   const std::vector<std::string> failures =
       loop ? sim::Failures(world, *loop) : sim::Failures(world, r.summary);
-  if (loop) io::WriteFileAtomically((dir / "replans.csv").string(), sim::ReplansCsv(loop->replans));
-  // The figures and the replay show the motion as executed (revised by the replans) and the
-  // obstacles as they really moved.
-  MotionPlan executed = motion;
-  executed.scenario.environment.moving_obstacles = actual;
-  if (loop) {
-    executed.samples = loop->samples;
-    executed.commands = loop->commands;
+  const bool complete = staged.Writing([&] {
+    io::WriteFileAtomically((dir / "model.xml").string(), r.mjcf);
+    io::WriteFileAtomically((dir / "sim.csv").string(), sim::SimulationCsv(task, r));
+    if (loop)
+      io::WriteFileAtomically((dir / "replans.csv").string(), sim::ReplansCsv(loop->replans));
+    // The figures and the replay show the motion as executed (revised by the replans) and the
+    // obstacles as they really moved.
+    MotionPlan executed = motion;
+    executed.scenario.environment.moving_obstacles = actual;
+    if (loop) {
+      executed.samples = loop->samples;
+      executed.commands = loop->commands;
+    }
+    WriteReport(dir.string(),
+                SimulationReport(dir.string(), world, file, executed, r, failures, options,
+                                 !o.no_plots, loop ? &loop->replans : nullptr));
+    io::WriteFileAtomically((dir / "sim.json").string(),
+                            sim::SummaryJson(world, r.summary, options, failures,
+                                             loop ? &*loop : nullptr, o.replanner));
+    return !Interrupted();
+  });
+  if (!complete) {
+    std::cerr << "interrupted: nothing written\n";
+    return kExitInterrupted;
   }
-  WriteReport(dir.string(),
-              SimulationReport(dir.string(), world, file, executed, r, failures, options,
-                               !o.no_plots, loop ? &loop->replans : nullptr));
-  // sim.json last: a folder with a sim.json holds the whole run.
-  io::WriteFileAtomically(
-      (dir / "sim.json").string(),
-      sim::SummaryJson(world, r.summary, options, failures, loop ? &*loop : nullptr, o.replanner));
+  staged.Commit(earlier);
   const sim::SimulationSummary& s = r.summary;
   std::printf(
       "%s: platform error max %.4f m (t = %.2f s), rms %.4f m; max tension %.3f N; max tilt "

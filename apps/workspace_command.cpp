@@ -13,6 +13,7 @@
 #include "mcdpr/io/atomic_file.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/io/staged_folder.h"
 #include "mcdpr/io/workspace_csv.h"
 #include "mcdpr/model/validation.h"
 #include "mcdpr/wrench/workspace_map.h"
@@ -91,11 +92,11 @@ int RunWorkspace(const WorkspaceOptions& o) {
   for (Eigen::Index i = 0; i < grid.margin.size(); ++i) feasible += grid.margin.data()[i] >= 0;
   const double share = 100.0 * static_cast<double>(feasible) / static_cast<double>(points);
 
-  const std::filesystem::path dir(o.outdir);
-  std::filesystem::create_directories(dir);
+  // Staged: the map's files appear whole or not at all.
+  io::StagedFolder staged(o.outdir);
+  const std::filesystem::path dir(staged.path());
   std::vector<std::string> earlier = FigureFiles({"workspace"});
   earlier.insert(earlier.begin(), {"workspace.csv", kReportFile});
-  io::RemoveEarlierRun(o.outdir, earlier);
   io::Report report;
   report.title = scenario.name + ": wrench-feasible workspace";
   report.status = Number(share, 1) + " % of the grid wrench feasible";
@@ -110,22 +111,23 @@ int RunWorkspace(const WorkspaceOptions& o) {
       {"at (x, y) (m)", Number(grid.xs[bi], 3) + ", " + Number(grid.ys[bk], 3)},
       {"computed in (s)", Number(seconds, 3)}};
   report.links = {{"workspace.csv", "workspace.csv"}};
+  const bool complete = staged.Writing([&] {
 #ifdef MCDPR_WITH_PLOTS
-  if (!o.no_plots) {
-    plot::PlotWorkspace(scenario, grid, (dir / "workspace").string());
-    report.figures.push_back(
-        FigureOf(o.outdir, "workspace", "Capacity margin mu of the platform over the floor"));
-  }
+    if (!o.no_plots) {
+      plot::PlotWorkspace(scenario, grid, (dir / "workspace").string());
+      report.figures.push_back(
+          FigureOf(dir.string(), "workspace", "Capacity margin mu of the platform over the floor"));
+    }
 #endif
-  WriteReport(o.outdir, report);
-  // The commit point: interrupted while drawing, the run takes its files back.
-  if (Interrupted()) {
-    io::RemoveEarlierRun(o.outdir, earlier);
+    WriteReport(dir.string(), report);
+    io::WriteFileAtomically((dir / "workspace.csv").string(), csv);
+    return !Interrupted();
+  });
+  if (!complete) {
     std::cerr << "interrupted: nothing written\n";
     return kExitInterrupted;
   }
-  // workspace.csv last: a folder with a workspace.csv holds the whole run.
-  io::WriteFileAtomically((dir / "workspace.csv").string(), csv);
+  staged.Commit(earlier);
   std::printf(
       "%s: workspace at z = %.3f m, %ld x %ld points, %.1f %% wrench feasible, max mu %.4f N at "
       "(%.3f, %.3f) m; %.3f s\n",

@@ -40,6 +40,9 @@ if(MCDPR_BUILD_SIMULATION)
   target_compile_definitions(test_cli PRIVATE MCDPR_WITH_SIMULATION=1)
 endif()
 
+mcdpr_test(test_cli_files test_cli_files.cpp)
+add_dependencies(test_cli_files mcdpr)
+
 mcdpr_test(test_transcription test_transcription.cpp)
 target_link_libraries(test_transcription PRIVATE mcdpr::core mcdpr::io)
 

@@ -18,29 +18,11 @@
 #include <thread>
 #include <vector>
 
+#include "cli_run.h"
 #include "image_check.h"
 #include "mcdpr/model/configuration.h"
 
 namespace {
-
-struct Result {
-  int code;
-  std::string out;
-};
-
-// Runs mcdpr with `args`, under the environment assignments `env` ("NAME=VALUE ...") if any.
-Result RunCli(const std::string& args, const std::string& env = "") {
-  const std::string cmd =
-      (env.empty() ? "" : "env " + env + " ") + std::string(MCDPR_CLI) + " " + args + " 2>&1";
-  Result r{-1, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  while (fgets(buf.data(), buf.size(), pipe)) r.out += buf.data();
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 const std::string kExamples = MCDPR_EXAMPLES_DIR;
 

@@ -9,6 +9,7 @@
 #include "mcdpr/io/motion_csv.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/replay.h"
+#include "mcdpr/io/staged_folder.h"
 #include "mcdpr/planning/plan_metrics.h"
 #ifdef MCDPR_WITH_PLOTS
 #include "mcdpr/plotting/figures.h"
@@ -148,22 +149,21 @@ void WriteReport(const std::string& dir, const io::Report& report) {
                           io::ReportHtml(report));
 }
 
-bool WritePlanFolder(const std::string& outdir, const MotionPlan& motion,
-                     const std::string& scenario_text, const PlanFolderOptions& options) {
-  const bool made = std::filesystem::create_directories(outdir);
-  const std::filesystem::path dir(outdir);
-  // The plan file first (a folder without one is incomplete), and the simulation of the plan
-  // it held, which no longer matches.
-  std::vector<std::string> earlier = {"plan.json", "sim.json", "sim.csv", "model.xml", kReportFile};
+std::vector<std::string> PlanFolderFiles() {
+  std::vector<std::string> files = {"plan.json", "scenario.yaml", "sim.json", "sim.csv",
+                                    "model.xml", "replans.csv",   kReportFile};
+  files.insert(files.end(), io::kMotionFiles.begin(), io::kMotionFiles.end());
   for (const auto* stems : {&kPlanFigures, &kSimulationFigures}) {
-    for (const std::string& f : FigureFiles(*stems)) earlier.push_back(f);
+    for (const std::string& f : FigureFiles(*stems)) files.push_back(f);
   }
-  io::RemoveEarlierRun(outdir, earlier);
-  std::vector<std::string> written = {"scenario.yaml"};
-  written.insert(written.end(), io::kMotionFiles.begin(), io::kMotionFiles.end());
-  written.insert(written.end(), earlier.begin() + 1, earlier.end());
+  return files;
+}
+
+bool WritePlanFiles(const std::string& outdir, const MotionPlan& motion,
+                    const std::string& scenario_text, const PlanFolderOptions& options) {
+  std::filesystem::create_directories(outdir);
+  const std::filesystem::path dir(outdir);
   io::WriteFileAtomically((dir / "scenario.yaml").string(), scenario_text);
-  // plan.json last: a folder with a plan.json holds the whole run.
   io::WriteMotionFiles(outdir, motion);
   io::Report report;
   report.title = motion.scenario.name + ": plan (" + motion.plan.planner + ")";
@@ -179,14 +179,21 @@ bool WritePlanFolder(const std::string& outdir, const MotionPlan& motion,
   report.figures = DrawPlanFigures(outdir, motion, options.plots, options.keep_going);
   report.replay_scene = ReplayScene(motion.scenario, {PlannedTrack("plan", motion)}, options.plots);
   WriteReport(outdir, report);
-  // The commit point: stopped while writing, the run takes its files back.
-  if (options.keep_going && !options.keep_going()) {
-    io::RemoveEarlierRun(outdir, written);
-    std::error_code ec;
-    if (made) std::filesystem::remove(dir, ec);  // only if empty
-    return false;
-  }
+  if (options.keep_going && !options.keep_going()) return false;
   io::WritePlanJson((dir / "plan.json").string(), motion.scenario, motion.plan);
+  return true;
+}
+
+bool WritePlanFolder(const std::string& outdir, const MotionPlan& motion,
+                     const std::string& scenario_text, const PlanFolderOptions& options) {
+  io::StagedFolder staged(outdir);
+  const bool written =
+      staged.Writing([&] { return WritePlanFiles(staged.path(), motion, scenario_text, options); });
+  if (!written) return false;
+  // The commit point: stopped until here, the run leaves nothing.
+  if (options.keep_going && !options.keep_going()) return false;
+  // An earlier run's plan and the simulation of the plan it held, which no longer matches.
+  staged.Commit(PlanFolderFiles());
   return true;
 }
 

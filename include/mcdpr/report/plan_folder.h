@@ -61,11 +61,19 @@ struct PlanFolderOptions {
   std::function<bool()> keep_going;  // false: stop and take back what was written
 };
 
+// Every file a plan folder may hold, a simulation's included: what a new run removes first.
+std::vector<std::string> PlanFolderFiles();
+
 // Writes trajectory.csv, wheels.csv, cables.csv, scenario.yaml (scenario_text, the scenario the
 // plan was made from, so that the folder is all `mcdpr simulate` needs), the figures, report.html
-// and, last, plan.json into dir (created), after removing an earlier run's plan, simulation,
-// figures and page. Stopped by keep_going before plan.json, it removes what it wrote (and dir,
-// if it made it) and returns false: nothing of the run is left.
+// and, last, plan.json into dir (created). Returns false, before plan.json, once keep_going is
+// false. For a folder that a caller stages (io::StagedFolder), as `compare` does.
+bool WritePlanFiles(const std::string& dir, const MotionPlan& motion,
+                    const std::string& scenario_text, const PlanFolderOptions& options = {});
+
+// The plan folder made whole or not at all: the files of WritePlanFiles staged beside dir, then
+// moved into dir (created) in place of an earlier run's plan, simulation, figures and page.
+// Stopped by keep_going, or failing (a full disk), it leaves dir as it was; false when stopped.
 bool WritePlanFolder(const std::string& dir, const MotionPlan& motion,
                      const std::string& scenario_text, const PlanFolderOptions& options = {});
 
