@@ -35,6 +35,33 @@ inline const CLI::Validator kWholeNumber(
     },
     "INT", "whole");
 
+// A number in [lo, hi] (after kFiniteNumber or kWholeNumber), told in the user's own terms:
+// CLI11's Range prints its bounds with "%f", 300 digits for the largest double.
+inline CLI::Validator InRange(double lo, double hi) {
+  const auto text = [](double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+  };
+  const std::string bounds = std::isinf(hi) ? (lo == 0 ? "must be >= 0" : "must be >= " + text(lo))
+                             : std::isinf(-lo) ? "must be <= " + text(hi)
+                                               : "must be in " + text(lo) + " .. " + text(hi);
+  return CLI::Validator(
+      [lo, hi, bounds](std::string& value) -> std::string {
+        const double v = std::strtod(value.c_str(), nullptr);
+        if (v >= lo && v <= hi) return "";
+        return bounds + ", got " + value;
+      },
+      "[" + text(lo) + " - " + text(hi) + "]", "range");
+}
+// A number > 0 (after kFiniteNumber).
+inline const CLI::Validator kPositive(
+    [](std::string& value) -> std::string {
+      return std::strtod(value.c_str(), nullptr) > 0 ? "" : "must be > 0, got " + value;
+    },
+    "POSITIVE", "positive");
+inline const CLI::Validator kNonNegative = InRange(0, HUGE_VAL);
+
 // Refuses a motion of `duration` s sampled at `rate` Hz above kMaxSamples samples, before any work
 // (UsageError naming `source`, where the duration comes from, and --rate).
 inline void CheckSampleCount(double duration, double rate, const std::string& source) {

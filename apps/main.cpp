@@ -23,6 +23,20 @@ int main(int argc, char** argv) {
 #ifdef MCDPR_WITH_SIMULATION
   mcdpr::cli::AddSimulateCommand(app, run);
 #endif
+  // A first word that is no command and no flag: CLI11 would only say that a command is needed.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "error: '" << argv[1] << "' is no mcdpr command; the commands are " << names
+                << " (mcdpr --help)\n";
+      return mcdpr::cli::kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -37,6 +51,9 @@ int main(int argc, char** argv) {
       throw std::logic_error("injected fault (MCDPR_INJECT_FAULT=internal)");
     }
     return run();
+  } catch (const mcdpr::io::Stopped&) {
+    std::cerr << "interrupted: nothing written\n";
+    return mcdpr::cli::kExitInterrupted;
   } catch (const mcdpr::io::ScenarioError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return mcdpr::cli::kExitBadInput;

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "output_folder.h"
@@ -24,7 +25,8 @@ int RunPlan(const PlanOptions& o) {
   CheckOutputFolder(o.outdir, "-o");
   PlannerOptions options = MakePlannerOptions(o.planning);
   if (!o.init.empty()) {
-    io::PlanFile init = io::ReadPlanFile(o.init, scenario.robot.num_bases());
+    io::PlanFile init =
+        io::ReadPlanFile(o.init, scenario.robot.num_bases(), [] { return !Interrupted(); });
     io::CheckPlanIsOf(init, o.init, scenario, o.scenario);
     options.warm_start = std::move(init.nodes);
     options.warm_start_drive = std::move(init.drive);

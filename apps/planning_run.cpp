@@ -30,10 +30,10 @@ namespace mcdpr::cli {
 void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
   cmd.add_option("--steps", o.steps, "Number of nodes N (waypoints kept at their times)")
       ->check(kWholeNumber)
-      ->check(CLI::Range(2, kMaxSteps));
+      ->check(InRange(2, kMaxSteps));
   cmd.add_option("--dt", o.dt, "Euler step, s (default: keep the task's duration)")
       ->check(kFiniteNumber)
-      ->check(CLI::Range(kMinStep, kMaxDuration));
+      ->check(InRange(kMinStep, kMaxDuration));
   cmd.add_option("--tipping-heading", o.tipping_heading,
                  "Tipping conditions for the bases parallel to F0 (fixed) or for every heading "
                  "(worst_case, what a differential drive needs); default: the scenario's")
@@ -45,19 +45,17 @@ void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
       ->check(CLI::IsMember({"drive", "paper"}));
   cmd.add_option("--k1", o.k1, "Weight of the capacity margin term")
       ->check(kFiniteNumber)
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   cmd.add_option("--k2", o.k2, "Weight of the base motion term")
       ->check(kFiniteNumber)
-      ->check(CLI::NonNegativeNumber);
-  cmd.add_option("--tol", o.tolerance, "IPOPT tolerance")
-      ->check(kFiniteNumber)
-      ->check(CLI::PositiveNumber);
+      ->check(kNonNegative);
+  cmd.add_option("--tol", o.tolerance, "IPOPT tolerance")->check(kFiniteNumber)->check(kPositive);
   cmd.add_option("--max-iter", o.max_iterations, "IPOPT iteration limit")
       ->check(kWholeNumber)
-      ->check(CLI::Range(0, 1000000));
+      ->check(InRange(0, 1000000));
   cmd.add_option("--time-limit", o.time_limit, "Wall-clock limit of the solve, s")
       ->check(kFiniteNumber)
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   cmd.add_option(
          "--hessian", o.hessian,
          "Exact Hessian or IPOPT's L-BFGS approximation (default: limited-memory for the drive "
@@ -66,27 +64,27 @@ void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
   cmd.add_option("--ipopt-option", o.ipopt_options, "Any IPOPT option as NAME=VALUE (repeatable)");
   cmd.add_option("--rate", o.rate, "Sampling rate of the command files, Hz")
       ->check(kFiniteNumber)
-      ->check(CLI::Range(1.0, 10000.0));
+      ->check(InRange(1.0, 10000.0));
   cmd.add_option("--refinements", o.refinements,
                  "Times N may be doubled to make the motion feasible between the nodes")
       ->check(kWholeNumber)
-      ->check(CLI::Range(0, 4));
+      ->check(InRange(0, 4));
   cmd.add_option("--repairs", o.repairs,
                  "Times the nodes may be planned again with bounds tightened where the motion "
                  "breaks them between the nodes (0: plan the nodes once, no end ramp)")
       ->check(kWholeNumber)
-      ->check(CLI::Range(0, 50));
+      ->check(InRange(0, 50));
   cmd.add_option("--starts", o.starts,
                  "Initial guesses the transcription solves from (formations and sides of the "
                  "routes), keeping the best plan (default: 1 for the drive formulation, 3 for "
                  "the paper's)")
       ->check(kWholeNumber)
-      ->check(CLI::Range(1, kMaxStarts));
+      ->check(InRange(1, kMaxStarts));
   cmd.add_option("--threads", o.threads,
                  "Threads the starts run on, those they leave free evaluating each start's NLP "
                  "(default: the cores available); the plan does not depend on it")
       ->check(kWholeNumber)
-      ->check(CLI::Range(1, 1024));
+      ->check(InRange(1, 1024));
   cmd.add_flag("-q,--quiet", o.quiet, "No progress lines on stderr");
   cmd.add_flag("-v,--verbose", o.verbose, "IPOPT's own iteration output");
   AddNoPlotsFlag(cmd, o.no_plots);
@@ -127,7 +125,7 @@ PlannerOptions MakePlannerOptions(const PlanningOptions& o) {
     options.solver.extra.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
   }
   if (const std::string bad = ValidateIpoptOptions(options.solver); !bad.empty()) {
-    throw UsageError("command line: " + bad);
+    throw UsageError((bad.rfind("IPOPT", 0) == 0 ? "--ipopt-option: " : "command line: ") + bad);
   }
   options.starts = o.starts;
   options.threads = o.threads;

@@ -135,8 +135,8 @@ int RunSimulate(const SimulateOptions& o) {
   const std::string scenario_file =
       o.scenario.empty() ? (plandir / "scenario.yaml").string() : o.scenario;
   Scenario task = io::LoadScenarioFile(scenario_file);
-  const io::PlanFile file =
-      io::ReadPlanFile((plandir / "plan.json").string(), task.robot.num_bases());
+  const io::PlanFile file = io::ReadPlanFile((plandir / "plan.json").string(),
+                                             task.robot.num_bases(), [] { return !Interrupted(); });
   if (file.nodes.size() < 2) {
     throw io::ScenarioError((plandir / "plan.json").string() + ": nodes: fewer than two");
   }
@@ -177,8 +177,20 @@ int RunSimulate(const SimulateOptions& o) {
                        " is no differential-drive plan (it has no wheel rates): plan it with "
                        "--formulation drive");
     }
+    // The flags' own ranges are checked by CLI11; what ties two of them is named here.
+    const ReplannerOptions& rp = o.replanner;
+    if (rp.horizon_s < rp.period_s) {
+      throw UsageError("--horizon " + Number(rp.horizon_s, 3) + ": must be at least --period " +
+                       Number(rp.period_s, 3) + " (each replan covers the next period)");
+    }
+    if (rp.round_iterations > rp.max_iterations) {
+      throw UsageError("--round-iterations " + std::to_string(rp.round_iterations) +
+                       ": must be at most the replan's iteration limit " +
+                       std::to_string(rp.max_iterations));
+    }
     if (const std::string bad = sim::ClosedLoopProblem(o.replanner, o.rate); !bad.empty())
-      throw UsageError("--period/--horizon/--deadline/--round-iterations/--rate: " + bad);
+      throw UsageError("--period " + Number(rp.period_s, 3) + " with --rate " + Number(o.rate, 3) +
+                       ": " + bad);
     ReplannerOptions replanner = o.replanner;
     replanner.keep_going = [] { return !Interrupted(); };
     loop = sim::SimulateClosedLoop(task, motion.plan, actual, SolveWithIpopt, replanner, o.rate,
@@ -250,36 +262,36 @@ void AddSimulateCommand(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--scenario", o->scenario, "Scenario file (default: PLANDIR/scenario.yaml)");
   cmd->add_option("--rate", o->rate, "Command rate of the controllers, Hz")
       ->check(kFiniteNumber)
-      ->check(CLI::Range(10.0, 1000.0));
+      ->check(InRange(10.0, 1000.0));
   cmd->add_option("--timestep", o->sim.model.timestep, "Physics step, s")
       ->check(kFiniteNumber)
-      ->check(CLI::Range(1e-4, 0.01));
+      ->check(InRange(1e-4, 0.01));
   cmd->add_option("--settle", o->sim.settle_time, "Time held at the start before t = 0, s")
       ->check(kFiniteNumber)
-      ->check(CLI::Range(0.0, 10.0));
+      ->check(InRange(0.0, 10.0));
   cmd->add_flag("--replan", o->replan,
                 "Closed loop: replan the next --horizon every --period from the simulated state "
                 "(a drive plan; replans.csv)");
   cmd->add_option("--period", o->replanner.period_s, "Time between replans, s (default 0.5)")
       ->check(kFiniteNumber)
-      ->check(CLI::Range(0.05, 10.0));
+      ->check(InRange(0.05, 10.0));
   cmd->add_option("--horizon", o->replanner.horizon_s, "Replanning horizon, s (default 3)")
       ->check(kFiniteNumber)
-      ->check(CLI::Range(0.1, 20.0));
+      ->check(InRange(0.1, 20.0));
   cmd->add_option("--deadline", o->replanner.deadline_s,
                   "Wall-clock budget of a replan, s (default 0.4; 0: none, deterministic)")
       ->check(kFiniteNumber)
-      ->check(CLI::Range(0.0, 10.0));
+      ->check(InRange(0.0, 10.0));
   cmd->add_option("--round-iterations", o->replanner.round_iterations,
                   "IPOPT iterations between the checks of a replan's iterate: it is taken as soon "
                   "as it passes them, else the solve goes on (default 4)")
       ->check(kWholeNumber)
-      ->check(CLI::Range(1, 100));
+      ->check(InRange(1, 100));
   cmd->add_option("--threads", o->replanner.threads,
                   "Threads a replan evaluates its NLP on (default: the cores available); the "
                   "replans do not depend on it")
       ->check(kWholeNumber)
-      ->check(CLI::Range(1, 1024));
+      ->check(InRange(1, 1024));
   cmd->add_option("--actual-obstacles", o->actual,
                   "Scenario file whose moving obstacles move as they really do (default: as "
                   "the plan's scenario predicts)");

@@ -37,7 +37,8 @@ struct WorkspaceOptions {
 
 // The base positions named by --bases: the scenario's start, or node STEP of a plan file
 // (PLAN may be the plan folder).
-Eigen::VectorXd BasePositions(const Scenario& s, const std::string& spec) {
+Eigen::VectorXd BasePositions(const Scenario& s, const std::string& scenario_file,
+                              const std::string& spec) {
   const int p = s.robot.num_bases();
   if (spec == "start") return StartState(s);
   const std::size_t colon = spec.rfind(':');
@@ -54,7 +55,8 @@ Eigen::VectorXd BasePositions(const Scenario& s, const std::string& spec) {
   }
   std::filesystem::path plan(spec.substr(0, colon));
   if (std::filesystem::is_directory(plan)) plan /= "plan.json";
-  const io::PlanFile file = io::ReadPlanFile(plan.string(), p);
+  const io::PlanFile file = io::ReadPlanFile(plan.string(), p, [] { return !Interrupted(); });
+  io::CheckPlanIsOf(file, plan.string(), s, scenario_file);
   if (step < 1 || step > static_cast<int>(file.nodes.size())) {
     throw UsageError("--bases: " + plan.string() + " has steps 1 to " +
                      std::to_string(file.nodes.size()) + ", not " + std::to_string(step));
@@ -65,7 +67,7 @@ Eigen::VectorXd BasePositions(const Scenario& s, const std::string& spec) {
 int RunWorkspace(const WorkspaceOptions& o) {
   const Scenario scenario = io::LoadScenarioFile(o.scenario);
   CheckOutputFolder(o.outdir, "-o");
-  const Eigen::VectorXd bases = BasePositions(scenario, o.bases);
+  const Eigen::VectorXd bases = BasePositions(scenario, o.scenario, o.bases);
   // The map and its CSV text (4 million points at most: seconds each) stop on Ctrl-C, before
   // anything is written.
   const auto keep_going = [] { return !Interrupted(); };
@@ -151,10 +153,10 @@ void AddWorkspaceCommand(CLI::App& app, std::function<int()>& run) {
                   "folder and a 1-based node)");
   cmd->add_option("--z", o->z, "Platform height, m (default: the task's start height)")
       ->check(kFiniteNumber)
-      ->check(CLI::Range(-kMaxLength, kMaxLength));
+      ->check(InRange(-kMaxLength, kMaxLength));
   cmd->add_option("--resolution", o->resolution, "Grid spacing, m")
       ->check(kFiniteNumber)
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   AddNoPlotsFlag(*cmd, o->no_plots);
   cmd->callback([o, &run] { run = [o] { return RunWorkspace(*o); }; });
 }

@@ -18,6 +18,7 @@
 #include "mcdpr/io/motion_csv.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/model/validation.h"
 #include "mcdpr/planning/greedy_planner.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/report/plan_folder.h"
@@ -49,9 +50,42 @@ PyScenario LoadScenario(const std::string& path) {
   return {std::move(s), std::move(text)};
 }
 
+// The dict's values as JSON can hold them, numpy's arrays and numbers as lists and numbers; any
+// other value (bytes, a set, an object) raises ScenarioError naming its key path.
+py::object PlainValue(const py::handle& v, const std::string& path) {
+  if (py::isinstance<py::dict>(v)) {
+    py::dict out;
+    for (const auto& [key, value] : v.cast<py::dict>()) {
+      if (!py::isinstance<py::str>(key)) {
+        throw io::ScenarioError("<dict>: " + (path.empty() ? std::string("a key") : path) + ": " +
+                                py::repr(key).cast<std::string>() + " is not a string key");
+      }
+      const std::string name = key.cast<std::string>();
+      out[key] = PlainValue(value, path.empty() ? name : path + "." + name);
+    }
+    return out;
+  }
+  if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
+    py::list out;
+    std::size_t i = 0;
+    for (const py::handle& item : v)
+      out.append(PlainValue(item, path + "[" + std::to_string(i++) + "]"));
+    return out;
+  }
+  if (v.is_none() || py::isinstance<py::str>(v) || py::isinstance<py::bool_>(v) ||
+      py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v))
+    return py::reinterpret_borrow<py::object>(v);
+  if (py::hasattr(v, "tolist") && py::hasattr(v, "dtype"))
+    return PlainValue(v.attr("tolist")(), path);
+  const std::string type = py::str(py::type::handle_of(v).attr("__name__")).cast<std::string>();
+  throw io::ScenarioError("<dict>: " + path + ": a value of type " + type +
+                          " is no scenario value (numbers, strings, lists and dicts are)");
+}
+
 PyScenario ScenarioFromDict(const py::dict& d) {
   // JSON is YAML: the dict goes through the loader and its validation as a file's text would.
-  std::string text = py::module_::import("json").attr("dumps")(d).cast<std::string>();
+  std::string text =
+      py::module_::import("json").attr("dumps")(PlainValue(d, "")).cast<std::string>();
   Scenario s = io::LoadScenarioText(text, "<dict>");
   return {std::move(s), std::move(text)};
 }
@@ -82,8 +116,8 @@ class Configurations {
     Eigen::VectorXd x(Config::Size(p_));
     for (py::ssize_t i = 0; i < n_; ++i) {
       Read(i, x);
-      if (!x.allFinite())
-        throw py::value_error("configuration " + std::to_string(i) + ": not a finite number");
+      if (const std::string problem = ConfigurationProblem(x); !problem.empty())
+        throw py::value_error("configuration " + std::to_string(i) + ": " + problem);
     }
   }
   py::ssize_t size() const { return n_; }

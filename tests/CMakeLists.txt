@@ -42,6 +42,8 @@ endif()
 
 mcdpr_test(test_cli_files test_cli_files.cpp)
 add_dependencies(test_cli_files mcdpr)
+mcdpr_test(test_cli_inputs test_cli_inputs.cpp)
+add_dependencies(test_cli_inputs mcdpr)
 
 mcdpr_test(test_transcription test_transcription.cpp)
 target_link_libraries(test_transcription PRIVATE mcdpr::core mcdpr::io)

@@ -240,7 +240,7 @@ TEST(CliPlan, BadFlagValuesAndOutputFoldersExitTwoBeforePlanning) {
       {"plan " + s1 + " -o " + out + " --dt nan", "--dt: must be a finite number, got 'nan'"},
       {"plan " + s1 + " -o " + out + " --k1 nan", "--k1: must be a finite number"},
       {"plan " + s1 + " -o " + out + " --rate inf", "--rate: must be a finite number"},
-      {"plan " + s1 + " -o " + out + " --dt 1e-9", "--dt: Value 1e-9 not in range"},
+      {"plan " + s1 + " -o " + out + " --dt 1e-9", "--dt: must be in 0.001 .. 100000, got 1e-9"},
       {"plan " + s1 + " -o " + out + " --steps 2.5", "--steps: must be a whole number, got '2.5'"},
       {"plan " + s1 + " -o " + out + " --threads two", "--threads: must be a whole number"},
       {"plan " + s1 + " -o " + out + " --rate 10000", "above the limit of 50000"},
@@ -296,6 +296,15 @@ TEST(CliPlan, RejectsAnUnknownIpoptOption) {
                           ::testing::TempDir() + "/plan_opt --ipopt-option no_such_option=1");
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("IPOPT rejected the option no_such_option=1"), std::string::npos) << r.out;
+  // One IPOPT refuses only when it solves: a usage error too, before any planning.
+  const Result hsl = RunCli("plan " + kExamples + "/mopick_scenario2.yaml -o " +
+                            ::testing::TempDir() + "/plan_opt --ipopt-option linear_solver=ma27");
+  EXPECT_EQ(hsl.code, 2) << hsl.out;
+  EXPECT_NE(hsl.out.find("error: --ipopt-option: IPOPT refused the options when solving"),
+            std::string::npos)
+      << hsl.out;
+  EXPECT_NE(hsl.out.find("MA27 not available"), std::string::npos) << hsl.out;
+  EXPECT_EQ(hsl.out.find("violated"), std::string::npos) << hsl.out;
 }
 
 TEST(CliPlan, GreedyPlannerWritesTheSamePlanFiles) {
@@ -730,11 +739,11 @@ TEST(CliSimulate, BadReplanningFlagsExitTwoNamingTheFlag) {
   const std::string out = ::testing::TempDir() + "/replan_bad_flags";
   std::filesystem::remove_all(out);
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"--period 0.01", "--period: Value 0.01 not in range"},
+      {"--period 0.01", "--period: must be in "},
       {"--period nan", "--period: must be a finite number"},
       {"--horizon inf", "--horizon: must be a finite number"},
-      {"--deadline -1", "--deadline: Value -1 not in range"},
-      {"--round-iterations 0", "--round-iterations: Value 0 not in range"},
+      {"--deadline -1", "--deadline: must be "},
+      {"--round-iterations 0", "--round-iterations: must be in "},
       {"--round-iterations 2.5", "--round-iterations: must be a whole number, got '2.5'"}};
   for (const auto& [flags, expected] : cases) {
     const Result r = RunCli("simulate /nonexistent_plan --replan " + flags + " -o " + out);

@@ -21,14 +21,7 @@ const std::string kExamples = MCDPR_EXAMPLES_DIR;
 // write past it fail with EFBIG, as ENOSPC would. Every command's output has a larger file.
 const std::string kFullDisk = "trap '' XFSZ; prlimit --fsize=100000";
 
-// A fresh folder for one test.
-fs::path Scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("mcdpr-files-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path Scratch(const std::string& name) { return ScratchDir("files-" + name); }
 
 // Every file and folder under dir (relative paths, sorted) with its contents.
 std::vector<std::pair<std::string, std::string>> Tree(const fs::path& dir) {

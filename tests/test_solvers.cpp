@@ -783,5 +783,27 @@ TEST(IpoptOptions, ValuesAreReadAsTheOptionsOwnType) {
   EXPECT_EQ(check("no_such_option", "1"), "IPOPT rejected the option no_such_option=1");
 }
 
+// Options IPOPT takes when they are set but refuses when it solves are found by a probe solve,
+// with IPOPT's own reason; options it solves with pass.
+TEST(IpoptOptions, OptionsRefusedOnlyWhenSolvingAreFoundBeforeAnySolve) {
+  const auto check = [](const char* key, const char* value) {
+    SolverOptions o;
+    o.extra = {{key, value}};
+    return ValidateIpoptOptions(o);
+  };
+  const std::vector<std::array<const char*, 3>> refused = {
+      {"linear_solver", "ma27", "Selected linear solver MA27 not available"},
+      {"output_file", "/nonexistent-folder/ipopt.out", "Error opening output file"},
+      {"nlp_scaling_method", "user-scaling", "no user-scaling available"}};
+  for (const auto& [key, value, reason] : refused) {
+    const std::string why = check(key, value);
+    EXPECT_EQ(why.rfind("IPOPT refused the options when solving (", 0), 0u) << why;
+    EXPECT_NE(why.find(reason), std::string::npos) << why;
+  }
+  EXPECT_EQ(check("linear_solver", "mumps"), "");
+  EXPECT_EQ(check("derivative_test", "first-order"), "");
+  EXPECT_EQ(check("max_iter", "0"), "");
+}
+
 }  // namespace
 }  // namespace mcdpr

@@ -70,8 +70,17 @@ def test_wrong_shapes_and_nan_raise_value_error(scenario):
         mcdpr.capacity_margin(scenario, np.ones((3, 2)), np.ones((3, 4, 2)))
     platform = np.ones((2, 3))
     platform[1, 2] = np.nan
-    with pytest.raises(ValueError, match="configuration 1: not a finite number"):
+    with pytest.raises(ValueError, match="configuration 1: pz: nan is not a finite number"):
         mcdpr.capacity_margin(scenario, platform, np.ones((2, 4, 2)))
+    # Magnitudes beyond the scenario files' own limits are refused too, with what they are.
+    bases = np.ones((1, 4, 2))
+    bases[0, 1, 0] = 1e300
+    for call in (mcdpr.capacity_margin, mcdpr.evaluate):
+        with pytest.raises(ValueError, match="configuration 0: b2x: 1e[+]300 is beyond the limit"):
+            call(scenario, np.ones((1, 3)), bases)
+    with pytest.raises(ValueError, match="configuration 0: b1 heading: 1e[+]300 is beyond"):
+        mcdpr.capacity_margin(scenario, np.ones((1, 3)), np.ones((1, 4, 2)),
+                              np.full((1, 4), 1e300))
 
 
 def scenario_dict():
@@ -90,12 +99,28 @@ def test_a_dict_is_a_scenario_and_bad_keys_name_their_path():
         mcdpr.scenario_from_dict(d)
 
 
+def test_dict_values_json_cannot_hold_are_named_or_converted():
+    d = scenario_dict()
+    d["task"]["start"] = np.array(d["task"]["start"])  # numpy arrays become lists
+    d["robot"]["platform"]["mass"] = np.float64(d["robot"]["platform"]["mass"])
+    assert mcdpr.scenario_from_dict(d).name == "mopick_scenario1"
+    for value, type_name in ((b"1.2", "bytes"), ({1.2}, "set")):
+        d = scenario_dict()
+        d["robot"]["bases"][1]["start"] = value
+        with pytest.raises(mcdpr.ScenarioError,
+                           match=r"robot\.bases\[1\]\.start: a value of type " + type_name):
+            mcdpr.scenario_from_dict(d)
+
+
 def test_a_bad_file_raises_scenario_error(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("format: mcdpr-scenario/1\nname: x\n")
     with pytest.raises(mcdpr.ScenarioError, match="bad.yaml"):
         mcdpr.load_scenario(str(bad))
     assert issubclass(mcdpr.ScenarioError, ValueError)
+    # The system would read a path up to its first NUL, another file than the one named.
+    with pytest.raises(mcdpr.ScenarioError, match="holds a NUL character at position"):
+        mcdpr.load_scenario(SCENARIO1 + "\0anything")
 
 
 def test_the_paper_formulation_plans_scenario_one(scenario, tmp_path):

@@ -9,6 +9,7 @@
 #include "mcdpr/io/input_file.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/configuration.h"
+#include "mcdpr/model/validation.h"
 
 namespace mcdpr::io {
 
@@ -69,13 +70,14 @@ std::vector<Eigen::VectorXd> ReadConfigurationsCsv(const std::string& path, int 
       throw ScenarioError(where + "more than " + std::to_string(kMaxConfigurations) +
                           " configurations: split the file");
     }
-    if (columns == full) {
-      rows.push_back(row);
-      continue;
+    Eigen::VectorXd x = row;
+    if (columns != full) {
+      x = Eigen::VectorXd::Zero(full);
+      x.head<3>() = row.head<3>();
+      for (int j = 0; j < num_bases; ++j) Config::BaseOf(x, j) = row.segment<2>(3 + 2 * j);
     }
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(full);
-    x.head<3>() = row.head<3>();
-    for (int j = 0; j < num_bases; ++j) Config::BaseOf(x, j) = row.segment<2>(3 + 2 * j);
+    if (const std::string problem = ConfigurationProblem(x); !problem.empty())
+      throw ScenarioError(where + problem);
     rows.push_back(x);
   }
   return rows;

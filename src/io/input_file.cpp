@@ -9,9 +9,14 @@
 namespace mcdpr::io {
 
 std::string ReadInputFile(const std::string& path, const std::string& what, std::size_t max_bytes) {
+  if (path.empty()) throw ScenarioError("an empty path given for the " + what + " file");
+  // The system would read the path up to its first NUL: a different file than the one named.
+  if (const std::size_t nul = path.find('\0'); nul != std::string::npos) {
+    throw ScenarioError(path.substr(0, nul) + "\\0" + path.substr(nul + 1) +
+                        ": the path holds a NUL character at position " + std::to_string(nul + 1));
+  }
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if (path.empty()) throw ScenarioError("an empty path given for the " + what + " file");
   if (std::filesystem::is_directory(status)) {
     throw ScenarioError(path + ": is a directory, not a " + what + " file");
   }

@@ -3,17 +3,25 @@
 #include <cmath>
 #include <limits>
 
+#include "../common/format.h"
 #include "mcdpr/io/atomic_file.h"
+#include "mcdpr/io/file_error.h"
 #include "mcdpr/io/input_file.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/configuration.h"
 #include "mcdpr/model/validation.h"
+#include "mcdpr/wrench/wrench_model.h"
 
 namespace mcdpr::io {
 namespace {
 
 // A plan of kMaxSteps nodes of 64 bases with their rates is below 64 MiB.
 constexpr std::size_t kMaxPlanFileBytes = 64u << 20;
+// A plan file is five levels deep (nodes, a node, its bases, a base); deeper nesting is no plan,
+// and refusing it at once keeps a hostile file from holding the parse, and a Ctrl-C, for seconds.
+constexpr int kMaxPlanDepth = 16;
+// Within a plan file's printed digits of the scenario's start (m, rad).
+constexpr double kSameStart = 1e-6;
 
 // NaN and infinity as null (strict JSON).
 nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
@@ -108,11 +116,22 @@ nlohmann::json PlanToJson(const Scenario& s, const Plan& plan) {
   return j;
 }
 
-PlanFile ReadPlanFile(const std::string& path, int num_bases) {
+PlanFile ReadPlanFile(const std::string& path, int num_bases,
+                      const std::function<bool()>& keep_going) {
   const std::string text = ReadInputFile(path, "plan", kMaxPlanFileBytes);
   nlohmann::json j;
+  long events = 0;
+  const auto watch = [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+    if (depth > kMaxPlanDepth) {
+      throw ScenarioError(path + ": nested more than " + std::to_string(kMaxPlanDepth) +
+                          " levels deep: not a plan file");
+    }
+    if (++events % 4096 == 0 && keep_going && !keep_going())
+      throw Stopped(path + ": reading stopped");
+    return true;
+  };
   try {
-    j = nlohmann::json::parse(text);
+    j = nlohmann::json::parse(text, watch);
   } catch (const nlohmann::json::exception& e) {
     throw ScenarioError(path + ": not a JSON plan file: " + e.what());
   }
@@ -150,11 +169,7 @@ PlanFile ReadPlanFile(const std::string& path, int num_bases) {
     } catch (const nlohmann::json::exception& e) {
       fail(key, std::string("malformed node: ") + e.what());
     }
-    if (!x.allFinite()) fail(key, "non-finite coordinate");
-    if (x.cwiseAbs().maxCoeff() > kMaxLength) {
-      fail(key, "a coordinate of magnitude " + std::to_string(x.cwiseAbs().maxCoeff()) +
-                    " is above the limit of " + std::to_string(kMaxLength));
-    }
+    if (const std::string problem = ConfigurationProblem(x); !problem.empty()) fail(key, problem);
     // The nodes are the steps 1..N in order: none missing, renumbered or repeated.
     if (n.contains("step") && (!n["step"].is_number_integer() ||
                                n["step"].get<long long>() != static_cast<long long>(i + 1))) {
@@ -224,6 +239,23 @@ void CheckPlanIsOf(const PlanFile& file, const std::string& plan_path, const Sce
   if (!file.scenario.empty() && file.scenario != scenario.name) {
     throw ScenarioError(plan_path + ": scenario: the plan is of '" + file.scenario + "', " +
                         scenario_path + " is '" + scenario.name + "'");
+  }
+  // Every plan starts where its task does (node 1 is the start): a plan that starts elsewhere is
+  // of another task, say one whose base was moved since.
+  if (file.nodes.empty()) return;
+  const Eigen::VectorXd start = StartState(scenario);
+  const Eigen::VectorXd& first = file.nodes.front();
+  if (first.size() != start.size()) return;  // ReadPlanFile checks the count of bases
+  for (Eigen::Index c = 0; c < start.size(); ++c) {
+    // Positions only: a base's heading at node 1 is the planner's where the scenario leaves it.
+    if (Config::IsHeading(static_cast<int>(c))) continue;
+    if (std::abs(first[c] - start[c]) <= kSameStart) continue;
+    const int base = Config::BaseOfComponent(static_cast<int>(c));
+    const std::string what =
+        base < 0 ? "the platform's start" : "base " + scenario.robot.bases[base].name + "'s start";
+    throw ScenarioError(
+        plan_path + ": nodes[0]: " + detail::FormatNumber(std::abs(first[c] - start[c]), 4) +
+        " m from " + what + " in " + scenario_path + ": the plan is of another task");
   }
 }
 

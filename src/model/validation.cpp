@@ -5,6 +5,7 @@
 #include <set>
 
 #include "../common/format.h"
+#include "mcdpr/model/configuration.h"
 #include "mcdpr/model/geometry.h"
 
 namespace mcdpr {
@@ -304,6 +305,25 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
   c.Require(t.start.z() >= pl.platform_z_min && t.start.z() <= pl.platform_z_max, "task.start",
             "z = " + Fmt(t.start.z()) + " is outside planner.platform_z");
   return c.issues;
+}
+
+std::string ConfigurationProblem(const Eigen::VectorXd& x) {
+  for (Eigen::Index c = 0; c < x.size(); ++c) {
+    const int base = Config::BaseOfComponent(static_cast<int>(c));
+    const bool heading = Config::IsHeading(static_cast<int>(c));
+    const std::string name = base < 0 ? std::string("p") + "xyz"[c]
+                                      : "b" + std::to_string(base + 1) +
+                                            (heading                      ? " heading"
+                                             : c == Config::Base(base, 0) ? "x"
+                                                                          : "y");
+    const double limit = heading ? kMaxAngle : kMaxLength;
+    if (!std::isfinite(x[c])) return name + ": " + Fmt(x[c]) + " is not a finite number";
+    if (std::abs(x[c]) > limit) {
+      return name + ": " + Fmt(x[c]) + " is beyond the limit of " + Fmt(limit) +
+             (heading ? " rad" : " m");
+    }
+  }
+  return {};
 }
 
 }  // namespace mcdpr

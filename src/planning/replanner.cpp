@@ -505,6 +505,7 @@ ReplanRecord Replanner::Replan(double time, const DriveState& measured,
     // check takes a few milliseconds).
     if (options_.deadline_s > 0)
       o.time_limit_s = std::max(1e-3, kSolveShare * (options_.deadline_s - Since(begin)));
+    o.keep_going = options_.keep_going;
     o.on_iteration = [&](const IterationInfo& it) {
       if (options_.keep_going && !options_.keep_going()) return false;
       if (it.iteration == 0 || it.iteration % options_.round_iterations != 0 || it.x.empty())

@@ -107,6 +107,12 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
   std::atomic<int> next{0};
   const auto work = [&] {
     for (int k = next++; k < starts; k = next++) {
+      // Stopped: the starts not begun are not begun (each would build its NLP and key poses).
+      if (options.stopped()) {
+        plans[k].status = PlanStatus::kFailed;
+        plans[k].starts = {{k, "not begun (stopped)", PlanStatus::kFailed, 0, 0, 0}};
+        continue;
+      }
       try {
         const auto begin = std::chrono::steady_clock::now();
         plans[k] = SolveStart(s, model, options, k, false, evaluation_threads);
@@ -176,6 +182,7 @@ Plan TranscriptionPlanner::SolveStart(const Scenario& s, const WrenchModel& mode
     quiet.extra = options.solver.extra;
     quiet.tolerance = kKeyPoseTolerance;
     quiet.on_iteration = [&options](const IterationInfo&) { return !options.stopped(); };
+    quiet.keep_going = [&options] { return !options.stopped(); };
     guess = RoutedGuess(s, model, solver, quiet, VariantOfStart(start));
   }
   if (drive) {
@@ -197,6 +204,7 @@ Plan TranscriptionPlanner::SolveStart(const Scenario& s, const WrenchModel& mode
     const bool go_on = !report_iterations || !options.on_iteration || options.on_iteration(it);
     return go_on && !options.stopped();
   };
+  solve_options.keep_going = [&options] { return !options.stopped(); };
   const SolverResult result = solver(*problem, solve_options);
 
   std::vector<Eigen::VectorXd> nodes = guess.nodes;

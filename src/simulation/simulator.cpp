@@ -97,15 +97,25 @@ class Run {
     mj_forward(m, d);
     // Settling: wheels stopped, winches holding the start.
     SetWheels(std::vector<BaseCommand>(p_));
-    while (d->time < o_.settle_time) {
+    bool stopped = false;
+    for (long steps = 0; d->time < o_.settle_time; ++steps) {
       SetWinches(0, 0.0);
       MoveObstacles(0.0);
       mj_step(m, d);
+      // Asked as often as between the motion's samples (a step is microseconds).
+      if (steps % 256 == 255 && o_.keep_going && !o_.keep_going()) {
+        stopped = true;
+        break;
+      }
     }
     const double t0 = d->time;
     SimulationResult out;
     out.mjcf = mjcf_;
     SimulationSummary& sum = out.summary;
+    if (stopped) {
+      sum.interrupted = true;
+      return out;
+    }
     sum.max_tracking_error.assign(p_, 0.0);
     StartTraction(sum);
     double squared = 0;

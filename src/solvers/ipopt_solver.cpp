@@ -4,8 +4,11 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <optional>
@@ -57,16 +60,19 @@ class ProblemAdapter : public Ipopt::TNLP {
   }
 
   bool eval_f(Index n, const Number* x, bool, Number& f) override {
+    StopIfAsked();
     f = problem_.Objective(std::span(x, n));
     return std::isfinite(f);
   }
 
   bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
+    StopIfAsked();
     problem_.ObjectiveGradient(std::span(x, n), std::span(grad, n));
     return AllFinite(grad, n);
   }
 
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    StopIfAsked();
     problem_.Constraints(std::span(x, n), std::span(g, m));
     return AllFinite(g, m);
   }
@@ -77,6 +83,7 @@ class ProblemAdapter : public Ipopt::TNLP {
       problem_.JacobianStructure(std::span(rows, nnz), std::span(cols, nnz));
       return true;
     }
+    StopIfAsked();
     problem_.JacobianValues(std::span(x, n), std::span(values, nnz));
     // IPOPT evaluates the Jacobian at each accepted iterate (and there only) before it reports the
     // iteration: the point the iteration callback hands on.
@@ -90,6 +97,7 @@ class ProblemAdapter : public Ipopt::TNLP {
       problem_.HessianStructure(std::span(rows, nnz), std::span(cols, nnz));
       return true;
     }
+    StopIfAsked();
     problem_.HessianValues(std::span(x, n), obj_factor, std::span(lambda, m),
                            std::span(values, nnz));
     return AllFinite(values, nnz);
@@ -127,6 +135,23 @@ class ProblemAdapter : public Ipopt::TNLP {
   bool interrupted() const { return interrupted_; }
 
  private:
+  // Thrown out of an evaluation to stop the solve between iterations' callbacks: IPOPT catches
+  // it and returns NonIpopt_Exception_Thrown, which SolveOnce reads with timed_out() and
+  // interrupted().
+  struct Stop {};
+
+  void StopIfAsked() {
+    if (options_.time_limit_s > 0 &&
+        std::chrono::duration<double>(Clock::now() - start_).count() > options_.time_limit_s) {
+      timed_out_ = true;
+      throw Stop{};
+    }
+    if (options_.keep_going && !options_.keep_going()) {
+      interrupted_ = true;
+      throw Stop{};
+    }
+  }
+
   static bool AllFinite(const Number* v, Index n) {
     for (Index i = 0; i < n; ++i) {
       if (!std::isfinite(v[i])) return false;
@@ -221,6 +246,15 @@ detail::KktBlocks BlocksOf(const nlp::Problem& problem) {
   return blocks;
 }
 
+// Debian's IPOPT calls the sequential MUMPS, whose MPI stand-in and Fortran module state are
+// shared by the whole process: two MUMPS instances alive at once on different threads crashed
+// (SIGSEGV, or MPI_ABORT). Every solve that may create one takes this turn first, from creating
+// the IPOPT application to destroying it. LDL solves, the default, run side by side.
+std::mutex& MumpsTurn() {
+  static std::mutex turn;
+  return turn;
+}
+
 // How far IPOPT pushes a warm start into the interior of its bounds, relative and absolute.
 // Measured on the paper formulation's motion repairs (docs/benchmarks.md): 1e-2 keeps the repairs
 // of scenario 1 at 6 and its final solve at 13 iterations (16 without the multipliers); 1e-3 and
@@ -293,24 +327,113 @@ std::string Configure(Ipopt::IpoptApplication& app, const SolverOptions& options
 
 }  // namespace
 
+namespace {
+
+// IPOPT's error messages, kept instead of printed.
+class ErrorJournal : public Ipopt::Journal {
+ public:
+  ErrorJournal() : Ipopt::Journal("mcdpr-errors", Ipopt::J_ERROR) {}
+  const std::string& text() const { return text_; }
+
+ protected:
+  void PrintImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* str) override {
+    text_ += str;
+  }
+  void PrintfImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* format,
+                  va_list ap) override {
+    char buffer[1024];
+    std::vsnprintf(buffer, sizeof buffer, format, ap);
+    text_ += buffer;
+  }
+  void FlushBufferImpl() override {}
+
+ private:
+  std::string text_;
+};
+
+// min (x - 1)^2, 0 <= x <= 2: a problem no option makes invalid, so that a probe solve fails only
+// for an option IPOPT takes when it is set and refuses when it solves (linear_solver=ma27 without
+// HSL, an output_file that cannot be written, user-scaling without scaling).
+class ProbeProblem : public Ipopt::TNLP {
+ public:
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_hess,
+                    IndexStyleEnum& style) override {
+    n = 1, m = 0, nnz_jac = 0, nnz_hess = 1, style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number*, Number*) override {
+    x_l[0] = 0, x_u[0] = 2;
+    return true;
+  }
+  bool get_starting_point(Index, bool, Number* x, bool, Number*, Number*, Index, bool,
+                          Number*) override {
+    x[0] = 0.5;
+    return true;
+  }
+  bool eval_f(Index, const Number* x, bool, Number& f) override {
+    f = (x[0] - 1) * (x[0] - 1);
+    return true;
+  }
+  bool eval_grad_f(Index, const Number* x, bool, Number* g) override {
+    g[0] = 2 * (x[0] - 1);
+    return true;
+  }
+  bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
+  bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override {
+    return true;
+  }
+  bool eval_h(Index, const Number*, bool, Number obj_factor, Index, const Number*, bool, Index,
+              Index* rows, Index* cols, Number* values) override {
+    if (values == nullptr) {
+      rows[0] = cols[0] = 0;
+    } else {
+      values[0] = 2 * obj_factor;
+    }
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn, Index, const Number*, const Number*, const Number*,
+                         Index, const Number*, const Number*, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {}
+};
+
+}  // namespace
+
 std::string ValidateIpoptOptions(const SolverOptions& options) {
   if (const std::string bad = options.Validate(); !bad.empty()) return bad;
   SolverOptions quiet = options;
   quiet.print_level = 0;
+  std::unique_lock<std::mutex> mumps_turn;
+  if (!UsesLdl(options)) mumps_turn = std::unique_lock(MumpsTurn());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  return Configure(*app, quiet);
+  if (const std::string bad = Configure(*app, quiet); !bad.empty()) return bad;
+  // The probe's own linear solver is IPOPT's: LDL serves the planner's systems only.
+  if (UsesLdl(options)) app->Options()->SetStringValue("linear_solver", "mumps");
+  Ipopt::SmartPtr<ErrorJournal> errors = new ErrorJournal;
+  errors->SetAllPrintLevels(Ipopt::J_ERROR);
+  app->Jnlst()->AddJournal(Ipopt::GetRawPtr(errors));
+  const auto refused = [&](const std::string& status) {
+    std::string why = errors->text();
+    while (!why.empty() && std::isspace(static_cast<unsigned char>(why.back()))) why.pop_back();
+    while (!why.empty() && std::isspace(static_cast<unsigned char>(why.front()))) why.erase(0, 1);
+    return "IPOPT refused the options when solving (" + status + ")" +
+           (why.empty() ? std::string() : ": " + why);
+  };
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) return refused("Initialize");
+  Ipopt::SmartPtr<Ipopt::TNLP> probe = new ProbeProblem;
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(probe);
+  switch (status) {
+    case Ipopt::Invalid_Option:
+    case Ipopt::Invalid_Problem_Definition:
+    case Ipopt::Unrecoverable_Exception:
+    case Ipopt::NonIpopt_Exception_Thrown:
+    case Ipopt::Internal_Error:
+      return refused(ReturnName(status));
+    default:
+      return "";
+  }
 }
 
 namespace {
-
-// Debian's IPOPT calls the sequential MUMPS, whose MPI stand-in and Fortran module state are
-// shared by the whole process: two MUMPS instances alive at once on different threads crashed
-// (SIGSEGV, or MPI_ABORT). Every solve that may create one takes this turn first, from creating
-// the IPOPT application to destroying it. LDL solves, the default, run side by side.
-std::mutex& MumpsTurn() {
-  static std::mutex turn;
-  return turn;
-}
 
 // One IPOPT solve. With LDL, `trouble` receives why a factorization was refused, if one was.
 SolverResult SolveOnce(const nlp::Problem& problem, const SolverOptions& options,
@@ -385,9 +508,15 @@ SolverResult SolveOnce(const nlp::Problem& problem, const SolverOptions& options
       result.status = SolverStatus::kTimeLimit;
       break;
     case Ipopt::User_Requested_Stop:
+    case Ipopt::NonIpopt_Exception_Thrown:
+      if (status == Ipopt::NonIpopt_Exception_Thrown && !adapter->timed_out() &&
+          !adapter->interrupted()) {
+        result.status = SolverStatus::kFailed;
+        break;
+      }
       result.status = adapter->timed_out() ? SolverStatus::kTimeLimit : SolverStatus::kInterrupted;
-      result.message = adapter->timed_out() ? "time limit reached (User_Requested_Stop)"
-                                            : "interrupted (User_Requested_Stop)";
+      result.message = (adapter->timed_out() ? "time limit reached (" : "interrupted (") +
+                       ReturnName(status) + ")";
       break;
     default:
       result.status = SolverStatus::kFailed;

@@ -11,4 +11,10 @@ class FileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A read stopped because the caller's keep_going said so (a Ctrl-C): not bad input.
+class Stopped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace mcdpr::io

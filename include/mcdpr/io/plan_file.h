@@ -5,6 +5,7 @@
 // right wheel speeds, rad/s, and accelerations, rad/s^2), which define its motion.
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -33,7 +34,8 @@ struct PlanFile {
 };
 
 // A plan file's nodes and dt. Throws ScenarioError naming the file and key.
-PlanFile ReadPlanFile(const std::string& path, int num_bases);
+PlanFile ReadPlanFile(const std::string& path, int num_bases,
+                      const std::function<bool()>& keep_going = {});
 
 // Throws ScenarioError naming both files when the plan names another scenario than `scenario`.
 void CheckPlanIsOf(const PlanFile& file, const std::string& plan_path, const Scenario& scenario,

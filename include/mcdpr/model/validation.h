@@ -2,6 +2,7 @@
 // syntax and types; this catches what is well-formed but wrong, for scenarios built in code too.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -40,5 +41,11 @@ inline constexpr double kMaxAngle = 1e3;    // rad
 
 // All issues found, in key order; empty when the scenario is valid.
 std::vector<ValidationIssue> ValidateScenario(const Scenario& scenario);
+
+// What is wrong with a configuration given as input (Config's layout; a CSV row, a plan's node, a
+// Python array): its first entry that is not finite or beyond the scenario's own limits
+// (coordinates kMaxLength, headings kMaxAngle), named as "px", "b2y" or "b2 heading" with its
+// value; empty when it is fine.
+std::string ConfigurationProblem(const Eigen::VectorXd& x);
 
 }  // namespace mcdpr
