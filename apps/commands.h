@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The subcommands of the mcdpr program; each registers its options and returns the exit code.
 #pragma once
 

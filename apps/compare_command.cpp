@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // mcdpr compare: plans the task with every planner and compares the plans (Fig. 5 of the paper).
 #include <cstdio>
 #include <filesystem>

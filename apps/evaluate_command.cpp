@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // mcdpr evaluate: wrench feasibility of the start configuration or of CSV rows.
 #include <iostream>
 #include <memory>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Checks of numeric flags that CLI11's own validators miss: Range and PositiveNumber let NaN
 // through (every comparison with NaN is false), and Range lets infinity through an open bound.
 #pragma once

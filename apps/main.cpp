@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // mcdpr: trajectory planning for mobile cable-driven parallel robots.
 #include <cstdlib>
 #include <filesystem>

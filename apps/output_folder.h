@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The output folder is checked before any work, so that a folder that cannot be written is
 // refused at once (exit 2) rather than after the planning run.
 #pragma once

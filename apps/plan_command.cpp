@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // mcdpr plan: plans a scenario's task and writes OUTDIR/plan.json with the command files.
 #include <iostream>
 #include <memory>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What `mcdpr plan` and `mcdpr compare` share: the planning options, the planners by name, the
 // run with progress and Ctrl-C, the output folder of one plan and its summary line.
 #pragma once

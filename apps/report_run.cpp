@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "report_run.h"
 
 namespace mcdpr::cli {

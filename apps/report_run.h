@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The CLI's side of the report pages: the --no-plots flag; the pieces themselves are the
 // report library's (mcdpr/report/plan_folder.h).
 #pragma once

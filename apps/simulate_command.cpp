@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // mcdpr simulate: runs a planned trajectory in MuJoCo and checks it against the physics.
 #include <cmath>
 #include <cstdio>

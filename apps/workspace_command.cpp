@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // mcdpr workspace: the wrench-feasible workspace of the platform for fixed bases, as a heat map
 // of mu over the floor at one height, with the grid as CSV.
 #include <chrono>

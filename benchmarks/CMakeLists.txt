@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 find_package(benchmark REQUIRED)
 
 add_executable(bench_wrench bench_wrench.cpp)

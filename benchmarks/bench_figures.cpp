@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The workspace map (issue 7's target: a 200 x 200 grid under 1 s), the drawing of figures and
 // the replay of report.html.
 #include <benchmark/benchmark.h>

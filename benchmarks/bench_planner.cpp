@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Whole plans: scenario 1, scenario 2, and scenario 1 on finer grids (N-1 times 2, 4, 8, dt
 // divided alike, waypoints at the same times), by the direct transcription of both formulations
 // (drive: differential-drive bases and the motion between the nodes, with L-BFGS in IPOPT's

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """mu of 100 000 configurations of scenario 1 from Python (mcdpr.capacity_margin), median of 5
 calls; compare with bench_wrench's BM_CapacityMarginScenario1Batch, the same draw in C++.
 Run: PYTHONPATH=build/python python3 benchmarks/bench_python.py"""

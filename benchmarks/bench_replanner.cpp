@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Replanning latency (planning/replanner.h): one warm-started replan of scenario 1, and the whole
 // closed loop of the bundled crossing example (examples/crossing_actual.yaml) in MuJoCo with the
 // distribution of its replans' wall times and iteration counts as counters.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The MuJoCo run of a bundled plan (planned once, outside the timing): wall time per run and the
 // real-time factor (simulated seconds, the settling included, per wall-clock second).
 #include <benchmark/benchmark.h>

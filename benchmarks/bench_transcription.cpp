@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Cost of evaluating each block of the transcription NLPs of scenario 1 (the paper's and the
 // differential-drive one) at their initial guesses: values, Jacobian and Hessian of each.
 #include <benchmark/benchmark.h>

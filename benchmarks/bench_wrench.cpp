@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Cost of the wrench-feasibility primitives per configuration (4 and 6 cables).
 #include <benchmark/benchmark.h>
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # cmake -DOUTPUT=file.cpp -DNAMESPACE=ns -DNAMES=A,B -DFILES="a.js;b.js" -P EmbedText.cmake
 # Writes OUTPUT defining `std::string ns::A()` etc., each the text of its file. The text is cut
 # into raw string literals of under 64 kB (the longest literal ISO C++ requires a compiler to take).

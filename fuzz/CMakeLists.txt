@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # libFuzzer targets: configure with clang, e.g.
 #   CXX=clang++ cmake -S . -B build-fuzz -DMCDPR_BUILD_FUZZERS=ON -DMCDPR_BUILD_TESTS=OFF \
 #     -DMCDPR_BUILD_BENCHMARKS=OFF -DMCDPR_BUILD_SIMULATION=OFF

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: any bytes as a scenario file. Loading either succeeds with a scenario that
 // passes validation, or throws ScenarioError; anything else (a crash, another exception, a
 // sanitizer report) is a bug.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The Python module `mcdpr` (pybind11), built into build/python with its type stubs; its tests
 # run with pytest under ctest.
 add_library(mcdpr_python MODULE mcdpr_python.cpp)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Type stubs of the mcdpr module (python/mcdpr_python.cpp). SI units, frame F0.
 from typing import Callable, Optional
 

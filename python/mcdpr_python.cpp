@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The Python module `mcdpr` (pybind11): scenarios, wrench feasibility of many configurations at
 // once on numpy arrays, planning with the command line's options, and the planned motion. A thin
 // layer: every computation is the C++ library's; arrays are in SI units and F0, as everywhere.

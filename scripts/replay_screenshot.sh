@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # A picture of a report page's 3D replay at a time, with Debian's headless chromium:
 #   scripts/replay_screenshot.sh out/scenario1/report.html replay.png 20
 # (WebGL through SwiftShader, so no GPU or display is needed.)

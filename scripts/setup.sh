@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # One-command set-up on Debian 12: installs the Debian packages mcdpr needs, then configures and
 # builds it in ./build. Idempotent: running it again only rebuilds what changed.
 set -euo pipefail

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The bundled examples (examples/, equal to the shared scenarios) and what tests ask of plans.
 #pragma once
 

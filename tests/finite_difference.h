@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Central finite differences, the reference every exact derivative in mcdpr is checked against.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Checks of figure files: a PNG's signature and IHDR size, an SVG's root element, and a size
 // above what an empty page compresses to.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Checks a Component's Jacobian and Hessian against central finite differences of its own
 // values, and that every nonzero lies inside its declared sparsity pattern.
 #pragma once

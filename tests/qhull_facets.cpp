@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "qhull_facets.h"
 
 #include <libqhullcpp/Qhull.h>

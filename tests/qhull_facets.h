@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The facets of a 3-D convex hull by qhull, behind a plain interface: qhull 2020.2's C++ headers
 // do not compile as C++20 (constructor template-ids), so only qhull_facets.cpp includes them and
 // is compiled as C++17, and the tests that use it stay C++20 like mcdpr's headers.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What the commands leave on disk: a run that fails while writing (a full disk) or an output
 // folder that cannot be made leaves nothing of the run, and an earlier run stays whole.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Input the commands refuse with exit 2 and a message naming the file, the key and the problem:
 // magnitudes beyond the scenario files' limits in configuration rows, plan files nested past any
 // plan, and plans of another task (a base's start moved since).

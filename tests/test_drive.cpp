@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The differential-drive formulation: its kinematics against a fine integration, the Bezier
 // bounds, every block's exact derivatives against finite differences, and the plans it makes.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The greedy baseline planner, the platform path it walks, and its comparison with the direct
 // transcription (Fig. 5 of the paper).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Keep-out regions: the superellipse of an inflated table contains the exact rounded rectangle,
 // and does not inflate it by much more.
 #include <gtest/gtest.h>

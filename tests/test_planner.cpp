@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The direct-transcription planner end to end on the bundled scenarios and on constructed ones.
 #include <gtest/gtest.h>
 

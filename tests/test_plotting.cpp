@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The figures of mcdpr::plot: every figure is a valid PNG and SVG of its page size with its
 // curves on it, written whole, the same for the same inputs.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The NLP assembly refuses malformed blocks and bounds with a message naming them; the Element
 // concept rejects a type that lacks a member; MCDPR_THROW_UNLESS shows the offending values; an
 // evaluation spread over threads gives the same numbers bit for bit.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Solver failures map to a status and a message, never to an abort or a silent success.
 #include <gtest/gtest.h>
 

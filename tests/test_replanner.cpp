@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The receding-horizon replanner (planning/replanner.h) and its closed loop in MuJoCo
 // (simulation/closed_loop.h), on scenario 1's drive plan and the person of
 // examples/crossing_actual.yaml, who crosses M3's way at t = 16-28 s.

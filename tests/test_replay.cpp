@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The replay's data: decimation, the executed poses of a planned track, and the scene's JSON.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Robots and configurations built in code for the tests: MoPICK-like bases, any number of them.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The MuJoCo model and simulation: the generated model is the scenario's, cables only pull, the
 // tipping model agrees with the physics, a broken plan shows in the summary, and the bundled
 // plans run with the platform where it was planned.

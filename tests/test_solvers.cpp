@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The IPOPT adapter's own parts: the LDL' factorization behind IPOPT's MA27 interface
 // (src/solvers/ldl_kkt_solver.h, supernodal_ldl.h) and the silenced getrusage timers
 // (src/solvers/ipopt_timers.h).

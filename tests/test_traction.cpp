@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The static traction of a base (traction.h): a closed form, the bundled start, and agreement
 // with the tipping model on when a base tips whatever the friction.
 #include <gtest/gtest.h>

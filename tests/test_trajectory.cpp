@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Motion profiles and robot commands: the splines' boundary and continuity conditions, the
 // commands reproducing the planned paths, the command files agreeing with the motion, and the
 // check between the nodes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The transcription NLP: every block's exact derivatives against finite differences, and the
 // sparsity patterns they declare.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The Python module against the C++ library: shapes, units, errors, planning, interruption."""
 import json
 import os

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Internal: positions grouped by a small integer key (a counting sort).
 #pragma once
 

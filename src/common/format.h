@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Internal: numbers in messages, with as many significant digits as the message needs.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mcdpr/io/atomic_file.h"
 
 #include <unistd.h>

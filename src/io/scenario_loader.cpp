@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mcdpr/io/scenario_loader.h"
 
 #include <yaml-cpp/yaml.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mcdpr/planning/platform_path.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Internal: the element functions of the transcription blocks (see transcription.h). Each is a
 // template on the scalar type, so ElementComponent derives its exact Jacobian and Hessian.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A PLplot page bound to one output file, with mcdpr's palette and the few drawing helpers the
 // figures share (legends, dashed lines, markers). Internal to mcdpr::plot: only it sees PLplot.
 #pragma once

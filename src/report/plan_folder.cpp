@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mcdpr/report/plan_folder.h"
 
 #include <algorithm>

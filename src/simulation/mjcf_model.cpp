@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mcdpr/simulation/mjcf_model.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mcdpr/simulation/simulator.h"
 
 #include <mujoco/mujoco.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What SolveWithIpopt keeps in a SolverMemory (mcdpr/nlp/solver.h) from one solve for the next.
 // Private to mcdpr::ipopt.
 #pragma once

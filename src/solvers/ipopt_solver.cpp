@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mcdpr/solvers/ipopt_solver.h"
 
 #include <IpIpoptApplication.hpp>

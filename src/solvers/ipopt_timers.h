@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // IPOPT 3.11 times every one of its tasks with two getrusage system calls at its start and two at
 // its end, always (3.12 and later have the option timing_statistics=no; 3.11 does not). On this
 // project's plans that is about 160 000 system calls per plan, a third of the planning time on a

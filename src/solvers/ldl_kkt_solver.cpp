@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "ldl_kkt_solver.h"
 
 #include <HSLLoader.h>

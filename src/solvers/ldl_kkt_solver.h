@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A sparse LDL^T factorization of IPOPT's KKT systems (a CAMD ordering, SuiteSparse LDL's
 // symbolic factorization, and the supernodal numerical factorization of supernodal_ldl.h),
 // offered to IPOPT through the MA27 entry points of its HSL loader. Private to mcdpr::ipopt.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "supernodal_ldl.h"
 
 #include <Eigen/Core>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A supernodal LDL' factorization without pivoting, P A P' = L D L' with L unit lower triangular,
 // for the KKT systems of ldl_kkt_solver.h. Private to mcdpr::ipopt.
 //

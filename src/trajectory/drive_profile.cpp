@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mcdpr/trajectory/drive_profile.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mcdpr/trajectory/robot_commands.h"
 
 #include <cmath>

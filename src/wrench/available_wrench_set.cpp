@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mcdpr/wrench/available_wrench_set.h"
 
 #include "facet_enumeration.h"

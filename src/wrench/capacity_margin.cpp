@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mcdpr/wrench/capacity_margin.h"
 
 #include <limits>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Internal: enumerates the facets of the zonotope {W t : lo <= t <= hi} without allocating, so
 // that the facet list and the allocation-free capacity margin share one enumeration.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mcdpr/wrench/workspace_map.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The 3D replay of report.html in a real browser: Debian's chromium, headless, driven by
 chromedriver through Debian's python3-selenium. The pages are written by the mcdpr program
 (MCDPR_BINARY) for scenario 1: its plan, the plan simulated in MuJoCo, and the comparison."""

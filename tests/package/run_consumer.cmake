@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # ctest's package test: installs the build tree into a fresh prefix, configures and builds the
 # consumer project against it, and runs it on a bundled scenario.
 # -DBUILD_DIR=<mcdpr build> -DWORK_DIR=<scratch> -DSOURCE_DIR=<consumer sources> -DSCENARIO=<yaml>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Forward-mode automatic differentiation with a fixed number K of local variables.
 //
 // Jet1<K> carries a value and its gradient; Jet2<K> also carries the Hessian. The model code is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A minimal 3-vector on any scalar type (double or a Jet), for the templated model functions.
 #pragma once
 

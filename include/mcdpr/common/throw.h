@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Preconditions on paths a user can reach, checked with the offending values in the message (as
 // Drake's DRAKE_THROW_UNLESS): a wrong size or range says what it got, not only that it failed.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Output files appear whole or not at all: written to a temporary name in the same folder, then
 // renamed over the target (rename is atomic within one file system).
 #pragma once

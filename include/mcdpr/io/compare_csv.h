@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The files of `mcdpr compare` (one header row, SI units in the names):
 //   compare.csv      one row per planner: status, objective, mu statistics, path lengths, the
 //                    largest wheel acceleration, repairs, time

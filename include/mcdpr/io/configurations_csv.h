@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reads configuration lists: CSV rows `px,py,pz,b1x,b1y,...,bpx,bpy` (F0, m), an optional header.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Renders pose evaluations (mcdpr evaluate) as JSON or CSV text.
 #pragma once
 

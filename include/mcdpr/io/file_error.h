@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A file that cannot be read or written (a missing folder, no permission, a full disk): the
 // command names the file and exits as for bad input, unlike a bug.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reading an input file whole, with the refusals every reader shares: a missing path, a directory,
 // a file above the reader's size limit, an unreadable file. Each throws io::ScenarioError naming
 // the path and what it was expected to hold.

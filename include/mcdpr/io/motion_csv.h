@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The robot's command files, written beside plan.json (one header row, SI units in the names):
 //   trajectory.csv  t, platform xyz and velocity, every base's xy, heading, speed, yaw rate
 //   wheels.csv      t, left and right wheel speed of every base, and a flag above max_wheel_speed

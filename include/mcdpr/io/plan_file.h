@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The plan file `mcdpr-plan/1` (examples/FORMAT.md): JSON with every node, its exact mu and one
 // feasible tension vector, the status, the objective and the solver summary. mcdpr adds
 // `planner`, `formulation`, `initial_guess`, `violations` and `solver.message`, and at every node

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The 3D replay of report.html: the scene (floor, tables, obstacles, the bases' keep-out
 // outlines, waypoints, the robot's geometry) and one or more tracks (a planned, simulated or
 // compared motion), as the JSON the page's viewer (src/io/replay/viewer.js) reads:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // report.html: one self-contained page per output folder (no network: the PNG figures are
 // embedded as data URIs, the SVG files beside the page are linked, three.js and the replay's
 // viewer are inlined) with the run's summary and, where the build has it, the 3D replay.

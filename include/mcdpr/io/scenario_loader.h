@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reads `mcdpr-scenario/1` YAML files (examples/FORMAT.md) into the model types, with every error
 // reported as `FILE:LINE:COLUMN: key.path: what is wrong`.
 #pragma once

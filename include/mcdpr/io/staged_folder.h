@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A run's output folder written whole or not at all. The files go into a hidden folder beside the
 // output folder and are moved into it only at Commit, so that a run that fails half-way (a full
 // disk, an unwritable file) or is stopped leaves the output folder as it was.

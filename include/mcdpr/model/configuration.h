@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The layout of a robot configuration, the one vector every module passes around:
 //   x = [p_x p_y p_z | b1_x b1_y theta_1 | ... | bp_x bp_y theta_p]
 // the platform position P, then for each base M_j its reference point O_bj and its heading theta_j

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Planar geometry of the environment seen by the bases, which are points once every table and
 // obstacle is inflated by the base radius plus the safety margin (Section II.C).
 #pragma once

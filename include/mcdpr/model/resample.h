@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The same task on another time grid: N nodes and step dt, waypoints kept at the same times.
 #pragma once
 

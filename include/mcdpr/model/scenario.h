@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Plain model types of an MCDPR scenario (robot, environment, task, planner settings).
 // SI units throughout; frame F0 has z up and the floor at z = 0 (see examples/FORMAT.md).
 #pragma once

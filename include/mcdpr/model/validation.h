@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Semantic checks of a scenario (value ranges, geometry, task consistency). The loader reports
 // syntax and types; this catches what is well-formed but wrong, for scenarios built in code too.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // One named block of a nonlinear program: a set of constraint rows, or one cost term.
 //
 // As in ifopt, every block fills its own part of the sparse Jacobian and of the Hessian of the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A Component assembled from small identical elements, each a function of K variables written
 // once as a template; values, exact Jacobians (ad::Jet1) and exact Hessians (ad::Jet2) follow.
 // As a constraint, element e fills rows e*R .. e*R+R-1. As a cost term (Sum::kYes) every output

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A Problem's blocks evaluated on several threads (Problem::set_block_runner).
 #pragma once
 

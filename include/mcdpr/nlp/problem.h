@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A nonlinear program assembled from named variable sets, constraint blocks and cost terms:
 //     minimise  sum_c cost_c(x)   s.t.  g_lower <= g(x) <= g_upper,  x_lower <= x <= x_upper.
 // The decision vector is the concatenation of the variable sets in the order they were added.

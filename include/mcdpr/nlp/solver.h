@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What a solver of an nlp::Problem is asked and what it answers, independent of which solver
 // (IPOPT lives in the separate mcdpr::ipopt target).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The differential-drive transcription (docs/formulation.md), beyond the paper's Eqs. 9-19: the
 // bases are unicycles driven by their two wheels, and the motion between the nodes is the one the
 // NLP constrains, not a curve fitted afterwards.

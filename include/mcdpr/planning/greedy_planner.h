@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The greedy iterative planner of Rasheed, Long, Marquez-Gamez and Caro (CableCon 2019, the
 // paper's reference [21]): the baseline the direct transcription is compared with in Fig. 5.
 //

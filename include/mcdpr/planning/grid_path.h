@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shortest collision-free paths of one base reference point on the floor, on an 8-connected
 // grid over the keep-out regions, then shortened by line-of-sight. Deterministic; used to route
 // the planner's initial guess around the walls that overlapping inflated obstacles form.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Initial guesses for the direct transcription.
 //
 // Straight formation: the platform on straight segments through the waypoints at their steps,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Smooth keep-out regions for the base reference points (Eq. 18 with tables as boxes).
 //
 // An inflated obstacle (cylinder + base radius + safety margin) is a disc: exact. An inflated

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A planned trajectory: the N node states with their exact capacity margins and tensions, the
 // status, and how the solver got there. Written as `mcdpr-plan/1` by mcdpr::io.
 #pragma once

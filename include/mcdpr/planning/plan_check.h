@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Independent check of a trajectory's nodes against every constraint of the task, computed from
 // the scenario alone (exact geometry, exact mu), never from the NLP's own blocks.
 #pragma once

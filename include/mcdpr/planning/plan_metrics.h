@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Figures of merit of a plan, for comparing planners (Fig. 5 of the paper): distances travelled
 // along the node polylines and capacity-margin statistics.
 #pragma once

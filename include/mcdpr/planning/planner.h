@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The planner interface (after OMPL's base::Planner): every planner takes a scenario and returns
 // a Plan, so a second planner (the greedy baseline) stands beside the direct transcription.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The platform's route through the waypoints when it is not optimised: straight segments from
 // the start through every waypoint at its step, holding after the last one. Used by the
 // straight-formation guess and by the greedy planner.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Receding-horizon replanning of a differential-drive plan around moving obstacles (the paper's
 // future work, Section V): every period, from the robot's measured state, the differential-drive
 // transcription (drive_transcription.h) of the next `horizon` seconds is solved again against the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What no plan can do, found before solving: bounds on what the cables can hold, where they
 // reach, and how far the platform and the bases can move in the time they have. Each test is a
 // necessary condition of every plan within the scenario's limits, so it never refuses a task that

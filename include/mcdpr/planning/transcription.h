@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The direct-transcription NLP of Section III.A, assembled from named blocks:
 //   euler            x_i - x_{i-1} - dt xdot_i = 0                         (Eq. 11-12, 15)
 //   cable_length     length_min <= |A_j - p_i| <= length_max                (Eq. 16)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Decision-vector layout of the paper's direct transcription (Eqs. 10-12), nodes numbered from 0
 // (node 0 is the paper's step 1, the given start; node i is step i + 1):
 //   states      x_0 .. x_{N-1}, each [p_x p_y p_z b1_x b1_y ... bp_x bp_y]  (x_0 fixed by bounds)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The direct-transcription planner: builds the NLP of its formulation, starts it from the routed
 // guess (or a warm start) and solves it with the given NLP solver.
 #pragma once

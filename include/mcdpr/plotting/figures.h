@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The figures of a run (the paper's Figs. 3-6, the margin profile and the workspace map), drawn
 // with PLplot. Each function writes STEM.png and STEM.svg (1200 x 800 px; each file written to a
 // temporary name and renamed, so no figure is ever partial) and returns the two paths; it throws

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The output folder of a plan, as `mcdpr plan` and the Python module's Plan.write make it: the
 // command files, the scenario, the figures, report.html with its 3D replay and, last, plan.json;
 // and the report pieces that `compare` and `simulate` share (figure files, summary rows, notes).

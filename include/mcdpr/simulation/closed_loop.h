@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Closed-loop execution of a differential-drive plan in MuJoCo (planning/replanner.h): the moving
 // obstacles move as they really do, and every period the replanner plans the next horizon again
 // from the simulated state (platform position and velocity, each base's pose and wheel speeds)

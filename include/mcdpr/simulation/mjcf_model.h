@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The MuJoCo model (MJCF text) of a scenario: floor, tables and obstacles, every mobile base with
 // its wheels, casters, mast and cable exit point, the point-mass platform and the cables.
 //

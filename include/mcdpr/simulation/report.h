@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What `mcdpr simulate` writes, as text (no file access here):
 //   sim.csv   one row per sample: t, simulated and planned platform position, error, every cable
 //             tension, every base's position, heading, tilt, caster lift and tracking error

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Dynamic validation of a planned motion in MuJoCo (the paper's V-REP check, Section IV.B): the
 // robot of mjcf_model.h runs the whole trajectory at a fixed step, headless.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Solves an nlp::Problem with IPOPT (exact Hessian by default). IPOPT is a private dependency of
 // the mcdpr::ipopt target: the core library builds without it.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A C2 cubic spline through values at increasing times, with zero first AND second derivatives at
 // both ends (Section III.B of the paper).
 //

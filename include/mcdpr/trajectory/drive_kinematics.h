@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The motion of the differential-drive formulation between two nodes, written once on any scalar
 // type: the NLP constrains it (with exact derivatives through ad::Jet1, and the pose's Hessian in
 // closed form, PoseHessian) and the motion profile samples the very same functions, so the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The motion of a differential-drive plan (Plan::drive non-empty): sampled from the very
 // functions its NLP constrained (drive_kinematics.h), so that trajectory.csv, wheels.csv and
 // cables.csv are the optimised motion, not a curve fitted through its nodes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Feasibility between the nodes: every constraint checked on the sampled motion, not only at the
 // nodes (the gap the paper names in Section IV.A). Violations of one constraint over a run of
 // samples are reported once, with the time span and the worst sample.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Plans a task and makes its continuous motion feasible: plan the nodes, build the motion profile,
 // check it at the sampling rate, and while it breaks a constraint between the nodes (when repairs
 // are allowed, the first and last two Euler steps start with max_speed scaled by 0.5 and 0.8: the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The continuous motion of Section III.B: one CubicSpline per independent state (platform x, y,
 // z and every base's x, y: 3 + 2p splines) through the N planned nodes at t_i = (i - 1) dt, with
 // zero velocity and acceleration at both ends.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The frames of a motion that the 3D replay of report.html shows (io/replay.h writes them): a
 // planned, simulated or compared motion decimated to the replay's rate.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What the real robot is sent (Section IV): wheel speeds of each differential-drive base and
 // lengths/speeds of each winch, from the sampled motion profile.
 //

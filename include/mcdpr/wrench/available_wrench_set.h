@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The available wrench set (Eq. 7) of a point-mass platform as a list of facets, computed by the
 // hyperplane-shifting method: the AWS is the zonotope {W t : lo <= t <= hi}; each facet is
 // parallel to two non-parallel cable directions u_i, u_k, its normal is +-(u_i x u_k)/|u_i x u_k|

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Cable geometry of a point-mass MCDPR: the exit point A_j sits on the z axis of base j at its
 // exit height, and u_j is the unit vector from the platform P to A_j (Eq. 1).
 #pragma once

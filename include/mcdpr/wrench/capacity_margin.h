@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Capacity margin mu (Eq. 8): the smallest signed distance, in newtons, from a vertex of the
 // required wrench set (a box f_c +- delta) to a facet of the available wrench set; positive when
 // every vertex is strictly inside.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Wrench quantities as functions of the configuration x (model/configuration.h), written on
 // any scalar type so that ad::Jet1 / ad::Jet2 give their exact first and second derivatives.
 // Used by the planner's constraints and checked against finite differences in the tests.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tension distribution: one tension vector t with W t = f inside the effective intervals.
 //
 // Criterion: t closest (2-norm) to the middle of the intervals, the constrained form of the

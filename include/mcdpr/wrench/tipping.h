@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tipping conditions of a wheeled base (Eq. 5-6) and the tension interval they leave each cable.
 //
 // For the footprint edge o of base j (from C_oj to C_(o+1)j, counter-clockwise), Eq. (5) splits

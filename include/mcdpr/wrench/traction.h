@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Static traction of a wheeled base, beyond the paper: its tipping conditions (Eq. 5-6) ask only
 // that a base does not tip, but a base whose casters roll freely is held in place only by the
 // friction of its two drive wheels. The model is the simulation's (docs/simulation.md):

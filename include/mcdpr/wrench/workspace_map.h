@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The wrench-feasible workspace of the platform for fixed base positions: the capacity margin mu
 // on a grid over the floor at one platform height (a designer's map of where the platform can go).
 #pragma once

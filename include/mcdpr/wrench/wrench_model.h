@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Wrench feasibility of one MCDPR configuration: cable geometry, tipping-limited tension
 // intervals, the available wrench set, the capacity margin and a feasible tension vector.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The 3D replay of report.html (three.js r111, THREE global; OrbitControls from its examples).
 // Reads the scene from the JSON block #mcdpr-replay-scene (io/replay.h gives its layout), builds
 // the floor, furniture, keep-out outlines, waypoints and one robot per track, and draws the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # A project outside mcdpr that uses its installed package, as a lab's own code would.
 cmake_minimum_required(VERSION 3.25)
 project(mcdpr_consumer LANGUAGES CXX)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Loads a scenario, evaluates the capacity margin of its start and plans it with the paper's
 // formulation from one start: exits 0 when the plan holds every constraint at its nodes.
 #include <cstdio>
