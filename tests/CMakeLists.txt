@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 find_package(GTest REQUIRED)
 find_package(Qhull 8.0 REQUIRED CONFIG)
 include(GoogleTest)
@@ -44,6 +45,10 @@ mcdpr_test(test_cli_files test_cli_files.cpp)
 add_dependencies(test_cli_files mcdpr)
 mcdpr_test(test_cli_inputs test_cli_inputs.cpp)
 add_dependencies(test_cli_inputs mcdpr)
+if(MCDPR_BUILD_SIMULATION)
+  mcdpr_test(test_cli_signals test_cli_signals.cpp)
+  add_dependencies(test_cli_signals mcdpr)
+endif()
 
 mcdpr_test(test_transcription test_transcription.cpp)
 target_link_libraries(test_transcription PRIVATE mcdpr::core mcdpr::io)
