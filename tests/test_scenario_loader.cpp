@@ -90,6 +90,22 @@ TEST(ScenarioLoader, ReadsMovingObstaclesAndTheirPaths) {
   EXPECT_EQ(nearest, 0);
 }
 
+// The validation's largest scenario loads: 16 moving obstacles (kMaxMovingObstacles) of 10 000
+// points each (kMaxObstaclePathPoints), within the file-size and node limits.
+TEST(ScenarioLoader, ReadsTheMostMovingObstaclesOfTheMostPoints) {
+  std::string obstacles = "\n  moving_obstacles:";
+  for (int k = 0; k < 16; ++k) {
+    obstacles += "\n    - {radius: 0.2, height: 1, path: [";
+    for (int i = 0; i < 10000; ++i) {
+      obstacles += (i ? ",[" : "[") + std::to_string(i) + ",6.9," + std::to_string(k % 5) + "]";
+    }
+    obstacles += "]}";
+  }
+  const Scenario s = LoadScenarioText(Mutated("\ntask:", obstacles + "\ntask:"), "x");
+  ASSERT_EQ(s.environment.moving_obstacles.size(), 16u);
+  EXPECT_EQ(s.environment.moving_obstacles.back().path.size(), 10000u);
+}
+
 TEST(ScenarioLoader, BaseEntryOverridesDefaults) {
   const Scenario s = LoadScenarioText(
       Mutated("{name: M2, start: [2.0, 1.2]}", "{name: M2, start: [2.0, 1.2], mass: 12.5}"), "x");

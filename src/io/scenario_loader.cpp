@@ -22,7 +22,9 @@ namespace {
 
 constexpr std::size_t kMaxFileBytes = 4 << 20;  // scenarios are small; refuse huge files up front
 constexpr int kMaxDepth = 16;                   // no valid scenario nests deeper than this
-constexpr long kMaxNodes = 200000;  // YAML nodes, aliases expanded: far above any real scenario
+// YAML nodes, aliases expanded: the largest scenario the validation takes has 16 moving
+// obstacles of 10 000 [t, x, y] points, 4 nodes each (640 000), beside a few thousand others.
+constexpr long kMaxNodes = 1000000;
 
 int EditDistance(const std::string& a, const std::string& b) {
   std::vector<int> row(b.size() + 1);
