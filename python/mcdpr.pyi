@@ -6,6 +6,7 @@ import numpy as np
 import numpy.typing as npt
 
 class ScenarioError(ValueError): ...
+class FileError(OSError): ...
 
 class Scenario:
     @property

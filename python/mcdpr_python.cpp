@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "mcdpr/io/file_error.h"
 #include "mcdpr/io/motion_csv.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
@@ -460,6 +461,7 @@ PYBIND11_MODULE(mcdpr, m) {
       "Trajectory planning of mobile cable-driven parallel robots (MoPICK), after Rasheed et "
       "al., IROS 2019. SI units; frames and symbols of the paper.";
   py::register_exception<io::ScenarioError>(m, "ScenarioError", PyExc_ValueError);
+  py::register_exception<io::FileError>(m, "FileError", PyExc_OSError);
 
   py::class_<PyScenario>(m, "Scenario", "A validated scenario (mcdpr-scenario/1).")
       .def_property_readonly("name", [](const PyScenario& s) { return s.scenario.name; })

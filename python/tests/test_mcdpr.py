@@ -158,6 +158,11 @@ def test_the_paper_formulation_plans_scenario_one(scenario, tmp_path):
     written = json.loads((tmp_path / "out" / "plan.json").read_text())
     assert written["status"] == "infeasible" and len(written["nodes"]) == 47
     assert (tmp_path / "out" / "wheels.csv").read_text().startswith("t_s,M1_left_rad_s")
+    # A folder that cannot be made: FileError (an OSError) naming it, and nothing left.
+    (tmp_path / "a_file").write_text("")
+    with pytest.raises(mcdpr.FileError, match="a_file/sub: cannot make the output folder"):
+        plan.write(str(tmp_path / "a_file" / "sub"), plots=False)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a_file", "out"]
 
 
 def test_bad_options_raise_value_error(scenario):
