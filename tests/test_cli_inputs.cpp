@@ -82,8 +82,10 @@ TEST(CliInputs, APlanOfAnotherStartIsRefusedByEveryCommand) {
   ExpectRefused("workspace " + (dir / "moved.yaml").string() + " -o " + (dir / "out").string() +
                     " --bases " + plan.string() + ":2",
                 expected);
+#ifdef MCDPR_WITH_SIMULATION
   fs::copy_file(dir / "moved.yaml", plan / "scenario.yaml", fs::copy_options::overwrite_existing);
   ExpectRefused("simulate " + plan.string() + " -o " + (dir / "out").string(), expected);
+#endif
   EXPECT_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
 }
@@ -101,10 +103,12 @@ TEST(CliInputs, UnknownCommandsAndOutOfRangeFlagsAreNamed) {
   EXPECT_EQ(k1.code, 2) << k1.out;
   EXPECT_NE(k1.out.find("--k1: must be >= 0, got -1"), std::string::npos) << k1.out;
   EXPECT_LT(k1.out.size(), 200u) << k1.out;
+#ifdef MCDPR_WITH_SIMULATION
   ASSERT_EQ(RunCli("plan " + s1 + " -o " + (dir / "plan").string() + " -q --no-plots").code, 0);
   ExpectRefused("simulate " + (dir / "plan").string() + " -o " + (dir / "out").string() +
                     " --replan --horizon 0.1",
                 "--horizon 0.100: must be at least --period 0.500");
+#endif
   EXPECT_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
 }
