@@ -49,6 +49,9 @@ TEST(CliSignals, EveryPhaseStopsWithinASecondAndLeavesNothing) {
       {"simulate", plan.string(), "-o", out.string()},  // the run, then its files
       {"simulate", plan.string(), "-o", out.string(), "--timestep", "0.0001", "--settle", "10"},
       {"workspace", s1, "-o", out.string(), "--resolution", "0.005"},  // the map, its CSV, figure
+      // A 46 000 s motion at 1 Hz: its commands and its check.
+      {"plan", kExamples + "/mopick_scenario2.yaml", "-o", out.string(), "--planner", "greedy",
+       "--repairs", "0", "--dt", "575", "--rate", "1", "--no-plots"},
   };
   std::mt19937 random(20261222);
   std::uniform_real_distribution<double> moment(0.05, 2.5);
@@ -72,7 +75,7 @@ TEST(CliSignals, EveryPhaseStopsWithinASecondAndLeavesNothing) {
       fs::remove_all(out);
     }
   }
-  EXPECT_GE(stopped, 10);  // most runs are still going when their signal comes
+  EXPECT_GE(stopped, 12);  // most runs are still going when their signal comes
   fs::remove_all(dir);
 }
 

@@ -69,12 +69,14 @@ std::vector<Violation> Grouped(const std::vector<Violation>& all) {
 
 MotionCheck CheckMotion(const Scenario& s, const WrenchModel& model,
                         const std::vector<MotionSample>& samples,
-                        const std::vector<CommandSample>& commands) {
+                        const std::vector<CommandSample>& commands,
+                        const std::function<bool()>& keep_going) {
   MotionCheck result;
   result.samples = static_cast<int>(samples.size());
   std::vector<Violation> all, crossings;
   const int p = s.robot.num_bases();
   for (std::size_t k = 0; k < samples.size(); ++k) {
+    if (k % 256 == 255 && keep_going && !keep_going()) return result;
     const MotionSample& m = samples[k];
     const std::string where = TimeLabel(m.t);
     const int step = 1 + static_cast<int>(std::lround(m.t / s.task.dt));

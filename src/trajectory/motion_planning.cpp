@@ -79,7 +79,7 @@ bool TightenAround(const Scenario& task, const std::vector<Violation>& sample_vi
 MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate,
                        const std::function<bool()>& keep_going) {
   MotionPlan out{scenario, std::move(plan), BaseMotion::kTrackPath, {}, {}, {}};
-  // Each phase takes at most about a second at kMaxSamples: a stop is seen between them.
+  // A stop is seen between the phases, and every 256 samples within the commands and the check.
   const auto stopped = [&] { return keep_going && !keep_going(); };
   const WrenchModel model = WrenchModelOf(scenario);
   if (out.plan.drive.empty()) {
@@ -90,9 +90,10 @@ MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate,
                       .Sample(sample_rate);
   }
   if (stopped()) return out;
-  out.commands = MakeCommands(scenario, model, out.samples, out.base_motion);
+  out.commands = MakeCommands(scenario, model, out.samples, out.base_motion, keep_going);
   if (stopped()) return out;
-  MotionCheck check = CheckMotion(scenario, model, out.samples, out.commands);
+  MotionCheck check = CheckMotion(scenario, model, out.samples, out.commands, keep_going);
+  if (stopped()) return out;
   out.plan.motion_checked = true;
   out.plan.motion_violations = check.violations;
   out.plan.warnings = check.warnings;

@@ -154,8 +154,8 @@ double LargestWheelAcceleration(const std::vector<CommandSample>& commands) {
 }
 
 std::vector<CommandSample> MakeCommands(const Scenario& s, const WrenchModel& model,
-                                        const std::vector<MotionSample>& samples,
-                                        BaseMotion motion) {
+                                        const std::vector<MotionSample>& samples, BaseMotion motion,
+                                        const std::function<bool()>& keep_going) {
   const int p = s.robot.num_bases();
   std::vector<CommandSample> out(samples.size());
   for (int j = 0; j < p; ++j) {
@@ -173,6 +173,10 @@ std::vector<CommandSample> MakeCommands(const Scenario& s, const WrenchModel& mo
   }
   std::vector<double> initial_length(p, 0.0);
   for (std::size_t k = 0; k < samples.size(); ++k) {
+    if (k % 256 == 255 && keep_going && !keep_going()) {
+      out.resize(k);
+      return out;
+    }
     const MotionSample& m = samples[k];
     CommandSample& c = out[k];
     c.t = m.t;

@@ -4,6 +4,7 @@
 // samples are reported once, with the time span and the worst sample.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "mcdpr/planning/plan.h"
@@ -25,8 +26,10 @@ inline constexpr double kTrackingTolerance = 0.01;
 
 // Per-pose constraints (plan_check.h) at every sample, the speed bounds on the spline's
 // velocities, the tracking error of the wheel commands, and the cable/furniture crossings.
+// Asks keep_going every 256 samples; when it says stop, the check so far is returned.
 MotionCheck CheckMotion(const Scenario& scenario, const WrenchModel& model,
                         const std::vector<MotionSample>& samples,
-                        const std::vector<CommandSample>& commands);
+                        const std::vector<CommandSample>& commands,
+                        const std::function<bool()>& keep_going = {});
 
 }  // namespace mcdpr

@@ -19,6 +19,7 @@
 // tracking error that the motion check bounds.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -124,8 +125,11 @@ void IntegrateUnicycle(Eigen::Vector2d& position, double& heading, double v, dou
 // speeds over their sample period, as a motor controller sees them (rad/s^2).
 double LargestWheelAcceleration(const std::vector<CommandSample>& commands);
 
+// The wheel and winch commands at every sample. Asks keep_going every 256 samples; when it says
+// stop, the commands made so far are returned (fewer than the samples).
 std::vector<CommandSample> MakeCommands(const Scenario& scenario, const WrenchModel& model,
                                         const std::vector<MotionSample>& samples,
-                                        BaseMotion motion = BaseMotion::kTrackPath);
+                                        BaseMotion motion = BaseMotion::kTrackPath,
+                                        const std::function<bool()>& keep_going = {});
 
 }  // namespace mcdpr
