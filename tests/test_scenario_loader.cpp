@@ -106,6 +106,20 @@ TEST(ScenarioLoader, ReadsTheMostMovingObstaclesOfTheMostPoints) {
   EXPECT_EQ(s.environment.moving_obstacles.back().path.size(), 10000u);
 }
 
+// A bad value in robot.base_defaults is one error where it is written, not one per base that
+// takes it; a base that overrides it has its own.
+TEST(ScenarioLoader, ABadDefaultIsReportedOnceWhereItIsWritten) {
+  EXPECT_EQ(ErrorOf(Mutated("    mass: 9.0  ", "    mass: -9.0  ")),
+            "bad.yaml:24:11: robot.base_defaults.mass: must be in 0.001 .. 1e+06 (got -9)");
+  std::string text = Mutated("    mass: 9.0  ", "    mass: -9.0  ");
+  text.replace(text.find("{name: M2,"), 10, "{name: M2, mass: -2,");
+  const std::string both = ErrorOf(text);
+  EXPECT_NE(both.find("robot.base_defaults.mass: must be"), std::string::npos) << both;
+  EXPECT_NE(both.find("robot.bases[1].mass: must be in 0.001 .. 1e+06 (got -2)"), std::string::npos)
+      << both;
+  EXPECT_EQ(std::count(both.begin(), both.end(), '\n'), 1) << both;
+}
+
 TEST(ScenarioLoader, BaseEntryOverridesDefaults) {
   const Scenario s = LoadScenarioText(
       Mutated("{name: M2, start: [2.0, 1.2]}", "{name: M2, start: [2.0, 1.2], mass: 12.5}"), "x");
@@ -142,7 +156,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"wrong_type", "  dt: 0.75", "  dt: fast", "task.dt", "must be a number"},
         BadCase{"wrong_shape", "start: [1.2, 2.0, 0.8]", "start: [1.2, 2.0]", "task.start",
                 "list of 3 numbers"},
-        BadCase{"negative_mass", "    mass: 9.0 ", "    mass: -9.0 ", "robot.bases[0].mass",
+        BadCase{"negative_mass", "    mass: 9.0 ", "    mass: -9.0 ", "robot.base_defaults.mass",
                 "must be in 0.001 .. 1e+06 (got -9)"},
         BadCase{"tension_bounds", "tension_max: 15.0", "tension_max: -1.0",
                 "robot.cables.tension_max", "must be > tension_min"},
@@ -150,16 +164,17 @@ INSTANTIATE_TEST_SUITE_P(
                 "must be > length_min"},
         BadCase{"bow_tie_footprint",
                 "      - [0.15, -0.15]         # counter-clockwise, z = 0\n      - [0.15, 0.15]",
-                "      - [0.15, 0.15]\n      - [0.15, -0.15]", "robot.bases[0].footprint",
+                "      - [0.15, 0.15]\n      - [0.15, -0.15]", "robot.base_defaults.footprint",
                 "edges 2 and 4 cross"},
         BadCase{"clockwise_footprint",
                 "      - [0.15, -0.15]         # counter-clockwise, z = 0\n      - [0.15, 0.15]\n"
                 "      - [-0.15, 0.15]\n      - [-0.15, -0.15]",
                 "      - [-0.15, -0.15]\n      - [-0.15, 0.15]\n      - [0.15, 0.15]\n"
                 "      - [0.15, -0.15]",
-                "robot.bases[0].footprint", "counter-clockwise"},
+                "robot.base_defaults.footprint", "counter-clockwise"},
         BadCase{"nonconvex_footprint", "      - [-0.15, 0.15]",
-                "      - [0.0, 0.0]\n      - [-0.15, 0.15]", "robot.bases[0].footprint", "convex"},
+                "      - [0.0, 0.0]\n      - [-0.15, 0.15]", "robot.base_defaults.footprint",
+                "convex"},
         BadCase{"waypoint_beyond_n", "step: 32", "step: 60", "task.waypoints[1].step",
                 "must be in 2..N"},
         BadCase{"waypoint_order", "step: 32", "step: 5", "task.waypoints[1].step",

@@ -207,6 +207,21 @@ class Reader {
 
   void Record(const YAML::Node& node, const std::string& path) { marks_[path] = node.Mark(); }
 
+  // A base's field taken from robot.base_defaults: what is wrong with it is said once, where it
+  // is written, not once per base.
+  void Alias(const std::string& path, const std::string& written_at) {
+    aliases_.emplace_back(path, written_at);
+  }
+  std::string Aliased(const std::string& path) const {
+    for (const auto& [from, to] : aliases_) {
+      const bool under =
+          path.size() > from.size() && (path[from.size()] == '.' || path[from.size()] == '[');
+      if (path.rfind(from, 0) == 0 && (path.size() == from.size() || under))
+        return to + path.substr(from.size());
+    }
+    return path;
+  }
+
   static std::string Join(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;
   }
@@ -217,6 +232,7 @@ class Reader {
  private:
   std::string source_;
   std::map<std::string, YAML::Mark> marks_;
+  std::vector<std::pair<std::string, std::string>> aliases_;
 };
 
 const std::vector<std::string> kBaseFields = {"exit_height",
@@ -245,6 +261,7 @@ void ReadBaseField(Reader& r, const std::string& key, const YAML::Node& entry,
   const bool shared = !own && defaults && defaults[key];
   const std::string where = Reader::Join(shared ? "robot.base_defaults" : path, key);
   const YAML::Node node = own ? entry[key] : shared ? defaults[key] : YAML::Node();
+  if (shared) r.Alias(Reader::Join(path, key), where);
   if (!own && !shared) {
     if (kOptionalBaseFields.count(key)) return;
     r.Fail(entry.Mark(), Reader::Join(path, key),
@@ -490,9 +507,13 @@ Scenario LoadScenarioText(const std::string& text, const std::string& source) {
     const std::vector<ValidationIssue> issues = ValidateScenario(s);
     if (!issues.empty()) {
       std::string message;
+      std::set<std::string> said;
       for (const ValidationIssue& issue : issues) {
+        const std::string path = r.Aliased(issue.path);
+        const std::string line = r.Where(r.MarkOf(path)) + path + ": " + issue.message;
+        if (!said.insert(line).second) continue;
         if (!message.empty()) message += "\n";
-        message += r.Where(r.MarkOf(issue.path)) + issue.path + ": " + issue.message;
+        message += line;
       }
       throw ScenarioError(message);
     }
