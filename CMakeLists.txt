@@ -221,6 +221,7 @@ add_executable(mcdpr
 )
 target_link_libraries(mcdpr PRIVATE mcdpr::core mcdpr::io mcdpr::report mcdpr::ipopt CLI11::CLI11)
 target_compile_options(mcdpr PRIVATE ${MCDPR_WARNINGS})
+target_compile_definitions(mcdpr PRIVATE MCDPR_VERSION="${PROJECT_VERSION}")
 if(MCDPR_BUILD_SIMULATION)
   target_sources(mcdpr PRIVATE apps/simulate_command.cpp)
   target_link_libraries(mcdpr PRIVATE mcdpr::sim)

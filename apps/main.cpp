@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   mcdpr::cli::InstallInterruptHandlers();
   CLI::App app{"mcdpr: trajectory planning for mobile cable-driven parallel robots"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("mcdpr ") + MCDPR_VERSION);
   std::function<int()> run;
   mcdpr::cli::AddEvaluateCommand(app, run);
   mcdpr::cli::AddPlanCommand(app, run);

@@ -98,6 +98,9 @@ TEST(CliInputs, APlanOfAnotherStartIsRefusedByEveryCommand) {
 TEST(CliInputs, UnknownCommandsAndOutOfRangeFlagsAreNamed) {
   const fs::path dir = Scratch("flags");
   ExpectRefused("frobnicate", "'frobnicate' is no mcdpr command; the commands are evaluate, plan");
+  const Result version = RunCli("--version");
+  EXPECT_EQ(version.code, 0) << version.out;
+  EXPECT_EQ(version.out.rfind("mcdpr 0.", 0), 0u) << version.out;
   const std::string s1 = kExamples + "/mopick_scenario1.yaml";
   const Result k1 = RunCli("plan " + s1 + " -o " + (dir / "out").string() + " --k1 -1");
   EXPECT_EQ(k1.code, 2) << k1.out;
