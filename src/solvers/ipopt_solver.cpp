@@ -137,16 +137,12 @@ class ProblemAdapter : public Ipopt::TNLP {
 
  private:
   // Thrown out of an evaluation to stop the solve between iterations' callbacks: IPOPT catches
-  // it and returns NonIpopt_Exception_Thrown, which SolveOnce reads with timed_out() and
-  // interrupted().
+  // it and returns NonIpopt_Exception_Thrown, which SolveOnce reads with interrupted(). IPOPT
+  // 3.11 then loses the evaluation's work array (kilobytes, once per stop: tests/lsan.supp), so
+  // the time limit, which a replanner meets at every late replan, stays at the iterations.
   struct Stop {};
 
   void StopIfAsked() {
-    if (options_.time_limit_s > 0 &&
-        std::chrono::duration<double>(Clock::now() - start_).count() > options_.time_limit_s) {
-      timed_out_ = true;
-      throw Stop{};
-    }
     if (options_.keep_going && !options_.keep_going()) {
       interrupted_ = true;
       throw Stop{};

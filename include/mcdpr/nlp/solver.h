@@ -71,8 +71,8 @@ struct SolverOptions {
   std::function<bool(const IterationInfo&)> on_iteration;
   // Asked before every evaluation of the problem, inside the iterations and outside them (IPOPT's
   // derivative checker, its first evaluations); returning false stops the solve there (status
-  // kInterrupted), so that a Ctrl-C waits for one evaluation, not one iteration. The time limit
-  // is checked there too. Called from the solving thread only.
+  // kInterrupted), so that a Ctrl-C waits for one evaluation, not one iteration. Called from the
+  // solving thread only.
   std::function<bool()> keep_going;
   // A warm start's multipliers (of an earlier solve of a problem of the same sizes): the solver
   // starts from them and the problem's initial point instead of estimating them. Ignored when
