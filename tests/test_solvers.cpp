@@ -636,9 +636,12 @@ TEST(LdlKkt, ConcurrentSolvesAndHandOversToMumpsGiveTheirSerialResults) {
   std::vector<std::vector<SolverResult>> results(kThreads);
   std::vector<std::thread> threads;
   for (int t = 0; t < kThreads; ++t) {
+    // A problem of its own in every thread: an nlp::Problem's evaluations share scratch space.
     threads.emplace_back([&, t] {
+      const nlp::Problem own =
+          t % 2 ? Linear({{{1, 1, 0}, {2, 2, 0}, {0, 1, 1}}, {1, 2, 3}}, {1, 1, 1}) : Hs71(25);
       for (int r = 0; r < kRepeats; ++r) {
-        results[t].push_back(t % 2 ? SolveWithIpopt(dependent, {}) : SolveWithIpopt(hs71, mumps));
+        results[t].push_back(SolveWithIpopt(own, t % 2 ? SolverOptions{} : mumps));
       }
     });
   }
