@@ -191,6 +191,10 @@ void PrintPlanSummary(const MotionPlan& motion, const std::string& label) {
   const std::string prefix = label.empty() ? "" : label + ": ";
   for (const Violation& v : plan.violations)
     std::cerr << prefix << "violated: " << v.message << "\n";
+  if (plan.refused) {
+    std::cerr << prefix << "no solve ran: the task fails the test above before any planning\n";
+    return;
+  }
   for (const Violation& v : plan.motion_violations) {
     std::cerr << prefix << "between nodes: " << v.message << "\n";
   }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -113,5 +114,24 @@ TEST(CliInputs, UnknownCommandsAndOutOfRangeFlagsAreNamed) {
                 "--horizon 0.100: must be at least --period 0.500");
 #endif
   EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+// A task the precheck refuses prints what blocks it and no more: not the violations of the
+// unsolved guess at its nodes or between them (a hundred lines that buried the reason).
+TEST(CliInputs, ATaskThePrecheckRefusesPrintsOnlyWhatBlocksIt) {
+  const fs::path dir = Scratch("refused");
+  std::string text = Read(kExamples + "/mopick_scenario1.yaml");
+  text.replace(text.find("tension_max: 15.0"), 17, "tension_max: 5.0");
+  Write(dir / "weak.yaml", text);
+  const Result r = RunCli("plan " + (dir / "weak.yaml").string() + " -o " + (dir / "out").string() +
+                          " --no-plots");
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("violated: step 1 (the start): capacity margin -2.81 N < zero 0 N\n"
+                       "no solve ran: the task fails the test above before any planning"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("between nodes"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 3) << r.out;
   fs::remove_all(dir);
 }

@@ -90,7 +90,10 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
     plan.planner = name();
     plan.initial_guess = "straight formation (not solved: the task fails a test before solving)";
     plan.status = PlanStatus::kInfeasible;
-    plan.violations.insert(plan.violations.begin(), unreachable.begin(), unreachable.end());
+    // What blocks the task, and nothing of the unsolved guess: its own violations (a hundred
+    // lines for a scenario whose cables cannot lift the platform) would bury the reason.
+    plan.violations = unreachable;
+    plan.refused = true;
     return plan;
   }
   const int starts = options.warm_start   ? 1

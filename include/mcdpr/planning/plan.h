@@ -117,7 +117,10 @@ struct Plan {
   double objective = 0;  // Eq. (13) over nodes 2..N with the exact margins
   SolverSummary solver;
   std::vector<Violation> violations;  // at the nodes
-  std::string initial_guess;          // how the solver was started
+  // The task precheck (task_precheck.h) refused the task: no solve ran, `violations` are what
+  // blocks it, and the nodes are an unsolved guess whose motion says nothing.
+  bool refused = false;
+  std::string initial_guess;  // how the solver was started
   // The continuous motion through the nodes (trajectory/motion_check.h), when it was checked:
   bool motion_checked = false;
   std::vector<Violation> motion_violations;  // constraints broken between the nodes (with time)
