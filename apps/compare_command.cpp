@@ -127,25 +127,24 @@ int RunCompare(const CompareOptions& o) {
                         MeasurePlan(plan, scenario.robot.num_bases()), runs[k].wall_time_s,
                         LargestWheelAcceleration(runs[k].motion.commands)});
   }
-  // Staged: the comparison appears whole or not at all.
-  io::StagedFolder staged(o.outdir);
-  const std::filesystem::path dir(staged.path());
   const std::string scenario_text = io::ReadScenarioFile(o.scenario);
   std::vector<std::string> earlier = FigureFiles(kCompareFigures);
   earlier.insert(earlier.begin(), {"compare.csv", "path_length.csv", kReportFile});
-  const bool complete = staged.Writing([&] {
+  for (const ComparedPlanner& c : kComparedPlanners) {
+    for (const std::string& f : report::PlanFolderFiles()) earlier.push_back(c.name + "/" + f);
+  }
+  const bool complete = io::WriteWhole(o.outdir, earlier, [&](const std::string& staging) {
+    const std::filesystem::path dir(staging);
     for (std::size_t k = 0; k < runs.size(); ++k) {
-      const std::string name = kComparedPlanners[k].name;
       const report::PlanFolderOptions folder = {!o.planning.no_plots, runs[k].wall_time_s,
                                                 [] { return !Interrupted(); }};
+      const std::string name = kComparedPlanners[k].name;
       if (!report::WritePlanFiles((dir / name).string(), runs[k].motion, scenario_text, folder))
         return false;
-      for (const std::string& f : report::PlanFolderFiles()) earlier.push_back(name + "/" + f);
     }
     io::WriteFileAtomically((dir / "path_length.csv").string(),
                             io::PathLengthCsv(scenario.robot, scenario.task.dt, compared));
-    WriteReport(dir.string(),
-                CompareReport(dir.string(), scenario, compared, runs, !o.planning.no_plots));
+    WriteReport(staging, CompareReport(staging, scenario, compared, runs, !o.planning.no_plots));
     io::WriteFileAtomically((dir / "compare.csv").string(),
                             io::CompareCsv(scenario.robot, compared));
     return !Interrupted();
@@ -154,7 +153,6 @@ int RunCompare(const CompareOptions& o) {
     std::cerr << "interrupted: nothing written\n";
     return kExitInterrupted;
   }
-  staged.Commit(earlier);
   for (const PlanningRun& run : runs) PrintPlanSummary(run.motion, run.motion.plan.planner);
   PrintTable(ComparisonTable(scenario.robot, compared));
   // The comparison is the result: each plan's status, violations included, is in the table and

@@ -44,9 +44,8 @@ inline CLI::Validator InRange(double lo, double hi) {
     out << v;
     return out.str();
   };
-  const std::string bounds = std::isinf(hi) ? (lo == 0 ? "must be >= 0" : "must be >= " + text(lo))
-                             : std::isinf(-lo) ? "must be <= " + text(hi)
-                                               : "must be in " + text(lo) + " .. " + text(hi);
+  const std::string bounds =
+      std::isinf(hi) ? "must be >= " + text(lo) : "must be in " + text(lo) + " .. " + text(hi);
   return CLI::Validator(
       [lo, hi, bounds](std::string& value) -> std::string {
         const double v = std::strtod(value.c_str(), nullptr);

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cstdio>
@@ -21,9 +22,9 @@ void CheckOutputFolder(const std::string& dir, const std::string& flag) {
   std::error_code ec;
   fs::path existing = fs::absolute(dir, ec);
   if (ec || existing.string().size() >= PATH_MAX) {
-    throw UsageError(flag + ": the path is " + std::to_string(fs::path(dir).string().size()) +
-                     " characters long, more than the system takes (PATH_MAX " +
-                     std::to_string(PATH_MAX) + ")");
+    throw UsageError(
+        flag + ": the path is " + std::to_string(std::max(existing.string().size(), dir.size())) +
+        " characters long, more than the system takes (PATH_MAX " + std::to_string(PATH_MAX) + ")");
   }
   for (const fs::path& part : existing) {
     if (part.string().size() > NAME_MAX) {

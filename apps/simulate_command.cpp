@@ -205,16 +205,14 @@ int RunSimulate(const SimulateOptions& o) {
     std::cerr << "interrupted: nothing written\n";
     return kExitInterrupted;
   }
-  // Staged: the simulation's files appear whole or not at all.
-  const std::string target = o.outdir.empty() ? o.plandir : o.outdir;
-  io::StagedFolder staged(target);
-  const std::filesystem::path dir(staged.path());
   std::vector<std::string> earlier = FigureFiles(kSimulationFigures);
   for (const std::string& f : FigureFiles(kPlanFigures)) earlier.push_back(f);
   earlier.insert(earlier.begin(), {"sim.json", "sim.csv", "model.xml", "replans.csv", kReportFile});
   const std::vector<std::string> failures =
       loop ? sim::Failures(world, *loop) : sim::Failures(world, r.summary);
-  const bool complete = staged.Writing([&] {
+  const std::string target = o.outdir.empty() ? o.plandir : o.outdir;
+  const bool complete = io::WriteWhole(target, earlier, [&](const std::string& staging) {
+    const std::filesystem::path dir(staging);
     io::WriteFileAtomically((dir / "model.xml").string(), r.mjcf);
     io::WriteFileAtomically((dir / "sim.csv").string(), sim::SimulationCsv(task, r));
     if (loop)
@@ -227,9 +225,8 @@ int RunSimulate(const SimulateOptions& o) {
       executed.samples = loop->samples;
       executed.commands = loop->commands;
     }
-    WriteReport(dir.string(),
-                SimulationReport(dir.string(), world, file, executed, r, failures, options,
-                                 !o.no_plots, loop ? &loop->replans : nullptr));
+    WriteReport(staging, SimulationReport(staging, world, file, executed, r, failures, options,
+                                          !o.no_plots, loop ? &loop->replans : nullptr));
     io::WriteFileAtomically((dir / "sim.json").string(),
                             sim::SummaryJson(world, r.summary, options, failures,
                                              loop ? &*loop : nullptr, o.replanner));
@@ -239,7 +236,6 @@ int RunSimulate(const SimulateOptions& o) {
     std::cerr << "interrupted: nothing written\n";
     return kExitInterrupted;
   }
-  staged.Commit(earlier);
   const sim::SimulationSummary& s = r.summary;
   std::printf(
       "%s: platform error max %.4f m (t = %.2f s), rms %.4f m; max tension %.3f N; max tilt "

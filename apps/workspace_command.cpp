@@ -95,9 +95,6 @@ int RunWorkspace(const WorkspaceOptions& o) {
   for (Eigen::Index i = 0; i < grid.margin.size(); ++i) feasible += grid.margin.data()[i] >= 0;
   const double share = 100.0 * static_cast<double>(feasible) / static_cast<double>(points);
 
-  // Staged: the map's files appear whole or not at all.
-  io::StagedFolder staged(o.outdir);
-  const std::filesystem::path dir(staged.path());
   std::vector<std::string> earlier = FigureFiles({"workspace"});
   earlier.insert(earlier.begin(), {"workspace.csv", kReportFile});
   io::Report report;
@@ -114,15 +111,16 @@ int RunWorkspace(const WorkspaceOptions& o) {
       {"at (x, y) (m)", Number(grid.xs[bi], 3) + ", " + Number(grid.ys[bk], 3)},
       {"computed in (s)", Number(seconds, 3)}};
   report.links = {{"workspace.csv", "workspace.csv"}};
-  const bool complete = staged.Writing([&] {
+  const bool complete = io::WriteWhole(o.outdir, earlier, [&](const std::string& staging) {
+    const std::filesystem::path dir(staging);
 #ifdef MCDPR_WITH_PLOTS
     if (!o.no_plots) {
       plot::PlotWorkspace(scenario, grid, (dir / "workspace").string());
       report.figures.push_back(
-          FigureOf(dir.string(), "workspace", "Capacity margin mu of the platform over the floor"));
+          FigureOf(staging, "workspace", "Capacity margin mu of the platform over the floor"));
     }
 #endif
-    WriteReport(dir.string(), report);
+    WriteReport(staging, report);
     io::WriteFileAtomically((dir / "workspace.csv").string(), csv);
     return !Interrupted();
   });
@@ -130,7 +128,6 @@ int RunWorkspace(const WorkspaceOptions& o) {
     std::cerr << "interrupted: nothing written\n";
     return kExitInterrupted;
   }
-  staged.Commit(earlier);
   std::printf(
       "%s: workspace at z = %.3f m, %ld x %ld points, %.1f %% wrench feasible, max mu %.4f N at "
       "(%.3f, %.3f) m; %.3f s\n",

@@ -21,7 +21,7 @@ constexpr std::size_t kMaxPlanFileBytes = 64u << 20;
 // A plan file is five levels deep (nodes, a node, its bases, a base); deeper nesting is no plan,
 // and refusing it at once keeps a hostile file from holding the parse, and a Ctrl-C, for seconds.
 constexpr int kMaxPlanDepth = 16;
-// Within a plan file's printed digits of the scenario's start (m, rad).
+// Within a plan file's printed digits of the scenario's start positions (m).
 constexpr double kSameStart = 1e-6;
 
 // NaN and infinity as null (strict JSON).

@@ -3,6 +3,7 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <system_error>
 
@@ -27,7 +28,26 @@ void MoveInto(const fs::path& from, const fs::path& to) {
   }
 }
 
-}  // namespace
+// The staging folder of one run (WriteWhole).
+class StagedFolder {
+ public:
+  explicit StagedFolder(std::string dir);
+  ~StagedFolder();
+  StagedFolder(const StagedFolder&) = delete;
+  StagedFolder& operator=(const StagedFolder&) = delete;
+
+  const std::string& path() const { return staging_; }
+  // `e` as an io::FileError with the staging folder's name replaced by dir's when it is a file
+  // error, else `e` itself (called from its handler).
+  [[noreturn]] void RethrowAsFileError(const std::exception& e) const;
+  void Commit(const std::vector<std::string>& earlier);
+
+ private:
+  std::string dir_;
+  std::string staging_;
+  std::vector<std::string> made_;  // the folders above dir this object created, deepest first
+  bool committed_ = false;
+};
 
 StagedFolder::StagedFolder(std::string dir) : dir_(std::move(dir)) {
   const fs::path target = fs::absolute(dir_);
@@ -92,6 +112,20 @@ void StagedFolder::Commit(const std::vector<std::string>& earlier) {
   MoveInto(staging_, dir);
   fs::remove_all(staging_, ec);
   committed_ = true;
+}
+
+}  // namespace
+
+bool WriteWhole(const std::string& dir, const std::vector<std::string>& earlier,
+                const std::function<bool(const std::string& staging)>& write) {
+  StagedFolder staged(dir);
+  try {
+    if (!write(staged.path())) return false;
+  } catch (const std::exception& e) {
+    staged.RethrowAsFileError(e);
+  }
+  staged.Commit(earlier);
+  return true;
 }
 
 }  // namespace mcdpr::io

@@ -35,14 +35,10 @@ class Workers {
  public:
   // As many of `workers` as the system lets the process start: a thread that cannot be created
   // (an address-space or process limit) leaves the work to the others. The numbers do not depend
-  // on the count, so fewer workers change only the time.
+  // on the count, so fewer workers change only the time. They start in the body, once every
+  // member they read is made.
   explicit Workers(int workers) {
-    threads_.reserve(workers);
-    try {
-      for (int w = 0; w < workers; ++w) threads_.emplace_back([this] { Work(); });
-    } catch (const std::system_error&) {
-      // Not rethrown: the workers already started serve the runner.
-    }
+    threads_ = StartThreads(workers, [this] { Work(); });
   }
   ~Workers() {
     {
@@ -134,6 +130,17 @@ class Workers {
 };
 
 }  // namespace
+
+std::vector<std::thread> StartThreads(int count, const std::function<void()>& body) {
+  std::vector<std::thread> threads;
+  threads.reserve(std::max(0, count));
+  try {
+    for (int t = 0; t < count; ++t) threads.emplace_back(body);
+  } catch (const std::system_error&) {
+    // Not rethrown: the threads already started serve.
+  }
+  return threads;
+}
 
 int ThreadsOrCores(int threads) {
   return threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));

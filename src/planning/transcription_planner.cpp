@@ -5,7 +5,6 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
-#include <system_error>
 #include <thread>
 
 #include "mcdpr/nlp/parallel.h"
@@ -130,14 +129,8 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
       }
     }
   };
-  std::vector<std::thread> pool;
-  pool.reserve(std::min(threads, starts));
-  try {
-    for (int t = 1; t < std::min(threads, starts); ++t) pool.emplace_back(work);
-  } catch (const std::system_error&) {
-    // A thread the system refuses (a process or address-space limit): the threads started, and
-    // this one, take its starts. Each start's plan does not depend on which thread solves it.
-  }
+  // Each start's plan does not depend on which thread solves it, nor on how many threads start.
+  std::vector<std::thread> pool = nlp::StartThreads(std::min(threads, starts) - 1, work);
   work();
   for (std::thread& t : pool) t.join();
   for (const std::exception_ptr& e : errors) {

@@ -187,15 +187,12 @@ bool WritePlanFiles(const std::string& outdir, const MotionPlan& motion,
 
 bool WritePlanFolder(const std::string& outdir, const MotionPlan& motion,
                      const std::string& scenario_text, const PlanFolderOptions& options) {
-  io::StagedFolder staged(outdir);
-  const bool written =
-      staged.Writing([&] { return WritePlanFiles(staged.path(), motion, scenario_text, options); });
-  if (!written) return false;
-  // The commit point: stopped until here, the run leaves nothing.
-  if (options.keep_going && !options.keep_going()) return false;
-  // An earlier run's plan and the simulation of the plan it held, which no longer matches.
-  staged.Commit(PlanFolderFiles());
-  return true;
+  // An earlier run's plan goes, and the simulation of the plan it held, which no longer matches.
+  return io::WriteWhole(outdir, PlanFolderFiles(), [&](const std::string& staging) {
+    // Stopped while plan.json was written, too, the run leaves nothing.
+    return WritePlanFiles(staging, motion, scenario_text, options) &&
+           !(options.keep_going && !options.keep_going());
+  });
 }
 
 }  // namespace mcdpr::report

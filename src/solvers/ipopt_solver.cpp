@@ -399,8 +399,13 @@ std::string ValidateIpoptOptions(const SolverOptions& options) {
   if (const std::string bad = options.Validate(); !bad.empty()) return bad;
   SolverOptions quiet = options;
   quiet.print_level = 0;
-  std::unique_lock<std::mutex> mumps_turn;
-  if (!UsesLdl(options)) mumps_turn = std::unique_lock(MumpsTurn());
+  if (options.extra.empty()) {
+    // mcdpr's own options alone: IPOPT takes them, and nothing needs a probe solve.
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    return Configure(*app, quiet);
+  }
+  // The probe solves with MUMPS whatever the options: its turn before the application.
+  const std::lock_guard mumps_turn(MumpsTurn());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   if (const std::string bad = Configure(*app, quiet); !bad.empty()) return bad;
   // The probe's own linear solver is IPOPT's: LDL serves the planner's systems only.

@@ -2,6 +2,10 @@
 // A Problem's blocks evaluated on several threads (Problem::set_block_runner).
 #pragma once
 
+#include <functional>
+#include <thread>
+#include <vector>
+
 #include "mcdpr/nlp/problem.h"
 
 namespace mcdpr::nlp {
@@ -21,5 +25,10 @@ BlockRunner ThreadedBlockRunner(int threads);
 // `threads` when it is positive, else the cores available (at least 1): what a `threads` option
 // of 0 means.
 int ThreadsOrCores(int threads);
+
+// Up to `count` threads running `body`: as many as the system lets the process start. A thread it
+// refuses (an address-space or process limit) is not an error: the work goes to the threads that
+// started, and to the caller's.
+std::vector<std::thread> StartThreads(int count, const std::function<void()>& body);
 
 }  // namespace mcdpr::nlp

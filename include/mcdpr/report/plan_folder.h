@@ -68,7 +68,7 @@ std::vector<std::string> PlanFolderFiles();
 // Writes trajectory.csv, wheels.csv, cables.csv, scenario.yaml (scenario_text, the scenario the
 // plan was made from, so that the folder is all `mcdpr simulate` needs), the figures, report.html
 // and, last, plan.json into dir (created). Returns false, before plan.json, once keep_going is
-// false. For a folder that a caller stages (io::StagedFolder), as `compare` does.
+// false. For a folder that a caller stages (io::WriteWhole), as `compare` does.
 bool WritePlanFiles(const std::string& dir, const MotionPlan& motion,
                     const std::string& scenario_text, const PlanFolderOptions& options = {});
 
