@@ -81,6 +81,7 @@ add_library(mcdpr_core
   src/wrench/workspace_map.cpp
   src/wrench/traction.cpp
   src/model/resample.cpp
+  src/model/random_task.cpp
   src/nlp/problem.cpp
   src/nlp/parallel.cpp
   src/nlp/solver.cpp

@@ -198,6 +198,8 @@ void PrintPlanSummary(const MotionPlan& motion, const std::string& label) {
   for (const Violation& v : plan.motion_violations) {
     std::cerr << prefix << "between nodes: " << v.message << "\n";
   }
+  if (!plan.repair_note.empty())
+    std::cerr << prefix << "repairs stopped: " << plan.repair_note << "\n";
   for (const Violation& v : plan.warnings) std::cerr << prefix << "warning: " << v.message << "\n";
   for (const std::string& why : plan.solver.hand_overs)
     std::cerr << prefix << "note: a solve left LDL for MUMPS: " << why << "\n";

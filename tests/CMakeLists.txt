@@ -135,3 +135,11 @@ if(MCDPR_BUILD_SIMULATION)
   target_compile_options(test_replanner PRIVATE ${MCDPR_WARNINGS})
   add_test(NAME Replanner.suite COMMAND test_replanner)
 endif()
+
+# The random-task suite's tests plan tasks for up to a minute each: labelled `suite`, so that a
+# quick run leaves them out (ctest -LE suite).
+add_executable(test_random_tasks test_random_tasks.cpp)
+target_link_libraries(test_random_tasks PRIVATE mcdpr_test_support GTest::gtest GTest::gtest_main
+                      mcdpr::core mcdpr::io mcdpr::ipopt)
+target_compile_options(test_random_tasks PRIVATE ${MCDPR_WARNINGS})
+gtest_discover_tests(test_random_tasks DISCOVERY_TIMEOUT 60 PROPERTIES LABELS suite)

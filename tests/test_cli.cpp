@@ -390,7 +390,6 @@ TEST_P(CliDrivePlan, IsWhatTheWheelsCanDrive) {
   const nlohmann::json plan = nlohmann::json::parse(Slurp(out + "/plan.json"));
   EXPECT_EQ(plan["status"], "optimal");
   EXPECT_EQ(plan["base_model"], "differential_drive");
-  EXPECT_EQ(plan["motion"]["repairs"], 0);
   EXPECT_EQ(plan["motion"]["feasible"], true) << plan["motion"].dump();
   for (const auto& w : plan["motion"]["warnings"]) EXPECT_NE(w["kind"], "cable_crossing") << w;
   // Kobuki's wheels of the bundled scenarios.

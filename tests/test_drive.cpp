@@ -170,9 +170,12 @@ struct DriveBlocksCase {
   // A replan's NLP (replanner.h): given start and end motions, a start time, a shorter first
   // interval, the tracking cost.
   bool replan = false;
+  // With check points added by the repairs (motion_planning.h), one of them in the first interval.
+  bool checks = false;
 };
 void PrintTo(const DriveBlocksCase& c, std::ostream* os) {
-  *os << c.file << (c.crossing ? " with crossing obstacles" : "") << (c.replan ? ", a replan" : "");
+  *os << c.file << (c.crossing ? " with crossing obstacles" : "") << (c.replan ? ", a replan" : "")
+      << (c.checks ? ", with check points" : "");
 }
 
 // A motion state off rest: every rate and the platform's acceleration nonzero.
@@ -206,7 +209,9 @@ TEST_P(EveryDriveBlock, DerivativesMatchFiniteDifferencesAndPattern) {
       for (const Eigen::VectorXd& g : guess) spec.reference.push_back(g.array() + 0.1);
       spec.weight_tracking = 10;
     }
+    if (GetParam().checks) spec.tightening.check_times = {0.3 * s.task.dt, 2.71 * s.task.dt};
     const auto problem = BuildDriveTranscription(s, model, spec, &layout);
+    if (GetParam().checks) EXPECT_EQ(layout.checks.size(), 2u);
     std::vector<double> x(problem->initial_point().begin(), problem->initial_point().end());
     FillDriveInitialPoint(s, model, layout, guess, {}, x);
     std::mt19937 rng(5);
@@ -235,14 +240,20 @@ TEST_P(EveryDriveBlock, DerivativesMatchFiniteDifferencesAndPattern) {
 INSTANTIATE_TEST_SUITE_P(Scenarios, EveryDriveBlock,
                          ::testing::Values(DriveBlocksCase{"mopick_scenario1.yaml", true},
                                            DriveBlocksCase{"mopick_scenario2.yaml", false},
-                                           DriveBlocksCase{"mopick_scenario2.yaml", false, true}));
+                                           DriveBlocksCase{"mopick_scenario2.yaml", false, true},
+                                           DriveBlocksCase{"mopick_scenario1.yaml", false, false,
+                                                           true}));
 
 // No row couples more than one interval: the sparsity stays local (no global spline solve).
 TEST(DriveTranscription, EveryRowTouchesOneIntervalAtMost) {
   const Scenario s = Resampled(LoadExample("mopick_scenario1.yaml"), 9);
   const WrenchModel model = WrenchModelOf(s);
   DriveLayout l;
-  const auto problem = BuildDriveTranscription(s, model, TaskSpec(s), &l);
+  TranscriptionSpec spec = TaskSpec(s);
+  // Check points too: each belongs to its interval alone.
+  spec.tightening.check_times = {0.2 * s.task.dt, 3.9 * s.task.dt, 4.1 * s.task.dt};
+  const auto problem = BuildDriveTranscription(s, model, spec, &l);
+  ASSERT_EQ(l.checks.size(), 3u);
   // The nodes a variable belongs to (interior points: their interval's two ends).
   std::vector<std::pair<int, int>> span(problem->num_variables(), {-1, -1});
   for (int i = 0; i < l.num_nodes; ++i) {

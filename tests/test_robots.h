@@ -6,24 +6,12 @@
 #include <random>
 
 #include "mcdpr/model/configuration.h"
+#include "mcdpr/model/random_task.h"
 #include "mcdpr/model/scenario.h"
 
 namespace mcdpr::testing {
 
-inline BaseSpec MoPickBase(const std::string& name, const Eigen::Vector2d& start) {
-  BaseSpec b;
-  b.name = name;
-  b.start = start;
-  b.exit_height = 1.2;
-  b.radius = 0.25;
-  b.mass = 9.0;
-  b.cog = {0.0, 0.0, 0.35};
-  b.footprint = {{0.15, -0.15}, {0.15, 0.15}, {-0.15, 0.15}, {-0.15, -0.15}};
-  b.wheel_radius = 0.035;
-  b.wheel_separation = 0.23;
-  b.max_wheel_speed = 20.0;
-  return b;
-}
+using mcdpr::MoPickBase;
 
 // m bases on a circle of the given radius around `center`, platform mass 1 kg, 0..15 N cables.
 inline Robot RingRobot(int m, const Eigen::Vector2d& center = {0, 0}, double radius = 1.0) {

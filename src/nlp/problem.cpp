@@ -283,4 +283,11 @@ const Component& Problem::ConstraintOfRow(int row, int* local_row) const {
   return *constraints_[c];
 }
 
+ProblemShape Problem::Shape() const {
+  ProblemShape shape;
+  for (const VariableSet& set : sets_) shape.variable_sets.emplace_back(set.name(), set.size());
+  for (const auto& c : constraints_) shape.constraint_blocks.emplace_back(c->name(), c->rows());
+  return shape;
+}
+
 }  // namespace mcdpr::nlp

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "mcdpr/nlp/solver.h"
 
+#include <numeric>
+
 namespace mcdpr {
 
 std::string SolverOptions::Validate() const {
@@ -9,6 +11,7 @@ std::string SolverOptions::Validate() const {
   if (max_iterations < 0) return "max_iterations must be >= 0";
   if (!(time_limit_s >= 0)) return "time limit must be >= 0";
   if (print_level < 0 || print_level > 12) return "print level must be in 0..12";
+  if (!(warm_start_push > 0 && warm_start_push < 0.5)) return "warm start push must be in (0, 0.5)";
   return "";
 }
 
@@ -34,6 +37,49 @@ std::string ToString(SolverStatus status) {
       return "failed";
   }
   return "failed";
+}
+
+Multipliers ExtendedTo(const Multipliers& m, const nlp::Problem& problem,
+                       const std::function<bool(const std::string& part)>& may_grow) {
+  const nlp::ProblemShape to = problem.Shape();
+  const auto fits = [&](const auto& from, const auto& into) {
+    if (from.size() != into.size()) return false;
+    for (std::size_t k = 0; k < from.size(); ++k) {
+      const auto& [name, size] = from[k];
+      if (name != into[k].first || size > into[k].second) return false;
+      if (size < into[k].second && !may_grow(name)) return false;
+    }
+    return true;
+  };
+  if (m.empty() || !fits(m.shape.variable_sets, to.variable_sets) ||
+      !fits(m.shape.constraint_blocks, to.constraint_blocks) ||
+      !m.Fit(std::accumulate(m.shape.variable_sets.begin(), m.shape.variable_sets.end(), 0,
+                             [](int a, const auto& b) { return a + b.second; }),
+             std::accumulate(m.shape.constraint_blocks.begin(), m.shape.constraint_blocks.end(), 0,
+                             [](int a, const auto& b) { return a + b.second; })))
+    return {};
+  // Each part's old entries, then the added ones from `fill` (zero without it).
+  const auto extend = [](const std::vector<double>& from, const auto& old_parts,
+                         const auto& new_parts, std::span<const double> fill = {}) {
+    std::vector<double> out;
+    std::size_t at = 0;
+    for (std::size_t k = 0; k < old_parts.size(); ++k) {
+      const int old_size = old_parts[k].second;
+      out.insert(out.end(), from.begin() + at, from.begin() + at + old_size);
+      for (int a = old_size; a < new_parts[k].second; ++a)
+        out.push_back(fill.empty() ? 0.0 : fill[out.size()]);
+      at += old_size;
+    }
+    return out;
+  };
+  Multipliers out;
+  out.lower = extend(m.lower, m.shape.variable_sets, to.variable_sets);
+  out.upper = extend(m.upper, m.shape.variable_sets, to.variable_sets);
+  out.constraints = extend(m.constraints, m.shape.constraint_blocks, to.constraint_blocks);
+  if (static_cast<int>(m.x.size()) == static_cast<int>(m.lower.size()))
+    out.x = extend(m.x, m.shape.variable_sets, to.variable_sets, problem.initial_point());
+  out.shape = to;
+  return out;
 }
 
 }  // namespace mcdpr

@@ -131,26 +131,41 @@ struct BasePathElement {
   static constexpr int kVars = 14;
   DriveLayout layout;
   std::vector<drive::WheelGeometry> geometry;  // per base
+  // The uniform targets (every interval's interior points, then its end node) come first, base
+  // by base; then each base's check points.
   int targets() const { return layout.interior + 1; }
-  int num_elements() const { return layout.num_bases * (layout.num_nodes - 1) * targets(); }
+  int num_uniform() const { return layout.num_bases * (layout.num_nodes - 1) * targets(); }
+  int num_checks() const { return static_cast<int>(layout.checks.size()); }
+  int num_elements() const { return num_uniform() + layout.num_bases * num_checks(); }
   int rows_per_element() const { return 3; }
-  int Base(int e) const { return e / ((layout.num_nodes - 1) * targets()); }
-  int Interval(int e) const { return (e / targets()) % (layout.num_nodes - 1); }
-  int Target(int e) const { return e % targets(); }  // interior index, or `interior`: the node
+  int Base(int e) const {
+    return e < num_uniform() ? e / ((layout.num_nodes - 1) * targets())
+                             : (e - num_uniform()) / num_checks();
+  }
+  int Interval(int e) const {
+    return e < num_uniform() ? (e / targets()) % (layout.num_nodes - 1)
+                             : layout.checks[(e - num_uniform()) % num_checks()].interval;
+  }
+  // The target point, or -1 for the interval's end node.
+  int TargetPoint(int e) const {
+    if (e >= num_uniform()) return layout.num_uniform_points() + (e - num_uniform()) % num_checks();
+    const int m = e % targets();
+    return m == layout.interior ? -1 : layout.InteriorPoint(Interval(e), m);
+  }
   double Fraction(int e) const {
-    return Target(e) == layout.interior ? 1.0 : layout.Fraction(Target(e));
+    const int q = TargetPoint(e);
+    return q < 0 ? 1.0 : layout.FractionOf(q);
   }
   void Variables(int e, int* index) const {
-    const int j = Base(e), k = Interval(e);
+    const int j = Base(e), k = Interval(e), q = TargetPoint(e);
     for (int c = 0; c < 3; ++c) index[c] = layout.Pose(k, j, c);
     for (int w = 0; w < 4; ++w) {
       index[3 + w] = layout.WheelVar(k, j, DriveLayout::Wheel(w));
       index[7 + w] = layout.WheelVar(k + 1, j, DriveLayout::Wheel(w));
     }
-    if (Target(e) == layout.interior) {
+    if (q < 0) {
       for (int c = 0; c < 3; ++c) index[11 + c] = layout.Pose(k + 1, j, c);
     } else {
-      const int q = layout.InteriorPoint(k, Target(e));
       for (int a = 0; a < 2; ++a) index[11 + a] = layout.BaseVar(q, j, a);
       index[13] = layout.HeadingVar(q, j);
     }
@@ -186,9 +201,8 @@ struct BasePathElement {
   }
   std::string Label(int e, int r) const {
     const char* what[3] = {"x", "y", "heading"};
-    const std::string at = Target(e) == layout.interior
-                               ? "step " + std::to_string(Interval(e) + 2)
-                               : layout.PointName(layout.InteriorPoint(Interval(e), Target(e)));
+    const int q = TargetPoint(e);
+    const std::string at = q < 0 ? "step " + std::to_string(Interval(e) + 2) : layout.PointName(q);
     return at + ": base " + std::to_string(Base(e) + 1) + " " + what[r] + " driven by its wheels";
   }
 };

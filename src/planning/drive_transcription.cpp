@@ -22,6 +22,28 @@ int NodeOfPoint(const DriveLayout& l, int q) {
   return l.IntervalOf(q) + (l.FractionOf(q) > 0.5 ? 1 : 0);
 }
 
+// The check points at the given task times: each inside an interval, apart from the nodes and
+// the uniform interior points and from each other, in time order.
+std::vector<DriveLayout::CheckPoint> CheckPointsAt(const DriveLayout& l,
+                                                   const std::vector<double>& times) {
+  std::vector<double> sorted = times;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<DriveLayout::CheckPoint> out;
+  constexpr double kApart = 1e-6;  // fraction of an interval: closer points are the same point
+  for (const double t : sorted) {
+    MCDPR_THROW_UNLESS(std::isfinite(t), t);
+    int k = 0;
+    while (k + 2 < l.num_nodes && t >= l.NodeTime(k + 1)) ++k;
+    const double f = (t - l.NodeTime(k)) / l.Length(k);
+    if (f <= kApart || f >= 1 - kApart) continue;
+    bool taken = false;
+    for (int m = 0; m < l.interior; ++m) taken = taken || std::abs(f - l.Fraction(m)) < kApart;
+    if (!out.empty() && out.back().interval == k) taken = taken || f - out.back().fraction < kApart;
+    if (!taken) out.push_back({k, f});
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string DriveLayout::PointName(int q) const {
@@ -29,6 +51,14 @@ std::string DriveLayout::PointName(int q) const {
   const int k = IntervalOf(q);
   return "t = " + detail::FormatNumber(PointTime(q), 4) + " s (steps " + std::to_string(k + 1) +
          "-" + std::to_string(k + 2) + ")";
+}
+
+bool GrowsWithCheckPoints(const std::string& part) {
+  for (const char* fixed :
+       {"platform", "platform_c2", "platform_end_acceleration", "platform_speed", "wheel_bounds"}) {
+    if (part == fixed) return false;
+  }
+  return part.rfind("base ", 0) != 0;  // the base sets are per node
 }
 
 drive::WheelGeometry WheelGeometryOf(const BaseSpec& base) {
@@ -58,6 +88,7 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   l.start_time = spec.start_time;
   MCDPR_THROW_UNLESS(spec.first_dt >= 0 && std::isfinite(spec.first_dt), spec.first_dt);
   l.first_dt = spec.first_dt;
+  l.checks = CheckPointsAt(l, tight.check_times);
   l.platform = problem->AddVariables("platform", n * DriveLayout::kPlatformPerNode);
   for (const BaseSpec& b : s.robot.bases)
     l.base_sets.push_back(problem->AddVariables("base " + b.name, n * DriveLayout::kBasePerNode));
@@ -73,7 +104,6 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   auto position_bounds = [&](int q, int c, int v) {
     const int j = Config::BaseOfComponent(c);
     const int axis = j < 0 ? c : c - Config::Base(j);
-    // Bases keep kFloorMargin inside the floor at every point (their paths bulge between them).
     const double inside = j >= 0 ? kFloorMargin : 0.0;
     double low = (axis < 2 ? env.floor_min[axis] : s.planner.platform_z_min) + inside;
     double high = (axis < 2 ? env.floor_max[axis] : s.planner.platform_z_max) - inside;
@@ -170,7 +200,7 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
     }
   }
   problem->AddConstraint(Block("platform_speed", std::move(speed)));
-  if (l.interior > 0)
+  if (l.num_points() > n - 1)
     problem->AddConstraint(Block("platform_interior", detail::PlatformInteriorElement{l}));
 
   detail::BasePathElement path{l, {}};

@@ -18,6 +18,7 @@ namespace mcdpr {
 namespace {
 
 constexpr double kKeyPoseTolerance = 1e-4;
+constexpr double kDriveRepairPush = 1e-6;
 
 PlanStatus StatusOf(SolverStatus solver, bool constraints_hold) {
   if (constraints_hold)
@@ -196,7 +197,20 @@ Plan TranscriptionPlanner::SolveStart(const Scenario& s, const WrenchModel& mode
   // against 194, 1.7 s against 3.7 s; docs/benchmarks.md). The paper's NLP is the other way round.
   if (!solve_options.hessian)
     solve_options.hessian = drive ? Hessian::kLimitedMemory : Hessian::kExact;
-  if (options.warm_start) solve_options.warm_multipliers = options.warm_start_multipliers;
+  // A repair's NLP is its plan's with points added at the ends of its sets and blocks: it starts
+  // from the plan's whole point (capacities and margins included) and multipliers.
+  if (options.warm_start) {
+    solve_options.warm_multipliers =
+        drive ? ExtendedTo(options.warm_start_multipliers, *problem, GrowsWithCheckPoints)
+              : ExtendedTo(options.warm_start_multipliers, *problem,
+                           [](const std::string&) { return false; });
+    const std::vector<double>& x = solve_options.warm_multipliers.x;
+    if (!x.empty()) std::copy(x.begin(), x.end(), problem->initial_point().begin());
+    // The drive NLP's repair starts from its plan's solution with a few points added: pushed
+    // 1e-2 into its bounds it starts 0.25 off its constraints and takes as long as the first
+    // solve; 1e-6 keeps it within the added points' violation (docs/benchmarks.md).
+    if (drive) solve_options.warm_start_push = kDriveRepairPush;
+  }
   solve_options.on_iteration = [&options, report_iterations](const IterationInfo& it) {
     const bool go_on = !report_iterations || !options.on_iteration || options.on_iteration(it);
     return go_on && !options.stopped();
@@ -211,6 +225,7 @@ Plan TranscriptionPlanner::SolveStart(const Scenario& s, const WrenchModel& mode
   Plan plan = MakePlan(s, model, nodes);
   if (drive && !result.x.empty()) plan.drive = DriveRatesOf(drive_layout, result.x.data());
   plan.multipliers = result.multipliers;
+  plan.multipliers.x = result.x;
   plan.planner = name();
   plan.initial_guess = guess.method;
   plan.solver = {result.solver,  result.iterations,    result.wall_time_s,

@@ -127,7 +127,7 @@ class ProblemAdapter : public Ipopt::TNLP {
     if (x != nullptr) result_.x.assign(x, x + n);
     if (x != nullptr && z_l != nullptr && z_u != nullptr && lambda != nullptr) {
       result_.multipliers = {std::vector<double>(z_l, z_l + n), std::vector<double>(z_u, z_u + n),
-                             std::vector<double>(lambda, lambda + m)};
+                             std::vector<double>(lambda, lambda + m), problem_.Shape()};
     }
     result_.objective = obj_value;
   }
@@ -252,12 +252,6 @@ std::mutex& MumpsTurn() {
   return turn;
 }
 
-// How far IPOPT pushes a warm start into the interior of its bounds, relative and absolute.
-// Measured on the paper formulation's motion repairs (docs/benchmarks.md): 1e-2 keeps the repairs
-// of scenario 1 at 6 and its final solve at 13 iterations (16 without the multipliers); 1e-3 and
-// below let a repair end elsewhere, and scenario 1 then needs all 12 and stays infeasible.
-constexpr double kWarmPush = 1e-2;
-
 // Applies the options; returns what IPOPT rejected, or "" when all were taken. `warm_start`:
 // the solve starts from options.warm_multipliers.
 std::string Configure(Ipopt::IpoptApplication& app, const SolverOptions& options,
@@ -295,11 +289,12 @@ std::string Configure(Ipopt::IpoptApplication& app, const SolverOptions& options
     // The primal point and the multipliers of a nearby solve: start from both instead of
     // estimating the multipliers afresh.
     o.SetStringValue("warm_start_init_point", "yes");
-    o.SetNumericValue("warm_start_bound_push", kWarmPush);
-    o.SetNumericValue("warm_start_bound_frac", kWarmPush);
-    o.SetNumericValue("warm_start_slack_bound_push", kWarmPush);
-    o.SetNumericValue("warm_start_slack_bound_frac", kWarmPush);
-    o.SetNumericValue("warm_start_mult_bound_push", kWarmPush);
+    const double push = options.warm_start_push;
+    o.SetNumericValue("warm_start_bound_push", push);
+    o.SetNumericValue("warm_start_bound_frac", push);
+    o.SetNumericValue("warm_start_slack_bound_push", push);
+    o.SetNumericValue("warm_start_slack_bound_frac", push);
+    o.SetNumericValue("warm_start_mult_bound_push", push);
   }
   for (const auto& [key, value] : options.extra) {
     // The value is read as the type IPOPT registered for the option, so that "60" is a number

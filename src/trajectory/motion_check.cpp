@@ -43,7 +43,7 @@ std::vector<Violation> Grouped(const std::vector<Violation>& all) {
   std::map<std::string, Group> groups;
   std::vector<std::string> order;
   for (const Violation& v : all) {
-    const std::string key = ToString(v.kind) + "|" + Shape(v.message);
+    const std::string key = ConstraintKey(v);
     auto it = groups.find(key);
     if (it == groups.end()) {
       groups.emplace(key, Group{v, v.time, v.time});
@@ -66,6 +66,10 @@ std::vector<Violation> Grouped(const std::vector<Violation>& all) {
 }
 
 }  // namespace
+
+std::string ConstraintKey(const Violation& v) {
+  return ToString(v.kind) + "|" + std::to_string(v.component) + "|" + Shape(v.message);
+}
 
 MotionCheck CheckMotion(const Scenario& s, const WrenchModel& model,
                         const std::vector<MotionSample>& samples,

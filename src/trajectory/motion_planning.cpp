@@ -2,6 +2,9 @@
 #include "mcdpr/trajectory/motion_planning.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
 #include <optional>
 
 #include "mcdpr/model/resample.h"
@@ -34,7 +37,64 @@ Tightening EndRamp(const Scenario& task) {
   return t;
 }
 
+// The constraints a point of the differential-drive NLP holds: every pose constraint.
+bool HeldAtAPoint(ViolationKind kind) {
+  switch (kind) {
+    case ViolationKind::kFloor:
+    case ViolationKind::kPlatformZ:
+    case ViolationKind::kCableLength:
+    case ViolationKind::kBaseDistance:
+    case ViolationKind::kClearance:
+    case ViolationKind::kTipping:
+    case ViolationKind::kCapacityMargin:
+    case ViolationKind::kTension:
+      return true;
+    default:
+      return false;
+  }
+}
+
 }  // namespace
+
+int AddCheckTimes(const Scenario& task, const std::vector<Violation>& sample_violations,
+                  Tightening& t) {
+  // Each constraint's violating samples, and the worst of them in each interval.
+  std::map<std::string, std::map<double, double>> amounts;  // key -> time -> amount
+  std::map<std::pair<int, std::string>, const Violation*> worst;
+  for (const Violation& v : sample_violations) {
+    if (v.time <= 0 || !HeldAtAPoint(v.kind)) continue;
+    const std::string key = ConstraintKey(v);
+    amounts[key][v.time] = v.amount;
+    const int k = static_cast<int>(v.time / task.task.dt);
+    const Violation*& w = worst[{k, key}];
+    if (!w || v.amount > w->amount) w = &v;
+  }
+  int added = 0;
+  for (const auto& [where, v] : worst) {
+    // Where the violation peaks between the samples: the vertex of the parabola through the
+    // worst sample and its two neighbours, when they break the constraint too. Held there, the
+    // constraint holds at the samples around it to third order in their spacing.
+    double time = v->time;
+    const std::map<double, double>& line = amounts[where.second];
+    const auto at = line.find(v->time);
+    if (at != line.begin() && std::next(at) != line.end()) {
+      const auto before = std::prev(at), after = std::next(at);
+      const double h = at->first - before->first;
+      const double curvature = before->second - 2 * at->second + after->second;
+      if (std::abs(after->first - at->first - h) < 1e-9 && curvature < 0) {
+        const double shift = 0.5 * h * (before->second - after->second) / curvature;
+        time += std::clamp(shift, -h, h);
+      }
+    }
+    const bool known = std::any_of(t.check_times.begin(), t.check_times.end(),
+                                   [&](double c) { return std::abs(c - time) < 1e-9; });
+    if (known) continue;
+    t.check_times.push_back(time);
+    ++added;
+  }
+  std::sort(t.check_times.begin(), t.check_times.end());
+  return added;
+}
 
 bool TightenAround(const Scenario& task, const std::vector<Violation>& sample_violations,
                    Tightening& t) {
@@ -116,6 +176,7 @@ MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
   for (int refinement = 0;; ++refinement) {
     std::optional<MotionPlan> best;  // the last motion whose nodes were planned
     PlanStatus first_status = PlanStatus::kFailed;
+    std::string note;  // why the repairs stopped, when the motion still breaks a constraint
     for (int repair = 0;; ++repair) {
       Plan plan = planner.Solve(task, opts);
       // The later solves are warm starts of the first: its starts stay on the record.
@@ -123,6 +184,7 @@ MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
       if (first_starts.empty()) first_starts = plan.starts;
       plan.refinements = refinement;
       plan.repairs = repair;
+      plan.check_times = opts.tightening.check_times;
       // Stopped: the caller discards the run, so no motion is profiled.
       if (opts.stopped()) return MotionPlan{task, std::move(plan), {}, {}, {}, {}};
       // A repair must meet its tightened bounds and be no worse a verdict than the first plan
@@ -131,21 +193,41 @@ MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
       const bool accepted =
           Planned(plan.status) && (repair == 0 || plan.status == PlanStatus::kOptimal ||
                                    first_status == PlanStatus::kFeasible);
+      const PlanStatus status = plan.status;
       MotionPlan out = ProfilePlan(task, std::move(plan), sample_rate, opts.keep_going);
       if (opts.stopped()) return out;
       if (!accepted) {
-        if (best) break;
-        return out;
+        if (!best) return out;
+        note = "repair " + std::to_string(repair) + " ended " + ToString(status) +
+               ": the motion before it is kept";
+        break;
       }
       const bool done = out.plan.motion_violations.empty();
       best = std::move(out);
-      if (done || repair == max_repairs ||
-          !TightenAround(task, best->sample_violations, opts.tightening))
+      if (done) break;
+      if (repair == max_repairs) {
+        note = "the repairs reached their limit of " + std::to_string(max_repairs) + " (--repairs)";
         break;
+      }
+      // The differential-drive NLP holds the pose constraints at the points where the motion
+      // broke them; the paper's, whose motion is fitted afterwards, tightens its nodes' bounds.
+      const bool more = planner.PlansTheMotion()
+                            ? AddCheckTimes(task, best->sample_violations, opts.tightening) > 0
+                            : TightenAround(task, best->sample_violations, opts.tightening);
+      if (!more) {
+        note = "no repair holds what remains (" +
+               ToString(best->plan.motion_violations.front().kind) +
+               (planner.PlansTheMotion() ? "): it is broken where the NLP already holds it"
+                                         : "): no bound of the nodes tightens it");
+        break;
+      }
       opts.warm_start = best->plan.nodes;
       opts.warm_start_drive = best->plan.drive;
+      // Added points extend the NLP's sets and blocks at their ends (planner.h): the multipliers
+      // of the points it had still fit.
       opts.warm_start_multipliers = best->plan.multipliers;
     }
+    if (!best->plan.motion_violations.empty()) best->plan.repair_note = note;
     if (best->plan.motion_violations.empty() || refinement == max_refinements) return *best;
     // Twice as fine, warm-started from the motion at the new node times.
     const Plan& coarse = best->plan;
@@ -169,7 +251,10 @@ MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
     }
     opts.warm_start = start;
     opts.warm_start_multipliers = {};  // another NLP: N has doubled
-    opts.tightening = {};
+    // The added points keep their times; the tightened bounds were the coarse nodes'.
+    Tightening finer;
+    finer.check_times = opts.tightening.check_times;
+    opts.tightening = finer;
   }
 }
 

@@ -14,6 +14,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mcdpr/nlp/component.h"
@@ -46,6 +47,13 @@ class VariableSet {
 // threads). Each block writes its own part of the output, and the parts are summed afterwards in
 // a fixed order, so the threads change no result.
 using BlockRunner = std::function<void(int count, const std::function<void(int)>& body)>;
+
+// The names and sizes of a problem's variable sets and constraint blocks, in order: what the
+// entries of a vector over its variables or its constraints belong to.
+struct ProblemShape {
+  std::vector<std::pair<std::string, int>> variable_sets, constraint_blocks;
+  bool empty() const { return variable_sets.empty(); }
+};
 
 class Problem {
  public:
@@ -97,6 +105,8 @@ class Problem {
   // (empty, the default: one after the other on the calling thread). The runner must outlive
   // the evaluations.
   void set_block_runner(BlockRunner runner) { runner_ = std::move(runner); }
+
+  ProblemShape Shape() const;
 
   // The constraint block holding global row `row`, and the row inside it.
   const Component& ConstraintOfRow(int row, int* local_row) const;

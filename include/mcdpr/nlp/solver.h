@@ -38,6 +38,8 @@ std::string ToString(Hessian hessian);  // "exact", "limited-memory"
 // of the constraints (num_constraints()).
 struct Multipliers {
   std::vector<double> lower, upper, constraints;
+  nlp::ProblemShape shape;  // of the problem solved
+  std::vector<double> x;    // the point they belong to (empty: not kept)
   bool empty() const { return lower.empty(); }
   // Whether they fit a problem of these sizes.
   bool Fit(int variables, int constraints_count) const {
@@ -46,6 +48,14 @@ struct Multipliers {
            static_cast<int>(constraints.size()) == constraints_count;
   }
 };
+
+// The multipliers laid onto `problem` when its variable sets and constraint blocks are those of
+// m.shape, in the same order and of the same sizes, except the parts `may_grow` names, which may
+// be longer (an NLP refined with points added at the end of those parts): the added multipliers
+// get zero, and the added entries of x (when m has one) the problem's initial point. Empty when
+// the shapes differ otherwise.
+Multipliers ExtendedTo(const Multipliers& m, const nlp::Problem& problem,
+                       const std::function<bool(const std::string& part)>& may_grow);
 
 // What a solver keeps from one solve for later solves of problems of the same sparsity (with
 // IPOPT and LDL: the ordering and symbolic factorization of the KKT systems of the last few
@@ -78,6 +88,12 @@ struct SolverOptions {
   // starts from them and the problem's initial point instead of estimating them. Ignored when
   // they do not fit the problem.
   Multipliers warm_multipliers;
+  // How far IPOPT pushes such a warm start into the interior of its bounds, relative and
+  // absolute (its warm_start_*_push and _frac options). Measured on the paper formulation's
+  // motion repairs (docs/benchmarks.md): 1e-2 keeps the repairs of scenario 1 at 6 and its final
+  // solve at 13 iterations (16 without the multipliers); 1e-3 and below let a repair end
+  // elsewhere, and scenario 1 then needs all 12 and stays infeasible.
+  double warm_start_push = 1e-2;
   // Null: each solve analyses its problem afresh.
   std::shared_ptr<SolverMemory> memory;
 

@@ -40,16 +40,17 @@
 
 namespace mcdpr {
 
-// Interior points per interval, at fractions 1/(K+1) .. K/(K+1): docs/formulation.md says why
-// this many, with the margins below, keep the dense check at 100 Hz clean.
+// Interior points per interval, at fractions 1/(K+1) .. K/(K+1): the sagitta bound of the
+// clearances is taken over their spacing (docs/formulation.md); what breaks between the points
+// elsewhere, the repairs hold at added check points (DriveLayout::checks).
 inline constexpr int kDriveInteriorPoints = 1;
-// How far inside its bounds every point keeps each cable's length, m: the largest overshoot
-// between the points on the bundled scenarios and the stress tasks is below 1 mm
-// (docs/formulation.md); the dense check of the motion stays the judge.
+// How far inside their bounds the points keep each cable's length and each base on the floor, m:
+// not a guarantee (the repairs give that), a head start. Without them the bundled scenarios'
+// first solves break the cable length by 2.6 mm between the points and need two repairs, and
+// the plans move to other optima that take longer (scenario 1: 2.9 s against 1.8 s; scenario 2:
+// 368 iterations against 237) and, with the crossing cart, drive a base at full speed where
+// MuJoCo leaves it 73 mm off its path (docs/formulation.md).
 inline constexpr double kCableLengthMargin = 2e-3;
-// How far inside the floor every point keeps each base, m: a base's path bulges past the chord
-// between two points; the largest overshoot measured without it was 0.3 mm (six bases along the
-// floor's edges, docs/formulation.md).
 inline constexpr double kFloorMargin = 2e-3;
 // Weight of the wheel-acceleration effort, per (rad/s^2)^2 s (TranscriptionSpec's default).
 inline constexpr double kWheelEffortWeight = 1e-4;
@@ -74,14 +75,30 @@ struct DriveLayout {
   int Pose(int i, int j, int c) const { return base_sets[j] + i * kBasePerNode + c; }  // x y theta
   int WheelVar(int i, int j, Wheel w) const { return base_sets[j] + i * kBasePerNode + 3 + w; }
 
-  // Points: q < N - 1 is node q + 1; then interval k's interior point m is N - 1 + k K + m.
-  int num_points() const { return (num_nodes - 1) * (1 + interior); }
+  // A point added inside interval k at fraction f of it, where the motion between the points
+  // broke a constraint (motion_planning.h's refinement).
+  struct CheckPoint {
+    int interval = 0;
+    double fraction = 0.5;
+  };
+  std::vector<CheckPoint> checks;  // after the uniform interior points, sorted by time
+
+  // Points: q < N - 1 is node q + 1; then interval k's interior point m is N - 1 + k K + m; then
+  // the check points.
+  int num_uniform_points() const { return (num_nodes - 1) * (1 + interior); }
+  int num_points() const { return num_uniform_points() + static_cast<int>(checks.size()); }
   int bases() const { return num_bases; }
   bool IsNode(int q) const { return q < num_nodes - 1; }
+  bool IsCheck(int q) const { return q >= num_uniform_points(); }
+  const CheckPoint& CheckOf(int q) const { return checks[q - num_uniform_points()]; }
   int InteriorPoint(int k, int m) const { return num_nodes - 1 + k * interior + m; }
-  int IntervalOf(int q) const { return (q - (num_nodes - 1)) / interior; }
+  int IntervalOf(int q) const {
+    return IsCheck(q) ? CheckOf(q).interval : (q - (num_nodes - 1)) / interior;
+  }
   double Fraction(int m) const { return (m + 1.0) / (interior + 1); }
-  double FractionOf(int q) const { return Fraction((q - (num_nodes - 1)) % interior); }
+  double FractionOf(int q) const {
+    return IsCheck(q) ? CheckOf(q).fraction : Fraction((q - (num_nodes - 1)) % interior);
+  }
   double Length(int k) const { return k == 0 && first_dt > 0 ? first_dt : dt; }  // interval k
   double NodeTime(int i) const {                                                 // task time, s
     return start_time + (i == 0 ? 0.0 : Length(0) + (i - 1) * dt);
@@ -114,6 +131,11 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& scenario,
                                                       const WrenchModel& model,
                                                       const TranscriptionSpec& spec,
                                                       DriveLayout* layout);
+
+// Whether a variable set or constraint block of the NLP has entries per point, so that check
+// points (TranscriptionSpec's tightening.check_times) lengthen it at its end: what a repair's
+// warm start extends (nlp/solver.h's ExtendedTo). The node and interval parts keep their size.
+bool GrowsWithCheckPoints(const std::string& part);
 
 // The starting point from node configurations (a routed guess or an earlier plan): headings
 // along each base's path (forwards or backwards, whichever turns less), wheel speeds and

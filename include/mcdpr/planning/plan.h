@@ -127,6 +127,10 @@ struct Plan {
   std::vector<Violation> warnings;  // reported, not constraints (cables crossing furniture)
   int refinements = 0;              // times N was doubled to repair the motion
   int repairs = 0;                  // times the nodes were planned again with tightened bounds
+  // The task times where the repairs added a point to the differential-drive NLP (s).
+  std::vector<double> check_times;
+  // Why the repairs stopped while the motion still breaks a constraint (empty otherwise).
+  std::string repair_note;
   // Every start of the first solve, when it had several (the plan continues the best one).
   std::vector<StartSummary> starts;
   // The main solve's multipliers, for a warm start of the same NLP (not in the plan file).

@@ -20,8 +20,13 @@ struct Tightening {
   std::vector<Eigen::VectorXd> speed_scale;       // factor in (0, 1] on max_speed per component
   std::vector<Eigen::VectorXd> bound_margin;      // m inside the floor and platform_z bounds
   std::vector<Eigen::VectorXd> clearance_margin;  // m of extra clearance per base
+  // Task times, s, at which the differential-drive formulation adds a point where every pose
+  // constraint holds (the refinement of motion_planning.h); the paper's formulation has no
+  // motion between its nodes to hold them on.
+  std::vector<double> check_times;
   bool empty() const {
-    return speed_scale.empty() && bound_margin.empty() && clearance_margin.empty();
+    return speed_scale.empty() && bound_margin.empty() && clearance_margin.empty() &&
+           check_times.empty();
   }
 };
 
@@ -45,7 +50,8 @@ struct PlannerOptions {
   // With a warm start: the rates of a differential-drive plan (Plan::drive), or empty.
   std::vector<DriveNode> warm_start_drive;
   // With a warm start: the multipliers of the solve that gave it (Plan::multipliers), when its
-  // NLP had the same sizes (a repair's); else empty.
+  // NLP had the same sets and blocks, or those with points added at their ends (a repair's);
+  // else empty.
   Multipliers warm_start_multipliers;
   // Progress of the main solve (iteration, objective, violation); return false to stop. Not
   // called when several starts run at once.

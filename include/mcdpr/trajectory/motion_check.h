@@ -21,6 +21,10 @@ struct MotionCheck {
   int samples = 0;
 };
 
+// What identifies one constraint among a motion's violations: its kind, component and message
+// with the numbers blanked (names such as M2 or T1 are kept).
+std::string ConstraintKey(const Violation& violation);
+
 // How far a base driven by its wheel commands may be from its planned position, m.
 inline constexpr double kTrackingTolerance = 0.01;
 

@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The random-task suite (docs/benchmarks.md): plans tasks of model/random_task.h as `mcdpr plan`
+// does by default (the drive formulation, its default starts and repairs, the motion checked at
+// 100 Hz), optionally validates each plan in MuJoCo, and prints one row per task and a summary:
+// the success rate of the tasks the precheck does not refuse, the validation rate of their plans,
+// and percentiles of iterations and planning time.
+//
+//   bench_random_tasks [--first I] [--count N] [--simulate] [--threads T] [--time-limit S]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/model/random_task.h"
+#include "mcdpr/planning/transcription_planner.h"
+#include "mcdpr/solvers/ipopt_solver.h"
+#include "mcdpr/trajectory/motion_planning.h"
+#ifdef MCDPR_WITH_SIMULATION
+#include "mcdpr/simulation/simulator.h"
+#endif
+
+namespace {
+
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double at = q * (v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(at);
+  const std::size_t hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (at - lo) * (v[hi] - v[lo]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int first = 0, count = 200, threads = 0;
+  double time_limit = 60;
+  bool simulate = false;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    const auto value = [&] {
+      if (a + 1 >= argc) {
+        std::fprintf(stderr, "%s: a value is missing\n", arg.c_str());
+        std::exit(2);
+      }
+      return std::string(argv[++a]);
+    };
+    if (arg == "--first") {
+      first = std::stoi(value());
+    } else if (arg == "--count") {
+      count = std::stoi(value());
+    } else if (arg == "--threads") {
+      threads = std::stoi(value());
+    } else if (arg == "--time-limit") {
+      time_limit = std::stod(value());
+    } else if (arg == "--simulate") {
+      simulate = true;
+    } else {
+      std::fprintf(stderr, "unknown argument %s\n", arg.c_str());
+      return 2;
+    }
+  }
+  const std::string dir = MCDPR_EXAMPLES_DIR;
+  const std::vector<mcdpr::Scenario> bundled = {
+      mcdpr::io::LoadScenarioFile(dir + "/mopick_scenario1.yaml"),
+      mcdpr::io::LoadScenarioFile(dir + "/mopick_scenario2.yaml")};
+  const mcdpr::TranscriptionPlanner planner(mcdpr::SolveWithIpopt);
+  std::vector<double> times, iterations;
+  int refused = 0, planned = 0, validated = 0, simulated = 0, over30 = 0, over60 = 0;
+  std::printf(
+      "task\tname\tbases\tsteps\tstatus\tseconds\titerations\trepairs\tpoints\tmujoco\tblocking\n");
+  for (int i = first; i < first + count; ++i) {
+    const mcdpr::Scenario task = mcdpr::SuiteTask(bundled, i);
+    mcdpr::PlannerOptions options;
+    options.threads = threads;
+    options.solver.time_limit_s = time_limit;
+    const auto begin = std::chrono::steady_clock::now();
+    const mcdpr::MotionPlan motion = mcdpr::PlanMotion(planner, task, options);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    const mcdpr::Plan& plan = motion.plan;
+    const bool ok = mcdpr::Planned(plan.status) && plan.motion_violations.empty();
+    std::string mujoco = "-";
+    if (plan.refused) {
+      ++refused;
+    } else {
+      times.push_back(seconds);
+      iterations.push_back(plan.solver.iterations);
+      over30 += seconds > 30;
+      over60 += seconds > 60;
+    }
+    if (ok) {
+      ++planned;
+#ifdef MCDPR_WITH_SIMULATION
+      if (simulate) {
+        const mcdpr::sim::SimulationResult r = mcdpr::sim::Simulate(motion);
+        const std::vector<std::string> failures = mcdpr::sim::Failures(task, r.summary);
+        ++simulated;
+        validated += failures.empty();
+        mujoco = failures.empty() ? "valid" : failures.front();
+      }
+#endif
+    }
+    std::string blocking = "-";
+    if (!ok) {
+      const std::vector<mcdpr::Violation>& v =
+          plan.violations.empty() ? plan.motion_violations : plan.violations;
+      blocking = v.empty() ? plan.solver.message : v.front().message;
+      if (!plan.repair_note.empty()) blocking += " (" + plan.repair_note + ")";
+    }
+    for (const std::string& why : plan.solver.hand_overs) blocking += "; MUMPS: " + why;
+    std::printf("%d\t%s\t%d\t%d\t%s\t%.2f\t%d\t%d\t%zu\t%s\t%s\n", i, task.name.c_str(),
+                task.robot.num_bases(), task.task.steps, mcdpr::ToString(plan.status).c_str(),
+                seconds, plan.solver.iterations, plan.repairs, plan.check_times.size(),
+                mujoco.c_str(), blocking.c_str());
+    std::fflush(stdout);
+  }
+  const int attempted = count - refused;
+  std::printf("\n# tasks %d, refused by the precheck %d, planned (exit 0) %d of %d (%.1f %%)\n",
+              count, refused, planned, attempted, attempted ? 100.0 * planned / attempted : 0.0);
+  if (simulated > 0) {
+    std::printf("# validated in MuJoCo %d of %d (%.1f %%)\n", validated, simulated,
+                100.0 * validated / simulated);
+  }
+  std::printf("# seconds: median %.2f, p95 %.2f, max %.2f; over 30 s %d, over 60 s %d\n",
+              Percentile(times, 0.5), Percentile(times, 0.95), Percentile(times, 1.0), over30,
+              over60);
+  std::printf("# iterations of the last solve: median %.0f, p95 %.0f, max %.0f\n",
+              Percentile(iterations, 0.5), Percentile(iterations, 0.95),
+              Percentile(iterations, 1.0));
+  return 0;
+}
