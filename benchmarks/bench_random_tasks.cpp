@@ -6,6 +6,9 @@
 // and percentiles of iterations and planning time.
 //
 //   bench_random_tasks [--first I] [--count N] [--simulate] [--threads T] [--time-limit S]
+//                      [--deadline S]
+// --time-limit bounds each solve (60 s), --deadline each task's planning (120 s): a task stopped
+// there ends `failed`, as `mcdpr plan` stopped by Ctrl-C does.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -37,7 +40,7 @@ double Percentile(std::vector<double> v, double q) {
 
 int main(int argc, char** argv) {
   int first = 0, count = 200, threads = 0;
-  double time_limit = 60;
+  double time_limit = 60, deadline = 120;
   bool simulate = false;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
@@ -56,6 +59,8 @@ int main(int argc, char** argv) {
       threads = std::stoi(value());
     } else if (arg == "--time-limit") {
       time_limit = std::stod(value());
+    } else if (arg == "--deadline") {
+      deadline = std::stod(value());
     } else if (arg == "--simulate") {
       simulate = true;
     } else {
@@ -78,6 +83,8 @@ int main(int argc, char** argv) {
     options.threads = threads;
     options.solver.time_limit_s = time_limit;
     const auto begin = std::chrono::steady_clock::now();
+    const auto stop = begin + std::chrono::duration<double>(deadline);
+    options.keep_going = [stop] { return std::chrono::steady_clock::now() < stop; };
     const mcdpr::MotionPlan motion = mcdpr::PlanMotion(planner, task, options);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();

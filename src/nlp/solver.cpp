@@ -51,12 +51,13 @@ Multipliers ExtendedTo(const Multipliers& m, const nlp::Problem& problem,
     }
     return true;
   };
+  const auto total = [](const auto& parts) {
+    return std::accumulate(parts.begin(), parts.end(), 0,
+                           [](int sum, const auto& part) { return sum + part.second; });
+  };
   if (m.empty() || !fits(m.shape.variable_sets, to.variable_sets) ||
       !fits(m.shape.constraint_blocks, to.constraint_blocks) ||
-      !m.Fit(std::accumulate(m.shape.variable_sets.begin(), m.shape.variable_sets.end(), 0,
-                             [](int a, const auto& b) { return a + b.second; }),
-             std::accumulate(m.shape.constraint_blocks.begin(), m.shape.constraint_blocks.end(), 0,
-                             [](int a, const auto& b) { return a + b.second; })))
+      !m.Fit(total(m.shape.variable_sets), total(m.shape.constraint_blocks)))
     return {};
   // Each part's old entries, then the added ones from `fill` (zero without it).
   const auto extend = [](const std::vector<double>& from, const auto& old_parts,
@@ -76,7 +77,7 @@ Multipliers ExtendedTo(const Multipliers& m, const nlp::Problem& problem,
   out.lower = extend(m.lower, m.shape.variable_sets, to.variable_sets);
   out.upper = extend(m.upper, m.shape.variable_sets, to.variable_sets);
   out.constraints = extend(m.constraints, m.shape.constraint_blocks, to.constraint_blocks);
-  if (static_cast<int>(m.x.size()) == static_cast<int>(m.lower.size()))
+  if (m.x.size() == m.lower.size())
     out.x = extend(m.x, m.shape.variable_sets, to.variable_sets, problem.initial_point());
   out.shape = to;
   return out;

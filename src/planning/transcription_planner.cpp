@@ -197,19 +197,19 @@ Plan TranscriptionPlanner::SolveStart(const Scenario& s, const WrenchModel& mode
   // against 194, 1.7 s against 3.7 s; docs/benchmarks.md). The paper's NLP is the other way round.
   if (!solve_options.hessian)
     solve_options.hessian = drive ? Hessian::kLimitedMemory : Hessian::kExact;
-  // A repair's NLP is its plan's with points added at the ends of its sets and blocks: it starts
-  // from the plan's whole point (capacities and margins included) and multipliers.
-  if (options.warm_start) {
+  if (options.warm_start && drive) {
+    // A drive repair's NLP is its plan's with check points added at the ends of its sets and
+    // blocks: it starts from the plan's whole point (capacities and margins included) and
+    // multipliers. Pushed 1e-2 into its bounds it would start 0.25 off its constraints and take
+    // as long as the first solve; 1e-6 keeps it within the added points' violation.
     solve_options.warm_multipliers =
-        drive ? ExtendedTo(options.warm_start_multipliers, *problem, GrowsWithCheckPoints)
-              : ExtendedTo(options.warm_start_multipliers, *problem,
-                           [](const std::string&) { return false; });
+        ExtendedTo(options.warm_start_multipliers, *problem, GrowsWithCheckPoints);
     const std::vector<double>& x = solve_options.warm_multipliers.x;
     if (!x.empty()) std::copy(x.begin(), x.end(), problem->initial_point().begin());
-    // The drive NLP's repair starts from its plan's solution with a few points added: pushed
-    // 1e-2 into its bounds it starts 0.25 off its constraints and takes as long as the first
-    // solve; 1e-6 keeps it within the added points' violation (docs/benchmarks.md).
-    if (drive) solve_options.warm_start_push = kDriveRepairPush;
+    solve_options.warm_start_push = kDriveRepairPush;
+  } else if (options.warm_start) {
+    // The paper's repairs keep its NLP's sizes: its nodes' initial point, the plan's multipliers.
+    solve_options.warm_multipliers = options.warm_start_multipliers;
   }
   solve_options.on_iteration = [&options, report_iterations](const IterationInfo& it) {
     const bool go_on = !report_iterations || !options.on_iteration || options.on_iteration(it);
