@@ -89,7 +89,9 @@ int main(int argc, char** argv) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     const mcdpr::Plan& plan = motion.plan;
-    const bool ok = mcdpr::Planned(plan.status) && plan.motion_violations.empty();
+    // Stopped at the deadline after its solve, a plan has no checked motion: not planned.
+    const bool ok =
+        mcdpr::Planned(plan.status) && plan.motion_checked && plan.motion_violations.empty();
     std::string mujoco = "-";
     if (plan.refused) {
       ++refused;
@@ -115,7 +117,10 @@ int main(int argc, char** argv) {
     if (!ok) {
       const std::vector<mcdpr::Violation>& v =
           plan.violations.empty() ? plan.motion_violations : plan.violations;
-      blocking = v.empty() ? plan.solver.message : v.front().message;
+      blocking = !plan.motion_checked && mcdpr::Planned(plan.status)
+                     ? "stopped at the deadline before its motion was checked"
+                 : v.empty() ? plan.solver.message
+                             : v.front().message;
       if (!plan.repair_note.empty()) blocking += " (" + plan.repair_note + ")";
     }
     for (const std::string& why : plan.solver.hand_overs) blocking += "; MUMPS: " + why;
