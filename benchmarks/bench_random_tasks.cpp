@@ -6,7 +6,7 @@
 // and percentiles of iterations and planning time.
 //
 //   bench_random_tasks [--first I] [--count N] [--simulate] [--threads T] [--time-limit S]
-//                      [--deadline S]
+//                      [--deadline S] [--trace]
 // --time-limit bounds each solve (60 s), --deadline each task's planning (120 s): a task stopped
 // there ends `failed`, as `mcdpr plan` stopped by Ctrl-C does.
 #include <algorithm>
@@ -41,7 +41,7 @@ double Percentile(std::vector<double> v, double q) {
 int main(int argc, char** argv) {
   int first = 0, count = 200, threads = 0;
   double time_limit = 60, deadline = 120;
-  bool simulate = false;
+  bool simulate = false, trace = false;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     const auto value = [&] {
@@ -63,6 +63,8 @@ int main(int argc, char** argv) {
       deadline = std::stod(value());
     } else if (arg == "--simulate") {
       simulate = true;
+    } else if (arg == "--trace") {
+      trace = true;
     } else {
       std::fprintf(stderr, "unknown argument %s\n", arg.c_str());
       return 2;
@@ -72,7 +74,24 @@ int main(int argc, char** argv) {
   const std::vector<mcdpr::Scenario> bundled = {
       mcdpr::io::LoadScenarioFile(dir + "/mopick_scenario1.yaml"),
       mcdpr::io::LoadScenarioFile(dir + "/mopick_scenario2.yaml")};
-  const mcdpr::TranscriptionPlanner planner(mcdpr::SolveWithIpopt);
+  // --trace: a line on stderr per NLP solve (its size, iterations, time, linear solver).
+  const auto since = std::chrono::steady_clock::now();
+  const mcdpr::NlpSolver solver = [trace, since](const mcdpr::nlp::Problem& problem,
+                                                 const mcdpr::SolverOptions& o) {
+    mcdpr::SolverResult r = mcdpr::SolveWithIpopt(problem, o);
+    if (trace) {
+      const double at =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+      std::fprintf(stderr,
+                   "  %.2f s: solve of %d variables, %d constraints: %d iterations, %.2f s, "
+                   "%s%s%s\n",
+                   at, problem.num_variables(), problem.num_constraints(), r.iterations,
+                   r.wall_time_s, r.message.c_str(),
+                   r.hand_over.empty() ? "" : ", MUMPS: ", r.hand_over.c_str());
+    }
+    return r;
+  };
+  const mcdpr::TranscriptionPlanner planner(solver);
   std::vector<double> times, iterations;
   int refused = 0, planned = 0, validated = 0, simulated = 0, over30 = 0, over60 = 0;
   std::printf(

@@ -165,6 +165,21 @@ TEST(CliPlan, SeveralStartsReportEachAndRecordThemInThePlan) {
   }
 }
 
+// One verdict for every planner: the paper formulation reproduces the paper's nodes, and its
+// motion, whose bases turn as points do, is judged by the limits the scenario states.
+TEST(CliPlan, ThePaperFormulationsMotionBreaksTheWheelAccelerationBoundAndExitsThree) {
+  const std::string out = ::testing::TempDir() + "/plan_paper_verdict";
+  const Result r = RunCli("plan " + kExamples +
+                          "/mopick_scenario1.yaml --formulation paper --no-plots -q -o " + out);
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("infeasible"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("> max_wheel_acceleration 25 rad/s^2"), std::string::npos) << r.out;
+  const nlohmann::json plan = nlohmann::json::parse(Slurp(out + "/plan.json"));
+  EXPECT_EQ(plan["status"], "infeasible");
+  EXPECT_EQ(plan["motion"]["feasible"], false);
+  EXPECT_EQ(plan["violations"], nlohmann::json::array());  // its nodes hold every constraint
+}
+
 TEST(CliPlan, ProgressGoesToStderrUnlessQuiet) {
   const std::string out = ::testing::TempDir() + "/plan_progress";
   const Result r =
@@ -379,7 +394,8 @@ std::map<std::string, std::vector<double>> CsvColumns(const std::string& text) {
 // repair and a clean dense check at 100 Hz; every wheel speed and acceleration (finite differences
 // of wheels.csv) within its bound; the wheel speeds, held over each sample period, drive the
 // bases along the written paths within 1 cm; mu recomputed at the written headings (mcdpr
-// evaluate of the nodes) is the plan's; no cable passes through a table or an obstacle.
+// evaluate of the nodes) is the plan's; no cable passes through a table or an obstacle (a
+// violation of the dense check).
 class CliDrivePlan : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CliDrivePlan, IsWhatTheWheelsCanDrive) {
@@ -391,7 +407,6 @@ TEST_P(CliDrivePlan, IsWhatTheWheelsCanDrive) {
   EXPECT_EQ(plan["status"], "optimal");
   EXPECT_EQ(plan["base_model"], "differential_drive");
   EXPECT_EQ(plan["motion"]["feasible"], true) << plan["motion"].dump();
-  for (const auto& w : plan["motion"]["warnings"]) EXPECT_NE(w["kind"], "cable_crossing") << w;
   // Kobuki's wheels of the bundled scenarios.
   const double radius = 0.035, separation = 0.23, max_speed = 20, max_acceleration = 25;
   auto wheels = CsvColumns(Slurp(out + "/wheels.csv"));

@@ -109,11 +109,16 @@ TEST(MjcfModel, LoadsWithTheScenariosMassesExitPointsCablesAndWinchLimits) {
       EXPECT_NEAR(m->body_pos[3 * wheel + 2], b.wheel_radius, 1e-12);
       const int geom = mj_name2id(m.get(), mjOBJ_GEOM, sim::MjcfNames::Wheel(b, left).c_str());
       EXPECT_DOUBLE_EQ(m->geom_friction[3 * geom], b.wheel_friction);
+      // The floor meets the wheel at one point under its axle.
+      EXPECT_EQ(m->geom_type[geom], mjGEOM_SPHERE);
+      EXPECT_NEAR(m->geom_size[3 * geom], b.wheel_radius, 1e-12);
     }
   }
   const int platform = mj_name2id(m.get(), mjOBJ_BODY, "platform");
   EXPECT_NEAR(m->body_mass[platform], s.robot.platform_mass, 1e-12);
-  EXPECT_EQ(m->ngeom, 1 + 2 + 3 + 4 * (1 + 1 + 4 + 2) + 1);  // floor, furniture, bases, platform
+  // floor, furniture, bases (chassis, mast, casters, wheels and their drawn rims), platform
+  EXPECT_EQ(m->ngeom, 1 + 2 + 3 + 4 * (1 + 1 + 4 + 2 * 2) + 1);
+  EXPECT_EQ(m->opt.cone, mjCONE_ELLIPTIC);
   mj_deleteData(d);
 }
 

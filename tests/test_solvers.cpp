@@ -502,15 +502,32 @@ TEST(LdlKkt, IpoptsRestorationPhaseFactorsToo) {
   EXPECT_EQ(SolveWithIpopt(p, mumps).status, SolverStatus::kInfeasible);
 }
 
-TEST(LdlKkt, HandsOverARankDeficientOrNearlyRankDeficientSystem) {
+TEST(LdlKkt, CallsARankDeficientOrNearlyRankDeficientSystemSingular) {
   // Two equal equality rows (delta_c = 0): singular, and whatever the order a pivot is the
-  // cancellation of the terms of the first row; 1e-12 apart, nonsingular but as bad.
+  // cancellation of the terms of the first row; 1e-12 apart, nonsingular but as bad. Both are
+  // singular as MA27 would find them, with the rank before the cancelled pivot, and no hand-over:
+  // IPOPT regularizes and factors again.
   for (double difference : {0.0, 1e-12}) {
     const Kkt kkt = TwinRows(difference);
     const Ma27Run run = Factor(kkt, Eigen::VectorXd::Ones(kkt.dense.rows()));
-    EXPECT_EQ(run.iflag, -7) << difference;
-    ASSERT_TRUE(run.trouble) << difference;
-    EXPECT_NE(run.trouble->find("below the rounding error"), std::string::npos) << *run.trouble;
+    EXPECT_EQ(run.iflag, 3) << difference;
+    EXPECT_LT(run.rank, kkt.dense.rows()) << difference;
+    EXPECT_FALSE(run.trouble) << difference;
+  }
+  // With the rows regularized (delta_c = 1e-8, as IPOPT's jacobian_regularization_value at
+  // mu = 1), the system is quasi-definite: it factors soundly and solves.
+  for (double difference : {0.0, 1e-12}) {
+    Kkt kkt = TwinRows(difference);
+    const int c0 = 8 + 2, rows = kkt.dense.rows();
+    for (int r = c0; r < rows; ++r) kkt.dense(r, r) -= 1e-8;
+    RebuildTriplets(kkt);
+    const Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(rows, -1, 2);
+    const Ma27Run run = Factor(kkt, rhs);
+    ASSERT_EQ(run.iflag, 0) << difference;
+    EXPECT_EQ(run.negative, NegativeEigenvalues(kkt.dense)) << difference;
+    const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(
+        run.solution.data(), static_cast<Eigen::Index>(run.solution.size()));
+    EXPECT_LT((kkt.dense * x - rhs).norm(), 1e-6 * (1 + x.norm())) << difference;
   }
   // 1e-3 apart: ill-conditioned but sound; LDL keeps it and solves it.
   const Kkt kkt = TwinRows(1e-3);
@@ -601,21 +618,41 @@ TEST(LdlKkt, AVariableOnlyAnEqualityRowTouchesIsRegularizedNotHandedOver) {
   EXPECT_NEAR(ldl.x[0], 1, 1e-8);
 }
 
-TEST(LdlKkt, DependentEqualityRowsHandTheSolveOverToMumps) {
-  // x1 + x2 = 1 twice (once doubled): rank-deficient rows. The solve is MUMPS's own, with the
-  // reason recorded.
+TEST(LdlKkt, DependentEqualityRowsAreRegularizedNotHandedOver) {
+  // x1 + x2 = 1 twice (once doubled): rank-deficient rows. LDL calls the system singular, IPOPT
+  // regularizes it, and the solve stays LDL's and reaches MUMPS's optimum.
   const nlp::Problem p = Linear({{{1, 1, 0}, {2, 2, 0}, {0, 1, 1}}, {1, 2, 3}}, {1, 1, 1});
   SolverOptions mumps;
   mumps.extra = {{"linear_solver", "mumps"}};
   const SolverResult ldl = SolveWithIpopt(p, {});
   const SolverResult reference = SolveWithIpopt(p, mumps);
   ASSERT_EQ(reference.status, SolverStatus::kSolved) << reference.message;
-  EXPECT_EQ(ldl.status, reference.status) << ldl.message;
-  EXPECT_EQ(ldl.linear_solver, "mumps");
-  EXPECT_NE(ldl.hand_over, "");
-  EXPECT_EQ(reference.hand_over, "");
+  ASSERT_EQ(ldl.status, SolverStatus::kSolved) << ldl.message;
+  EXPECT_EQ(ldl.linear_solver, "ldl");
+  EXPECT_EQ(ldl.hand_over, "");
   ASSERT_EQ(ldl.x.size(), 3u);
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(ldl.x[i], reference.x[i]);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(ldl.x[i], reference.x[i], 1e-7);
+}
+
+// IPOPT asks for a more accurate factorization when iterative refinement cannot bring the
+// residual ratio below residual_ratio_max: with a bound no solve meets, every LDL solve hands over.
+SolverOptions UnreachableResidual() {
+  SolverOptions o;
+  o.extra = {{"residual_ratio_max", "1e-300"}};
+  return o;
+}
+
+TEST(LdlKkt, ASolveHandedOverIsMumpsOwnFromTheStart) {
+  const nlp::Problem p = Hs71(25);
+  SolverOptions mumps = UnreachableResidual();
+  mumps.extra.emplace_back("linear_solver", "mumps");
+  const SolverResult ldl = SolveWithIpopt(p, UnreachableResidual());
+  const SolverResult reference = SolveWithIpopt(p, mumps);
+  EXPECT_EQ(ldl.linear_solver, "mumps");
+  EXPECT_NE(ldl.hand_over.find("iterative refinement"), std::string::npos) << ldl.hand_over;
+  EXPECT_EQ(reference.hand_over, "");
+  EXPECT_EQ(ldl.status, reference.status) << ldl.message;
+  EXPECT_EQ(ldl.x, reference.x);
   EXPECT_EQ(ldl.iterations, reference.iterations);
 }
 
@@ -624,11 +661,10 @@ TEST(LdlKkt, DependentEqualityRowsHandTheSolveOverToMumps) {
 // alone, bit for bit (they crashed, or aborted in MUMPS's MPI stand-in, before the solves took
 // turns with it).
 TEST(LdlKkt, ConcurrentSolvesAndHandOversToMumpsGiveTheirSerialResults) {
-  const nlp::Problem dependent = Linear({{{1, 1, 0}, {2, 2, 0}, {0, 1, 1}}, {1, 2, 3}}, {1, 1, 1});
   const nlp::Problem hs71 = Hs71(25);
   SolverOptions mumps;
   mumps.extra = {{"linear_solver", "mumps"}};
-  const SolverResult handed_over = SolveWithIpopt(dependent, {});
+  const SolverResult handed_over = SolveWithIpopt(hs71, UnreachableResidual());
   const SolverResult direct = SolveWithIpopt(hs71, mumps);
   ASSERT_NE(handed_over.hand_over, "");
   ASSERT_EQ(direct.status, SolverStatus::kSolved) << direct.message;
@@ -638,10 +674,9 @@ TEST(LdlKkt, ConcurrentSolvesAndHandOversToMumpsGiveTheirSerialResults) {
   for (int t = 0; t < kThreads; ++t) {
     // A problem of its own in every thread: an nlp::Problem's evaluations share scratch space.
     threads.emplace_back([&, t] {
-      const nlp::Problem own =
-          t % 2 ? Linear({{{1, 1, 0}, {2, 2, 0}, {0, 1, 1}}, {1, 2, 3}}, {1, 1, 1}) : Hs71(25);
+      const nlp::Problem own = Hs71(25);
       for (int r = 0; r < kRepeats; ++r) {
-        results[t].push_back(SolveWithIpopt(own, t % 2 ? SolverOptions{} : mumps));
+        results[t].push_back(SolveWithIpopt(own, t % 2 ? UnreachableResidual() : mumps));
       }
     });
   }

@@ -12,10 +12,12 @@
 #include "examples.h"
 #include "mcdpr/io/motion_csv.h"
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/model/geometry.h"
 #include "mcdpr/planning/plan_check.h"
 #include "mcdpr/planning/transcription.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/solvers/ipopt_solver.h"
+#include "mcdpr/trajectory/motion_check.h"
 #include "mcdpr/trajectory/motion_planning.h"
 #include "test_robots.h"
 
@@ -269,6 +271,80 @@ TEST(MotionCheck, FindsACornerCutBetweenFeasibleNodes) {
   EXPECT_LT(t.speed_scale[2].segment<2>(3).minCoeff(), 1.0);
   EXPECT_EQ(t.speed_scale[2].head<3>().minCoeff(), 1.0);
   EXPECT_EQ(t.speed_scale[2].tail<6>().minCoeff(), 1.0);
+}
+
+// The cable check is exact: a thin pillar and a thin table between the points a 5-point sample
+// of the cable would test are found, their depth is the closed form's, and it falls continuously
+// to 0 as the cable leaves them.
+TEST(CableCrossing, ExactDepthFindsWhatFivePointsAlongTheCableMiss) {
+  const Eigen::Vector3d platform(0, 0, 1), exit(2, 0, 0);  // samples at x = 0, 0.5, ..., 2
+  const Obstacle pillar{"pillar", {0.25, 0.02}, 0.05, 2.5};
+  const Table shelf{"shelf", {1.25, 0}, {0.04, 1.0}, 1.0};
+  for (int k = 0; k <= 4; ++k) {
+    const Eigen::Vector3d q = platform + 0.25 * k * (exit - platform);
+    EXPECT_GT((q.head<2>() - pillar.center).norm(), pillar.radius) << k;
+    EXPECT_GT(std::abs(q.x() - shelf.center.x()), 0.5 * shelf.size.x()) << k;
+  }
+  // The cable's plan view is the x axis: 2 cm from the pillar's axis, 5 cm radius.
+  EXPECT_NEAR(SegmentDepthInObstacle(platform, exit, pillar), 0.03, 1e-12);
+  // Through the shelf's 4 cm along x, from z = 0.385 down to 0.365: 4 cm of x and 2 cm of z.
+  EXPECT_NEAR(SegmentDepthInTable(platform, exit, shelf), 0.04 * std::sqrt(1.25), 1e-12);
+  double before = SegmentDepthInObstacle(platform, exit, pillar);
+  for (int k = 1; k <= 40; ++k) {
+    const Eigen::Vector3d away = exit - Eigen::Vector3d(0, 0.005 * k, 0);
+    const Eigen::Vector3d moved = platform - Eigen::Vector3d(0, 0.005 * k, 0);
+    const double depth = SegmentDepthInObstacle(moved, away, pillar);
+    EXPECT_LE(depth, before + 1e-12) << k;
+    EXPECT_LE(before - depth, 0.005 + 1e-12) << k;  // no jump
+    before = depth;
+  }
+  EXPECT_EQ(before, 0.0);
+  // Above the shelf's top, or only touching a face: clear.
+  EXPECT_EQ(SegmentDepthInTable({0, 0, 1.2}, {2, 0, 1.1}, shelf), 0.0);
+  EXPECT_EQ(SegmentDepthInTable({1.23, -2, 0.5}, {1.23, 2, 0.5}, shelf), 0.0);
+}
+
+// One verdict for every planner: a cable through a table and wheel commands faster than
+// max_wheel_acceleration are violations of the motion, not warnings.
+TEST(MotionCheck, CableCrossingsAndWheelAccelerationsAreViolations) {
+  Scenario s = testing::LoadExample("mopick_scenario1.yaml");
+  const WrenchModel model = WrenchModelOf(s);
+  const Eigen::VectorXd x = StartState(s);
+  std::vector<MotionSample> samples(3);
+  std::vector<CommandSample> commands(3);
+  for (int k = 0; k < 3; ++k) {
+    samples[k].t = 0.01 * k;
+    samples[k].x = x;
+    samples[k].v = Eigen::VectorXd::Zero(x.size());
+    for (int j = 0; j < s.robot.num_bases(); ++j) {
+      BaseCommand c;
+      c.position = Config::BaseOf(x, j);
+      commands[k].bases.push_back(c);
+    }
+  }
+  // Base M1's left wheel from rest to 1 rad/s in one 10 ms period: 100 rad/s^2 > 25.
+  commands[2].bases[0].wheel_left = 1.0;
+  // A table under the platform, between it and base M2's exit point.
+  const Eigen::Vector3d p = x.head<3>(), a = ExitPoint(s.robot, x, 1);
+  const Eigen::Vector3d mid = 0.5 * (p + a);
+  s.environment.tables.push_back(Table{"T9", mid.head<2>(), {0.1, 0.1}, mid.z() + 0.05});
+  const MotionCheck check = CheckMotion(s, model, samples, commands);
+  bool crossing = false, acceleration = false;
+  for (const Violation& v : check.violations) {
+    if (v.kind == ViolationKind::kCableCrossing) {
+      crossing = true;
+      EXPECT_NE(v.message.find("cable 2 passes through table T9"), std::string::npos) << v.message;
+      EXPECT_GT(v.amount, 0.0);
+    }
+    if (v.kind == ViolationKind::kWheelAcceleration) {
+      acceleration = true;
+      EXPECT_NE(v.message.find("base M1"), std::string::npos) << v.message;
+      EXPECT_NEAR(v.amount, 100.0 - s.robot.bases[0].max_wheel_acceleration, 1e-9);
+      EXPECT_NEAR(v.time, 0.02, 1e-12);
+    }
+  }
+  EXPECT_TRUE(crossing);
+  EXPECT_TRUE(acceleration);
 }
 
 TEST(MotionCheck, TightenedBoundsReachTheNlp) {

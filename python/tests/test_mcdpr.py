@@ -221,8 +221,12 @@ def test_the_drive_plan_of_scenario_one_validates_in_mujoco(scenario, tmp_path):
 def test_the_paper_formulation_plans_scenario_two_and_writes_without_plots(tmp_path):
     s2 = mcdpr.load_scenario(os.path.join(EXAMPLES, "mopick_scenario2.yaml"))
     plan = mcdpr.plan(s2, formulation="paper")
-    assert plan.status == "optimal"
-    assert plan.violations == [] and plan.motion_violations == []
+    # Its nodes hold every constraint; its motion is judged like any other, and the bases, which
+    # the paper moves as points, turn faster than their wheels can accelerate.
+    assert plan.violations == []
+    assert plan.status == "infeasible"
+    assert plan.motion_violations
+    assert all("wheel acceleration" in m for m in plan.motion_violations), plan.motion_violations
     assert plan.nodes["platform"].shape == (81, 3) and plan.tensions.shape == (81, 4)
     assert plan.solver["starts"] and len(plan.solver["starts"]) == 3
     plan.write(str(tmp_path / "paper"), plots=False)

@@ -93,8 +93,9 @@ std::string ObstacleName(const Environment& env, int index) {
   return "obstacle " + env.obstacles[index - tables].name;
 }
 
-bool SegmentHitsTable(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Table& table) {
-  // Slab method on the box [center - size/2, center + size/2] x [0, height].
+double SegmentDepthInTable(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Table& table) {
+  // Slab method on the box [center - size/2, center + size/2] x [0, height]: the part of the
+  // segment inside is [t0, t1] of it.
   const Eigen::Vector3d lo(table.center.x() - 0.5 * table.size.x(),
                            table.center.y() - 0.5 * table.size.y(), 0.0);
   const Eigen::Vector3d hi(table.center.x() + 0.5 * table.size.x(),
@@ -103,37 +104,37 @@ bool SegmentHitsTable(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const 
   const Eigen::Vector3d d = b - a;
   for (int k = 0; k < 3; ++k) {
     if (std::abs(d[k]) < 1e-15) {
-      if (a[k] < lo[k] || a[k] > hi[k]) return false;
+      if (a[k] <= lo[k] || a[k] >= hi[k]) return 0;
       continue;
     }
     double ta = (lo[k] - a[k]) / d[k], tb = (hi[k] - a[k]) / d[k];
     if (ta > tb) std::swap(ta, tb);
     t0 = std::max(t0, ta);
     t1 = std::min(t1, tb);
-    if (t0 > t1) return false;
+    if (t0 >= t1) return 0;
   }
-  return true;
+  return (t1 - t0) * d.norm();
 }
 
-bool SegmentHitsObstacle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                         const Obstacle& obstacle) {
+double SegmentDepthInObstacle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                              const Obstacle& obstacle) {
   // Clip to the cylinder's height, then the distance of the planar segment to the axis.
   double t0 = 0, t1 = 1;
   const Eigen::Vector3d d = b - a;
   if (std::abs(d.z()) < 1e-15) {
-    if (a.z() < 0 || a.z() > obstacle.height) return false;
+    if (a.z() <= 0 || a.z() >= obstacle.height) return 0;
   } else {
     double ta = (0 - a.z()) / d.z(), tb = (obstacle.height - a.z()) / d.z();
     if (ta > tb) std::swap(ta, tb);
     t0 = std::max(t0, ta);
     t1 = std::min(t1, tb);
-    if (t0 > t1) return false;
+    if (t0 >= t1) return 0;
   }
   const Eigen::Vector2d p0 = (a + t0 * d).head<2>(), p1 = (a + t1 * d).head<2>();
   const Eigen::Vector2d seg = p1 - p0;
   const double len2 = seg.squaredNorm();
   const double s = len2 > 0 ? std::clamp((obstacle.center - p0).dot(seg) / len2, 0.0, 1.0) : 0.0;
-  return (p0 + s * seg - obstacle.center).norm() < obstacle.radius;
+  return std::max(0.0, obstacle.radius - (p0 + s * seg - obstacle.center).norm());
 }
 
 }  // namespace mcdpr

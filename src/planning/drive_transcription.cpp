@@ -228,13 +228,19 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
   std::vector<double> sagitta;
   for (const BaseSpec& b : s.robot.bases)
     sagitta.push_back(sagitta_of(chord, std::max(Inflation(b, env), 1e-3)));
+  // Two bases close in by at most twice that chord between two points: seen from one, the other
+  // moves along a chord of 2 c outside the disc of radius min_base_distance D, which it enters by
+  // at most (2 c)^2 / (8 D).
+  const double base_distance_margin =
+      sagitta_of(2 * chord, std::max(s.robot.min_base_distance, 1e-3));
   const std::shared_ptr<const StaticKeepOut> keep_out = detail::KeepOutOf(s, spec);
-  detail::AddPoseConstraints(
-      *problem, s, model, l, *keep_out, {}, kCableLengthMargin, [&](int q, int j) {
-        return sagitta[j] + (tight.clearance_margin.empty()
-                                 ? 0.0
-                                 : tight.clearance_margin[NodeOfPoint(l, q)][j]);
-      });
+  detail::AddPoseConstraints(*problem, s, model, l, *keep_out, {},
+                             {kCableLengthMargin, base_distance_margin}, [&](int q, int j) {
+                               return sagitta[j] +
+                                      (tight.clearance_margin.empty()
+                                           ? 0.0
+                                           : tight.clearance_margin[NodeOfPoint(l, q)][j]);
+                             });
   // A moving obstacle closes in too: the chord between two points is the base's travel plus the
   // obstacle's, relative to each other.
   detail::AddMovingClearance(*problem, s, l, [&](int q, int j, int m) {

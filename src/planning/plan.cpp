@@ -56,6 +56,8 @@ std::string ToString(ViolationKind kind) {
       return "cable_crossing";
     case ViolationKind::kTraction:
       return "traction";
+    case ViolationKind::kWheelAcceleration:
+      return "wheel_acceleration";
   }
   return "unknown";
 }

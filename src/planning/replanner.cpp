@@ -196,7 +196,7 @@ std::optional<std::string> FirstViolation(const Scenario& s, const WrenchModel& 
     for (const MovingObstacle& o : s.environment.moving_obstacles) {
       const Obstacle here = ObstacleAt(o, t);
       for (int j = 0; j < p; ++j) {
-        if (SegmentHitsObstacle(m.x.head<3>(), ExitPoint(s.robot, m.x, j), here))
+        if (SegmentDepthInObstacle(m.x.head<3>(), ExitPoint(s.robot, m.x, j), here) > 0)
           return where + ": cable " + std::to_string(j + 1) + " passes through moving obstacle " +
                  o.name;
       }

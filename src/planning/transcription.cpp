@@ -91,7 +91,7 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
 
   detail::AddPoseConstraints(
       *problem, s, model, layout, *detail::KeepOutOf(s, spec), detail::FixedHeadings(spec.start, p),
-      0.0, [&](int q, int j) {
+      {}, [&](int q, int j) {
         return tight.clearance_margin.empty() ? 0.0 : tight.clearance_margin[q + 1][j];
       });
   detail::AddMovingClearance(*problem, s, layout, [&](int q, int j, int) {

@@ -682,23 +682,29 @@ void AddMovingClearance(nlp::Problem& problem, const Scenario& s, const L& layou
   problem.AddConstraint(Block("moving_clearance", std::move(e)));
 }
 
-// The paper's pose constraints at every point of the layout (Eqs. 5-8, 16-18): cable_length
-// (length_margin m inside its bounds), base_distance, clearance (with clearance_margin(point,
-// base) m of extra distance; omitted when there is nothing to clear), tipping and wrench_margin.
+// How far inside their bounds the points hold two of the pose constraints, m.
+struct PoseMargins {
+  double cable_length = 0;
+  double base_distance = 0;
+};
+
+// The paper's pose constraints at every point of the layout (Eqs. 5-8, 16-18): cable_length and
+// base_distance (margins.* m inside their bounds), clearance (with clearance_margin(point, base)
+// m of extra distance; omitted when there is nothing to clear), tipping and wrench_margin.
 template <PointLayout L, class ClearanceMargin>
 void AddPoseConstraints(nlp::Problem& problem, const Scenario& s, const WrenchModel& model,
                         const L& layout, const StaticKeepOut& keep_out,
                         const std::vector<HeadingDirection<double>>& fixed_headings,
-                        double length_margin, ClearanceMargin&& clearance_margin) {
+                        const PoseMargins& margins, ClearanceMargin&& clearance_margin) {
   const int p = s.robot.num_bases();
   CableLengthElement<L> cable;
   cable.layout = layout;
   for (int j = 0; j < p; ++j) cable.exit_height.push_back(s.robot.bases[j].exit_height);
-  cable.length_min = s.robot.cables.length_min + length_margin;
-  cable.length_max = s.robot.cables.length_max - length_margin;
+  cable.length_min = s.robot.cables.length_min + margins.cable_length;
+  cable.length_max = s.robot.cables.length_max - margins.cable_length;
   problem.AddConstraint(Block("cable_length", std::move(cable)));
 
-  BaseDistanceElement<L> distance{layout, {}, s.robot.min_base_distance};
+  BaseDistanceElement<L> distance{layout, {}, s.robot.min_base_distance + margins.base_distance};
   for (int h = 0; h < p; ++h) {
     for (int j = h + 1; j < p; ++j) distance.pairs.emplace_back(h, j);
   }

@@ -78,7 +78,7 @@ void Base(Xml& xml, const Robot& robot, int j, const Eigen::Vector2d& at, double
   for (std::size_t k = 0; k < b.footprint.size(); ++k) {
     xml << "      <geom name=\"" << MjcfNames::Caster(b, static_cast<int>(k))
         << "\" class=\"caster\" size=\"" << o.caster_radius << "\" pos=\"";
-    xml.V(b.footprint[k].x(), b.footprint[k].y(), o.caster_radius) << "\"/>\n";
+    xml.V(b.footprint[k].x(), b.footprint[k].y(), o.caster_radius + o.caster_clearance) << "\"/>\n";
   }
   for (const bool left : {true, false}) {
     const std::string wheel = MjcfNames::Wheel(b, left);
@@ -86,9 +86,13 @@ void Base(Xml& xml, const Robot& robot, int j, const Eigen::Vector2d& at, double
         << "\">\n";
     xml << "        <joint name=\"" << wheel << "\" type=\"hinge\" axis=\"0 1 0\" armature=\""
         << o.wheel_armature << "\"/>\n";
-    xml << "        <geom name=\"" << wheel << "\" class=\"wheel\" size=\"" << r << " "
-        << 0.5 * o.wheel_width << "\" mass=\"" << o.wheel_mass << "\" friction=\""
-        << b.wheel_friction << " 0.005 0.0001\"/>\n";
+    // The floor touches a sphere of the wheel's radius: one contact point under the axle, as
+    // under a tyre's crown. A cylinder's flat rim meets the floor at its two edges, and the
+    // contact jumps between them at tilts of 1e-3 rad, which yaws the base.
+    xml << "        <geom name=\"" << wheel << "\" class=\"wheel\" size=\"" << r << "\" mass=\""
+        << o.wheel_mass << "\" friction=\"" << b.wheel_friction << " 0.005 0.0001\"/>\n";
+    xml << "        <geom class=\"visual\" type=\"cylinder\" euler=\"1.5707963267949 0 0\" size=\""
+        << r << " " << 0.5 * o.wheel_width << "\" rgba=\"0.1 0.1 0.1 1\"/>\n";
     xml << "      </body>\n";
   }
   xml << "    </body>\n";
@@ -108,7 +112,7 @@ std::string BuildMjcf(const Scenario& s, const Eigen::VectorXd& x, const MjcfOpt
   xml << "<mujoco model=\"mcdpr_" << s.name << "\">\n";
   xml << "  <compiler angle=\"radian\" inertiafromgeom=\"auto\"/>\n";
   xml << "  <option timestep=\"" << o.timestep << "\" gravity=\"0 0 " << -robot.gravity
-      << "\" integrator=\"implicit\"/>\n";
+      << "\" integrator=\"implicit\" cone=\"elliptic\" impratio=\"" << o.impratio << "\"/>\n";
   xml << "  <visual><global offwidth=\"1280\" offheight=\"720\"/></visual>\n";
   xml << "  <default>\n";
   // Contacts: the floor (1) touches wheels and casters; furniture (2) touches chassis; chassis
@@ -118,8 +122,8 @@ std::string BuildMjcf(const Scenario& s, const Eigen::VectorXd& x, const MjcfOpt
   xml << "    <default class=\"caster\"><geom type=\"sphere\" contype=\"1\" conaffinity=\"0\" "
          "condim=\"1\" priority=\"1\" friction=\"0 0 0\" mass=\"0\" rgba=\"0.8 0.8 0.8 1\"/>"
          "</default>\n";
-  xml << "    <default class=\"wheel\"><geom type=\"cylinder\" euler=\"1.5707963267949 0 0\" "
-         "contype=\"1\" conaffinity=\"0\" condim=\"3\" rgba=\"0.1 0.1 0.1 1\"/></default>\n";
+  xml << "    <default class=\"wheel\"><geom type=\"sphere\" contype=\"1\" conaffinity=\"0\" "
+         "condim=\"3\" rgba=\"0.1 0.1 0.1 0\"/></default>\n";
   xml << "    <default class=\"visual\"><geom contype=\"0\" conaffinity=\"0\" mass=\"0\" "
          "rgba=\"0.6 0.6 0.6 1\"/></default>\n";
   xml << "    <default class=\"furniture\"><geom contype=\"2\" conaffinity=\"2\" "

@@ -315,7 +315,8 @@ class Run {
     out.tilt = std::acos(std::clamp(R[8], -1.0, 1.0));
     out.lift = -1;
     for (int g : casters_[j]) {
-      out.lift = std::max(out.lift, d->geom_xpos[3 * g + 2] - o_.model.caster_radius);
+      out.lift = std::max(
+          out.lift, d->geom_xpos[3 * g + 2] - o_.model.caster_radius - o_.model.caster_clearance);
     }
     return out;
   }

@@ -277,31 +277,40 @@ void Ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*
   *iflag = 0;
 }
 
-// Why the factorization P A P' = L D L' cannot be trusted, or empty. `magnitude` holds |a_kk| of
+// The first pivot of P A P' = L D L' that cannot be trusted. `magnitude` holds |a_kk| of
 // P A P' and becomes the size of the terms each pivot is the sum of: d_k = a_kk - sum_j L_kj^2 d_j.
 // The columns of L before `rank` are complete.
-std::optional<std::string> Unsound(const SupernodalLdl& factor, const double* panels, int rank,
-                                   const double* d, double* magnitude) {
+struct UnsoundPivot {
+  int index;  // 0-based
+  bool finite;
+  std::string why;
+};
+std::optional<UnsoundPivot> Unsound(const SupernodalLdl& factor, const double* panels, int rank,
+                                    const double* d, double* magnitude) {
   const int n = factor.n();
   factor.ForEachBelowDiagonal(panels, rank, [&](int row, int column, double l) {
     magnitude[row] += l * l * std::abs(d[column]);
   });
   for (int k = 0; k < std::min(rank + 1, n); ++k) {
     const double pivot = k < rank ? d[k] : 0.0;
+    const std::string which = "pivot " + std::to_string(k + 1) + " of " + std::to_string(n);
     if (!std::isfinite(pivot) || !std::isfinite(magnitude[k]))
-      return "pivot " + std::to_string(k + 1) + " of " + std::to_string(n) + " is not finite";
+      return UnsoundPivot{k, false, which + " is not finite"};
     if (std::abs(pivot) < kCancellation * magnitude[k]) {
-      return "pivot " + std::to_string(k + 1) + " of " + std::to_string(n) + " (" +
-             FormatNumber(pivot, 3) + ", from terms of size " + FormatNumber(magnitude[k], 3) +
-             ") is below the rounding error of the terms it is the sum of";
+      return UnsoundPivot{k, true,
+                          which + " (" + FormatNumber(pivot, 3) + ", from terms of size " +
+                              FormatNumber(magnitude[k], 3) +
+                              ") is below the rounding error of the terms it is the sum of"};
     }
   }
   return std::nullopt;
 }
 
 // Numerical factorization: P A P' = L D L' with the analysis' ordering; INFO(15) the number of
-// negative pivots, INFO(1) = 3 at a zero pivot with nothing cancelled, kHandOver when the factors
-// cannot be trusted (see the header).
+// negative pivots; INFO(1) = 3 (singular) at a zero pivot or one that cancels to rounding noise,
+// as MA27's pivoting would find a rank-deficient system, so that IPOPT regularizes it (delta_c on
+// the constraint rows, delta_w on the variables) and factors again; kHandOver when a pivot is not
+// finite or IPOPT asked for more accuracy (see the header).
 void Ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double* a, ipfint* la,
             ipfint* iw, ipfint* liw, ipfint* ikeep, ipfint*, ipfint* maxfrt, ipfint*, ipfint*,
             double* cntl, ipfint* info) {
@@ -342,17 +351,21 @@ void Ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double*
     if (irn[k] == icn[k]) magnitude[factor.inverse()[irn[k] - 1]] += a[k];
   }
   for (int k = 0; k < n; ++k) magnitude[k] = std::abs(magnitude[k]);
-  if (auto why = Unsound(factor, panels, rank, d, magnitude)) {
-    t_scope->Refuse(*std::move(why));
-    info[0] = kHandOver;
-    return;
+  int trusted = rank;
+  if (std::optional<UnsoundPivot> unsound = Unsound(factor, panels, rank, d, magnitude)) {
+    if (!unsound->finite) {
+      t_scope->Refuse(std::move(unsound->why));
+      info[0] = kHandOver;
+      return;
+    }
+    trusted = unsound->index;
   }
   int negative = 0;
-  for (int k = 0; k < rank; ++k) negative += d[k] < 0;
+  for (int k = 0; k < trusted; ++k) negative += d[k] < 0;
   info[14] = negative;
   info[8] = static_cast<int>(std::min<long>(w.factor, INT_MAX));
   info[9] = static_cast<int>(w.ints());
-  if (rank < n) info[0] = kSingular, info[1] = rank;
+  if (trusted < n) info[0] = kSingular, info[1] = trusted;
   *maxfrt = n;  // IPOPT hands the solve a work array of this length
 }
 

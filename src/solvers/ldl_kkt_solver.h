@@ -17,14 +17,16 @@
 // low-rank update, dense over the variables; they come last. The signs of D give the inertia
 // IPOPT asks for (Sylvester's law).
 //
-// How it cannot fail silently: a factorization is refused, and the solve must be done again with
-// MUMPS (which pivots), when a pivot is not finite, when a pivot is within a few roundings of the
-// terms it is the sum of (|d_k| < 4 eps (|a_kk| + sum_j L_kj^2 |d_j|): its value and sign are
-// noise, as in a rank-deficient or nearly rank-deficient system), or when IPOPT asks for a more
-// accurate factorization (it raises MA27's pivot tolerance when iterative refinement does not
-// bring the residual down). A pivot that is exactly zero with nothing cancelled (a variable
-// the Lagrangian does not curve, before the equality row it ties) is reported as singular, as
-// MA27 does; IPOPT then regularizes the system.
+// How it cannot fail silently: a pivot that is zero, or within a few roundings of the terms it
+// is the sum of (|d_k| < 4 eps (|a_kk| + sum_j L_kj^2 |d_j|): its value and sign are noise, as in
+// a rank-deficient or nearly rank-deficient system), makes the factorization singular, as MA27's
+// would be: IPOPT then regularizes the system (delta_c > 0 on the constraint rows makes it
+// quasi-definite, which factors stably in any order; delta_w on the variables) and factors it
+// again, within the same iteration. A factorization is refused, and the solve must be done again
+// with MUMPS (which pivots), when a pivot is not finite, or when IPOPT asks for a more accurate
+// factorization (it raises MA27's pivot tolerance when iterative refinement does not bring the
+// residual down); the solve is also done again with MUMPS when IPOPT could not compute a step
+// with LDL's factors (its regularization reached its limit).
 #pragma once
 
 #include <memory>

@@ -77,7 +77,7 @@ MotionCheck CheckMotion(const Scenario& s, const WrenchModel& model,
                         const std::function<bool()>& keep_going) {
   MotionCheck result;
   result.samples = static_cast<int>(samples.size());
-  std::vector<Violation> all, crossings;
+  std::vector<Violation> all;
   const int p = s.robot.num_bases();
   for (std::size_t k = 0; k < samples.size(); ++k) {
     if (k % 256 == 255 && keep_going && !keep_going()) return result;
@@ -110,28 +110,45 @@ MotionCheck CheckMotion(const Scenario& s, const WrenchModel& model,
                       base.name.c_str(), error, kTrackingTolerance);
         add(all, ViolationKind::kTracking, error - kTrackingTolerance, text, Config::Base(j));
       }
+      if (k > 0) {
+        // The commands are what the wheels are asked to do: each change between two commands is
+        // an acceleration the motor must deliver.
+        const BaseCommand& before = commands[k - 1].bases[j];
+        const double dt = m.t - samples[k - 1].t;
+        const double accel = std::max(std::abs(cmd.wheel_left - before.wheel_left),
+                                      std::abs(cmd.wheel_right - before.wheel_right)) /
+                             dt;
+        if (dt > 0 && accel > base.max_wheel_acceleration * (1 + kCheckTolerance)) {
+          char text[160];
+          std::snprintf(text, sizeof text,
+                        "base %s wheel acceleration %.4g rad/s^2 > max_wheel_acceleration %.4g "
+                        "rad/s^2",
+                        base.name.c_str(), accel, base.max_wheel_acceleration);
+          add(all, ViolationKind::kWheelAcceleration, accel - base.max_wheel_acceleration, text,
+              Config::Base(j));
+        }
+      }
+      // A cable through furniture breaks the scenario as a base on it would: a violation, by the
+      // depth it runs in (the NLP keeps each cable clear at its points, check points included).
       const Eigen::Vector3d a = ExitPoint(s.robot, m.x, j);
       const Eigen::Vector3d pos = m.x.head<3>();
-      for (const Table& t : s.environment.tables) {
-        if (SegmentHitsTable(pos, a, t))
-          add(crossings, ViolationKind::kCableCrossing, 0,
-              "cable " + std::to_string(j + 1) + " passes through table " + t.name);
-      }
-      for (const Obstacle& o : s.environment.obstacles) {
-        if (SegmentHitsObstacle(pos, a, o))
-          add(crossings, ViolationKind::kCableCrossing, 0,
-              "cable " + std::to_string(j + 1) + " passes through obstacle " + o.name);
-      }
-      for (const Obstacle& o : moving) {
-        if (SegmentHitsObstacle(pos, a, o))
-          add(crossings, ViolationKind::kCableCrossing, 0,
-              "cable " + std::to_string(j + 1) + " passes through moving obstacle " + o.name);
-      }
+      const auto crossing = [&](double depth, const std::string& what) {
+        if (depth <= 0) return;
+        char text[160];
+        std::snprintf(text, sizeof text, "cable %d passes through %s by %.3g m", j + 1,
+                      what.c_str(), depth);
+        add(all, ViolationKind::kCableCrossing, depth, text, Config::Base(j));
+      };
+      for (const Table& t : s.environment.tables)
+        crossing(SegmentDepthInTable(pos, a, t), "table " + t.name);
+      for (const Obstacle& o : s.environment.obstacles)
+        crossing(SegmentDepthInObstacle(pos, a, o), "obstacle " + o.name);
+      for (const Obstacle& o : moving)
+        crossing(SegmentDepthInObstacle(pos, a, o), "moving obstacle " + o.name);
     }
   }
   result.violations = Grouped(all);
   result.per_sample = std::move(all);
-  result.warnings = Grouped(crossings);
   return result;
 }
 

@@ -47,6 +47,7 @@ bool HeldAtAPoint(ViolationKind kind) {
     case ViolationKind::kTipping:
     case ViolationKind::kCapacityMargin:
     case ViolationKind::kTension:
+    case ViolationKind::kCableCrossing:
       return true;
     default:
       return false;
@@ -155,9 +156,7 @@ MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate,
   if (stopped()) return out;
   out.plan.motion_checked = true;
   out.plan.motion_violations = check.violations;
-  out.plan.warnings = check.warnings;
-  const std::vector<Violation> traction = TractionWarnings(scenario, out.plan);
-  out.plan.warnings.insert(out.plan.warnings.end(), traction.begin(), traction.end());
+  out.plan.warnings = TractionWarnings(scenario, out.plan);
   out.sample_violations = std::move(check.per_sample);
   return out;
 }
@@ -174,7 +173,6 @@ MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
     opts.tightening = EndRamp(task);
   for (int refinement = 0;; ++refinement) {
     std::optional<MotionPlan> best;  // the last motion whose nodes were planned
-    PlanStatus first_status = PlanStatus::kFailed;
     std::string note;  // why the repairs stopped, when the motion still breaks a constraint
     for (int repair = 0;; ++repair) {
       Plan plan = planner.Solve(task, opts);
@@ -186,12 +184,11 @@ MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
       plan.check_times = opts.tightening.check_times;
       // Stopped: the caller discards the run, so no motion is profiled.
       if (opts.stopped()) return MotionPlan{task, std::move(plan), {}, {}, {}, {}};
-      // A repair must meet its tightened bounds and be no worse a verdict than the first plan
-      // (converged if that one converged); else the motion before it is the answer.
-      if (repair == 0) first_status = plan.status;
-      const bool accepted =
-          Planned(plan.status) && (repair == 0 || plan.status == PlanStatus::kOptimal ||
-                                   first_status == PlanStatus::kFeasible);
+      // A repair must meet its tightened bounds at every node; else the motion before it is the
+      // answer. One that stops short of IPOPT's tolerances (acceptable level, iteration limit)
+      // but holds every constraint is kept: its status says `feasible`, and a motion that holds
+      // them between the nodes too is worth more than an optimum whose motion breaks one.
+      const bool accepted = Planned(plan.status);
       const PlanStatus status = plan.status;
       MotionPlan out = ProfilePlan(task, std::move(plan), sample_rate, opts.keep_going);
       if (opts.stopped()) return out;
@@ -264,9 +261,14 @@ MotionPlan PlanMotion(const Planner& planner, const Scenario& scenario,
                       int max_repairs) {
   MotionPlan out =
       PlanNodesAndMotion(planner, scenario, options, sample_rate, max_refinements, max_repairs);
-  // Nodes that hold every constraint are no plan when the motion between them breaks one.
+  // Nodes that hold every constraint are no plan when the motion between them breaks one, nor
+  // when it was stopped before its motion was checked.
   if (Planned(out.plan.status) && !out.plan.motion_violations.empty())
     out.plan.status = PlanStatus::kInfeasible;
+  if (Planned(out.plan.status) && !out.plan.motion_checked) {
+    out.plan.status = PlanStatus::kFailed;
+    out.plan.solver.message += "; stopped before its motion was checked";
+  }
   return out;
 }
 

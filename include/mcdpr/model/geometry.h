@@ -43,10 +43,13 @@ double MaxSpeed(const MovingObstacle& obstacle);
 double MovingClearance(const Eigen::Vector2d& q, double t, double inflation, const Environment& env,
                        int* nearest = nullptr);
 
-// Does the straight segment a-b (F0, m) pass through the table's box (footprint x [0, height])
-// or the obstacle's cylinder? Used to report cables that cross furniture.
-bool SegmentHitsTable(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Table& table);
-bool SegmentHitsObstacle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                         const Obstacle& obstacle);
+// How deep the straight segment a-b (F0, m) runs into the table's box (footprint x [0, height]):
+// the length of its part inside, m; or into the obstacle's cylinder: the radius less the
+// segment's least distance to the axis over the cylinder's height, m. 0 when it stays outside or
+// only touches the surface; continuous in a and b, so that a cable leaving a volume takes the
+// depth to 0. Exact (closed form): the dense check of a motion judges cables by it.
+double SegmentDepthInTable(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Table& table);
+double SegmentDepthInObstacle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                              const Obstacle& obstacle);
 
 }  // namespace mcdpr

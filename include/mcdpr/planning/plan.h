@@ -44,6 +44,7 @@ enum class ViolationKind {
   kTracking,
   kCableCrossing,
   kTraction,
+  kWheelAcceleration,
 };
 std::string ToString(ViolationKind kind);
 

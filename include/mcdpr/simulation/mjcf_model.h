@@ -22,13 +22,24 @@
 namespace mcdpr::sim {
 
 struct MjcfOptions {
-  double timestep = 0.002;          // s
-  double caster_radius = 0.02;      // m
-  double wheel_mass = 0.1;          // kg each, part of the base's mass
-  double wheel_width = 0.02;        // m
-  double wheel_armature = 0.01;     // kg m^2, the gear motor's reflected inertia
-  double wheel_gain = 10.0;         // N m s / rad of the velocity actuators (a stiff motor servo)
-  double wheel_torque = 6.0;        // N m, actuator torque limit
+  double timestep = 0.002;       // s
+  double caster_radius = 0.02;   // m
+  double wheel_mass = 0.1;       // kg each, part of the base's mass
+  double wheel_width = 0.02;     // m
+  double wheel_armature = 0.01;  // kg m^2, the gear motor's reflected inertia
+  double wheel_gain = 10.0;      // N m s / rad of the velocity actuators (a stiff motor servo)
+  double wheel_torque = 6.0;     // N m, actuator torque limit
+  // Friction as stiff as the contacts' normal constraint: MuJoCo's soft friction (pyramidal
+  // cones, impratio 1) lets a loaded wheel creep well below its friction limit, and the bases
+  // then drift off their paths at a quarter of their wheel_friction. Elliptic cones with a
+  // frictional impedance `impratio` times the normal one are MuJoCo's remedy for such slip.
+  double impratio = 10.0;
+  // The casters sit this far (m) above the floor when the chassis is level, so that a base
+  // stands on its drive wheels and a caster takes load only once the chassis pitches toward it
+  // (by clearance / its distance from the axle, under 1e-2 rad). A rigid chassis on two wheels
+  // and its casters rests on whichever contacts the solver favours: it put 4-10 N of a 88 N base
+  // on its wheels, and 0 N on one of them in a turn, which then spun in place.
+  double caster_clearance = 5e-4;
   double chassis_clearance = 0.05;  // m from the floor to the bottom of the collision cylinder
   double chassis_height = 0.3;      // m
   double platform_radius = 0.03;    // m, drawn only

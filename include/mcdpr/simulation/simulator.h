@@ -34,7 +34,7 @@ struct SimulationOptions {
   double winch_stiffness = 1000;   // N/m
   double winch_damping = 40;       // N s/m
   bool localised_lengths = true;   // length reference from the simulated exit points (else planned)
-  double lift_threshold = 0.002;   // m: a caster this far above the floor has lifted off
+  double lift_threshold = 0.002;   // m: a caster this far above its rest height has lifted off
   double tilt_threshold = 0.0524;  // rad (3 degrees): a base tilted more has tipped
   // How the simulated bases follow the samples: the motion's own (MotionPlan::base_motion).
   BaseMotion base_motion = BaseMotion::kTrackPath;
@@ -55,7 +55,9 @@ struct SimulatedBase {
   double heading = 0;                                  // rad about z, in (-pi, pi]
   double wheel_left = 0, wheel_right = 0;              // measured wheel speeds, rad/s
   double tilt = 0;                                     // rad between the base's z axis and F0's
-  double lift = 0;            // m, highest caster bottom above the floor (<= 0 when all touch)
+  // m, the highest caster bottom above its height on a level chassis (MjcfOptions::
+  // caster_clearance above the floor; <= 0 when none is higher)
+  double lift = 0;
   double tracking_error = 0;  // m, distance to the planned position at the same time
 };
 

@@ -14,9 +14,6 @@ namespace mcdpr {
 
 struct MotionCheck {
   std::vector<Violation> violations;  // constraints of the task broken between the nodes
-  // Cable segments A_j-P that pass through a table or obstacle volume: not a constraint of the
-  // paper's problem, reported for the user to judge.
-  std::vector<Violation> warnings;
   std::vector<Violation> per_sample;  // every violating sample, ungrouped
   int samples = 0;
 };
@@ -29,7 +26,9 @@ std::string ConstraintKey(const Violation& violation);
 inline constexpr double kTrackingTolerance = 0.01;
 
 // Per-pose constraints (plan_check.h) at every sample, the speed bounds on the spline's
-// velocities, the tracking error of the wheel commands, and the cable/furniture crossings.
+// velocities, the tracking error of the wheel commands and their accelerations (against
+// max_wheel_acceleration, between consecutive commands), and the cables' crossings of tables and
+// obstacles (exact, geometry.h). Every one is a violation: the same verdict for every planner.
 // Asks keep_going every 256 samples; when it says stop, the check so far is returned.
 MotionCheck CheckMotion(const Scenario& scenario, const WrenchModel& model,
                         const std::vector<MotionSample>& samples,
