@@ -183,11 +183,18 @@ void PrintPlanSummary(const MotionPlan& motion, const std::string& label) {
                             : std::numeric_limits<double>::quiet_NaN();
   const std::string name =
       label.empty() ? motion.scenario.name : motion.scenario.name + " " + label;
-  std::printf(
-      "%s: %s, objective %.6f, min mu %.4f N, %d iterations, %.3f s solve, N = %d, %d repairs%s\n",
-      name.c_str(), ToString(plan.status).c_str(), plan.objective, min_mu, plan.solver.iterations,
-      plan.solver.wall_time_s, motion.scenario.task.steps, plan.repairs,
-      plan.refinements ? " (refined)" : "");
+  // The margin the robot holds is the motion's; the nodes' (the paper's figure) beside it.
+  char margin[96];
+  if (plan.motion_checked) {
+    std::snprintf(margin, sizeof margin, "min mu %.4f N (nodes %.4f N)", plan.motion_min_margin,
+                  min_mu);
+  } else {
+    std::snprintf(margin, sizeof margin, "min mu %.4f N at the nodes", min_mu);
+  }
+  std::printf("%s: %s, objective %.6f, %s, %d iterations, %.3f s solve, N = %d, %d repairs%s\n",
+              name.c_str(), ToString(plan.status).c_str(), plan.objective, margin,
+              plan.solver.iterations, plan.solver.wall_time_s, motion.scenario.task.steps,
+              plan.repairs, plan.refinements ? " (refined)" : "");
   const std::string prefix = label.empty() ? "" : label + ": ";
   for (const Violation& v : plan.violations)
     std::cerr << prefix << "violated: " << v.message << "\n";

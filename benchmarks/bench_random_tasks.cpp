@@ -6,9 +6,11 @@
 // and percentiles of iterations and planning time.
 //
 //   bench_random_tasks [--first I] [--count N] [--simulate] [--threads T] [--time-limit S]
-//                      [--deadline S] [--trace]
+//                      [--deadline S] [--trace] [--timesteps]
 // --time-limit bounds each solve (60 s), --deadline each task's planning (120 s): a task stopped
-// there ends `failed`, as `mcdpr plan` stopped by Ctrl-C does.
+// there ends `failed`, as `mcdpr plan` stopped by Ctrl-C does. --trace prints a line per NLP
+// solve on stderr; --timesteps simulates each plan again at 1/2 and 1/4 of MuJoCo's step and
+// counts the plans whose verdict does not change.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -41,7 +43,7 @@ double Percentile(std::vector<double> v, double q) {
 int main(int argc, char** argv) {
   int first = 0, count = 200, threads = 0;
   double time_limit = 60, deadline = 120;
-  bool simulate = false, trace = false;
+  bool simulate = false, trace = false, timesteps = false;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     const auto value = [&] {
@@ -65,6 +67,8 @@ int main(int argc, char** argv) {
       simulate = true;
     } else if (arg == "--trace") {
       trace = true;
+    } else if (arg == "--timesteps") {
+      simulate = timesteps = true;
     } else {
       std::fprintf(stderr, "unknown argument %s\n", arg.c_str());
       return 2;
@@ -94,6 +98,7 @@ int main(int argc, char** argv) {
   const mcdpr::TranscriptionPlanner planner(solver);
   std::vector<double> times, iterations;
   int refused = 0, planned = 0, validated = 0, simulated = 0, over30 = 0, over60 = 0;
+  int compared = 0, agreed = 0;
   std::printf(
       "task\tname\tbases\tsteps\tstatus\tseconds\titerations\trepairs\tpoints\tmujoco\tblocking\n");
   for (int i = first; i < first + count; ++i) {
@@ -129,6 +134,23 @@ int main(int argc, char** argv) {
         ++simulated;
         validated += failures.empty();
         mujoco = failures.empty() ? "valid" : failures.front();
+        // The verdict again at 1/2 and 1/4 of the integrator's step: it must not change.
+        if (timesteps) {
+          bool same = true;
+          for (const double divisor : {2.0, 4.0}) {
+            mcdpr::sim::SimulationOptions finer;
+            finer.model.timestep /= divisor;
+            const bool valid =
+                mcdpr::sim::Failures(task, mcdpr::sim::Simulate(motion, finer).summary).empty();
+            if (valid != failures.empty()) {
+              same = false;
+              mujoco += "; at 1/" + std::to_string(static_cast<int>(divisor)) +
+                        " of the step: " + (valid ? "valid" : "fails");
+            }
+          }
+          ++compared;
+          agreed += same;
+        }
       }
 #endif
     }
@@ -155,6 +177,9 @@ int main(int argc, char** argv) {
   if (simulated > 0) {
     std::printf("# validated in MuJoCo %d of %d (%.1f %%)\n", validated, simulated,
                 100.0 * validated / simulated);
+  }
+  if (compared > 0) {
+    std::printf("# the same verdict at 1, 1/2 and 1/4 of the step: %d of %d\n", agreed, compared);
   }
   std::printf("# seconds: median %.2f, p95 %.2f, max %.2f; over 30 s %d, over 60 s %d\n",
               Percentile(times, 0.5), Percentile(times, 0.95), Percentile(times, 1.0), over30,

@@ -775,7 +775,8 @@ TEST(CliFigures, PlanDrawsItsFiguresAndAReportWithThemInside) {
   const std::string page = Slurp(out + "/report.html");
   EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_NE(page.find("mopick_scenario2: plan (greedy)"), std::string::npos);
-  EXPECT_NE(page.find("<th>min mu (N)</th>"), std::string::npos);
+  EXPECT_NE(page.find("<th>min mu over the motion (N)</th>"), std::string::npos);
+  EXPECT_NE(page.find("<th>min mu at the nodes (N)</th>"), std::string::npos);
   EXPECT_EQ(Count(page, "src=\"data:image/png;base64,"), 3u);
   // Self-contained: nothing fetched from the network (three.js's comments name web sites: the
   // markup outside the inlined scripts is what a browser would fetch from).

@@ -221,6 +221,61 @@ TEST(Planner, WaypointABaseCannotReachFromThePreviousOneIsNamed) {
   EXPECT_TRUE(at_p2().empty());
 }
 
+// The vertical-pull bound at a waypoint holds for every formation: random formations of four
+// bases at least min_base_distance apart around a waypoint just below their exit points, the
+// platform given the weight their cables could just hold there (each at tension_max along it):
+// the precheck never says no formation holds it. Made heavier than the most any formation
+// could hold by the bound's own terms, it says so.
+TEST(Planner, NoFormationHoldsAWaypointJustBelowTheExitPointsIsNamedAndNeverWrongly) {
+  Scenario s = LoadExample("mopick_scenario1.yaml");
+  const Waypoint& w = s.task.waypoints.back();
+  const double dz = 0.07;
+  s.task.waypoints.back().position.z() = s.robot.bases[0].exit_height - dz;
+  const auto refused = [&](const Scenario& task) {
+    for (const Violation& v : PrecheckTask(task, Formulation::kDrive)) {
+      if (v.message.find("in every formation") != std::string::npos) return true;
+    }
+    return false;
+  };
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> radius(0.0, 1.5), angle(0.0, 2 * M_PI);
+  const double d = s.robot.min_base_distance;
+  int formations = 0;
+  while (formations < 300) {
+    std::vector<Eigen::Vector2d> at;
+    for (int j = 0; j < 4; ++j) {
+      const double r = radius(rng), a = angle(rng);
+      at.push_back(w.position.head<2>() + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    }
+    bool apart = true;
+    for (int h = 0; h < 4; ++h)
+      for (int j = h + 1; j < 4; ++j) apart = apart && (at[h] - at[j]).norm() >= d;
+    double pull = 0;
+    for (const Eigen::Vector2d& q : at) {
+      const double length = std::hypot(dz, (q - w.position.head<2>()).norm());
+      if (length < s.robot.cables.length_min) apart = false;
+      pull += s.robot.cables.tension_max * dz / length;
+    }
+    if (!apart) continue;
+    ++formations;
+    Scenario held = s;
+    held.robot.platform_mass = 0.999 * pull / held.robot.gravity;
+    EXPECT_FALSE(refused(held)) << "a formation holds " << pull << " N";
+  }
+  // The bound: the k-th nearest of four bases at least 0, 1/2, 1/sqrt(3), 1/sqrt(2) times d away
+  // (the smallest discs holding 1-4 points d apart). Just below it the precheck passes the task,
+  // just above it names the waypoint.
+  double bound = 0;
+  for (const double rho : {0.0, 0.5, 1 / std::sqrt(3.0), 1 / std::sqrt(2.0)})
+    bound += s.robot.cables.tension_max * dz /
+             std::max(s.robot.cables.length_min, std::hypot(dz, rho * d));
+  Scenario light = s, heavy = s;
+  light.robot.platform_mass = 0.999 * bound / s.robot.gravity;
+  heavy.robot.platform_mass = 1.001 * bound / s.robot.gravity;
+  EXPECT_FALSE(refused(light));
+  EXPECT_TRUE(refused(heavy));
+}
+
 TEST(Planner, BundledTasksPassThePrecheck) {
   for (const char* file :
        {"mopick_scenario1.yaml", "mopick_scenario2.yaml", "crossing_actual.yaml"}) {

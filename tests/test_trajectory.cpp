@@ -171,6 +171,13 @@ TEST(MotionPlanning, BundledScenariosMoveFeasiblyBetweenTheNodes) {
   for (const MotionPlan* m : {&Scenario1Motion(), &m2}) {
     EXPECT_EQ(m->plan.status, PlanStatus::kOptimal) << m->scenario.name;
     EXPECT_TRUE(m->plan.motion_checked);
+    // The margin the motion holds is the least over its samples, the nodes among them.
+    double least = std::numeric_limits<double>::infinity();
+    for (const CommandSample& c : m->commands)
+      if (c.t > 0) least = std::min(least, c.capacity_margin);
+    EXPECT_EQ(m->plan.motion_min_margin, least);
+    EXPECT_LE(m->plan.motion_min_margin,
+              *std::min_element(m->plan.margins.begin() + 1, m->plan.margins.end()) + 1e-9);
     for (const Violation& v : m->plan.motion_violations)
       ADD_FAILURE() << m->scenario.name << ": " << v.message;
     std::printf("%s: %d repairs\n", m->scenario.name.c_str(), m->plan.repairs);

@@ -109,6 +109,7 @@ nlohmann::json PlanToJson(const Scenario& s, const Plan& plan) {
   j["violations"] = list(plan.violations);
   if (plan.motion_checked) {
     j["motion"] = {{"feasible", plan.motion_violations.empty()},
+                   {"min_margin", plan.motion_min_margin},
                    {"violations", list(plan.motion_violations)},
                    {"warnings", list(plan.warnings)},
                    {"refinements", plan.refinements},

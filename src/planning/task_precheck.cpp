@@ -36,6 +36,56 @@ double DistanceToReach(const Reach& r, const Eigen::Vector2d& from, const Eigen:
   return std::max({0.0, rho - r.outer, r.inner - rho});
 }
 
+// The least radius of a disc that holds k points at least 1 apart (k >= 1): the proven optima
+// of packing k points in a disc for k <= 9 (k = 2-5 on a polygon, 6 and 7 a pentagon or hexagon
+// with its centre, 8 and 9 a heptagon or octagon with its centre), and the area bound beyond:
+// k discs of radius 1/2 inside the disc of radius R + 1/2, so R >= (sqrt(k) - 1) / 2.
+double PackingRadius(int k) {
+  switch (k) {
+    case 1:
+      return 0;
+    case 2:
+      return 0.5;
+    case 3:
+      return 1 / std::sqrt(3.0);
+    case 4:
+      return 1 / std::sqrt(2.0);
+    case 5:
+      return 0.5 / std::sin(M_PI / 5);
+    case 6:
+    case 7:
+      return 1;
+    case 8:
+      return 0.5 / std::sin(M_PI / 7);
+    case 9:
+      return 0.5 / std::sin(M_PI / 8);
+    default:
+      return 0.5 * (std::sqrt(static_cast<double>(k)) - 1);
+  }
+}
+
+// The most vertical force the cables can hold the platform with at p, N. A cable of length L
+// from an exit point dz above p pulls up by at most tension_max dz / L, and L is at least
+// length_min and at least the hypotenuse of dz and its base's horizontal distance to p. The
+// bases keep min_base_distance D apart, so the k-th nearest of them is at least
+// PackingRadius(k) D from p. Each of those distances is given the base that pulls most from it:
+// a bound for every formation.
+double MostVerticalPull(const Scenario& s, const Eigen::Vector3d& p) {
+  const CableLimits& c = s.robot.cables;
+  double pull = 0;
+  for (int k = 1; k <= s.robot.num_bases(); ++k) {
+    const double rho = PackingRadius(k) * s.robot.min_base_distance;
+    double most = 0;
+    for (const BaseSpec& b : s.robot.bases) {
+      const double dz = b.exit_height - p.z();
+      if (dz > 0)
+        most = std::max(most, c.tension_max * dz / std::max(c.length_min, std::hypot(dz, rho)));
+    }
+    pull += most;
+  }
+  return pull;
+}
+
 }  // namespace
 
 double FarthestFromRest(double t, double v, double a) {
@@ -95,6 +145,19 @@ std::vector<Violation> PrecheckTask(const Scenario& s, Formulation formulation) 
     if (!vertical) {
       previous = &w;
       continue;
+    }
+    const double pull = MostVerticalPull(s, w.position);
+    if (Exceeds(demand, pull)) {
+      out.push_back({w.step, ViolationKind::kCapacityMargin, demand - pull,
+                     where +
+                         "capacity margin < 0 in every formation: its cables pull up by at "
+                         "most " +
+                         Num(pull) + " N (tension_max " + Num(s.robot.cables.tension_max) +
+                         " N, cables at least length_min " + Num(s.robot.cables.length_min) +
+                         " m long, bases min_base_distance " + Num(s.robot.min_base_distance) +
+                         " m apart) < the platform's weight " + Num(weight) +
+                         " N + the vertical disturbance " + Num(std::abs(s.task.disturbance.z())) +
+                         " N"});
     }
     for (int j = 0; j < p; ++j) {
       const BaseSpec& b = s.robot.bases[j];

@@ -106,7 +106,9 @@ SummaryRows PlanSummaryRows(const MotionPlan& motion, double run_wall_time_s) {
   if (plan.nodes.size() >= 2 && plan.margins.size() == plan.nodes.size()) {
     const PlanMetrics m = MeasurePlan(plan, s.robot.num_bases());
     rows.push_back({"sum of mu over nodes 2..N (N)", Number(m.sum_margin, 3)});
-    rows.push_back({"min mu (N)", Number(m.min_margin, 4)});
+    if (plan.motion_checked)
+      rows.push_back({"min mu over the motion (N)", Number(plan.motion_min_margin, 4)});
+    rows.push_back({"min mu at the nodes (N)", Number(m.min_margin, 4)});
     rows.push_back({"platform path (m)", Number(m.platform_length, 3)});
     rows.push_back({"bases' path, total (m)", Number(m.base_total, 3)});
   }

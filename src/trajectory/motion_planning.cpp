@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 
@@ -155,6 +156,11 @@ MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate,
   MotionCheck check = CheckMotion(scenario, model, out.samples, out.commands, keep_going);
   if (stopped()) return out;
   out.plan.motion_checked = true;
+  out.plan.motion_min_margin = std::numeric_limits<double>::infinity();
+  for (const CommandSample& c : out.commands) {
+    if (c.t > 0)
+      out.plan.motion_min_margin = std::min(out.plan.motion_min_margin, c.capacity_margin);
+  }
   out.plan.motion_violations = check.violations;
   out.plan.warnings = TractionWarnings(scenario, out.plan);
   out.sample_violations = std::move(check.per_sample);

@@ -3,6 +3,7 @@
 // status, and how the solver got there. Written as `mcdpr-plan/1` by mcdpr::io.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -124,6 +125,10 @@ struct Plan {
   std::string initial_guess;  // how the solver was started
   // The continuous motion through the nodes (trajectory/motion_check.h), when it was checked:
   bool motion_checked = false;
+  // The least capacity margin over the motion's samples after the start, N (the nodes' least is
+  // PlanMetrics::min_margin): where the motion dips below its nodes, this is what the robot
+  // holds. NaN until the motion is checked.
+  double motion_min_margin = std::numeric_limits<double>::quiet_NaN();
   std::vector<Violation> motion_violations;  // constraints broken between the nodes (with time)
   std::vector<Violation> warnings;  // reported, not constraints (cables crossing furniture)
   int refinements = 0;              // times N was doubled to repair the motion

@@ -26,6 +26,12 @@ double FarthestFromRest(double t, double v, double a);
 // - for every waypoint:
 //   - a cable that cannot reach down or up to it from its exit height: "waypoint P2 (step 32):
 //     cable 3 length >= 0.7 m > length_max 0.6 m";
+//   - cables that cannot hold the platform's weight there in any formation: each pulls up by at
+//     most tension_max dz / L, its length L at least length_min and at least the hypotenuse of
+//     dz and its base's distance, and the bases, min_base_distance apart, cannot all be near the
+//     waypoint (the k-th nearest is at least the radius of the smallest disc holding k points
+//     that far apart away). A waypoint just below the exit points needs short, steep cables that
+//     the bases cannot all give;
 //   - the platform's travel along an axis since the previous waypoint (or the start) above
 //     max_speed times the time between them;
 //   - a base that must travel farther than its bounds allow to come within its cable's reach of
