@@ -244,49 +244,6 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, EveryDriveBlock,
                                            DriveBlocksCase{"mopick_scenario1.yaml", false, false,
                                                            true}));
 
-// The cable's clearance is the exact closest approach of its plan view to a footprint, not a
-// sample of it: a tall pillar beside the middle of cable 1 at node 1 puts the minimizer inside
-// the segment, and there too the row's derivatives (the envelope's, through one Newton step in
-// the derivative types) match finite differences. Moving the pillar along the cable, the row
-// stays put while the closest approach does, where samples along the cable would ripple.
-TEST(DriveTranscription, CableClearanceIsTheExactClosestApproach) {
-  Scenario base_task = Resampled(LoadExample("mopick_scenario1.yaml"), 5);
-  base_task.environment.tables.clear();
-  base_task.environment.obstacles.clear();
-  const WrenchModel model = WrenchModelOf(base_task);
-  const std::vector<Eigen::VectorXd> guess = StraightFormationGuess(base_task).nodes;
-  const Eigen::VectorXd& at = guess[1];
-  const Eigen::Vector2d p = at.head<2>(), a = Config::BaseOf(at, 0);
-  const Eigen::Vector2d along = (a - p).normalized(), across(-along.y(), along.x());
-  std::vector<double> rows;
-  for (const double where : {0.3, 0.45, 0.6}) {
-    Scenario s = base_task;
-    s.environment.obstacles.push_back(
-        Obstacle{"pillar", p + where * (a - p) + 0.2 * across, 0.1, 2.5});
-    DriveLayout layout;
-    const auto problem = BuildDriveTranscription(s, model, TaskSpec(s), &layout);
-    std::vector<double> x(problem->initial_point().begin(), problem->initial_point().end());
-    FillDriveInitialPoint(s, model, layout, guess, {}, x);
-    for (const auto& c : problem->constraints()) {
-      if (c->name() != "cable_clearance") continue;
-      std::vector<double> w(c->rows(), 0.0), g(c->rows());
-      w[0] = 1.0;
-      const testing::DerivativeReport r = testing::CheckDerivatives(*c, x, w);
-      EXPECT_LT(r.jacobian_error, 1e-6) << where;
-      EXPECT_LT(r.hessian_error, 1e-5) << where;
-      EXPECT_EQ(r.outside_pattern, 0) << where;
-      c->Values(x, g);
-      // Cable 1 at node 1, the first point: the first row (point-major, then base).
-      rows.push_back(g[0]);
-    }
-  }
-  ASSERT_EQ(rows.size(), 3u);
-  EXPECT_NEAR(rows[0], rows[1], 1e-9);
-  EXPECT_NEAR(rows[1], rows[2], 1e-9);
-  // 0.2 m from the centre, 0.1 + 0.05 (the safety margin) the footprint's radius: (rho^2 - 1) / 2.
-  EXPECT_NEAR(rows[0], 0.5 * (std::pow(0.2 / 0.15, 2) - 1), 0.02);
-}
-
 // No row couples more than one interval: the sparsity stays local (no global spline solve).
 TEST(DriveTranscription, EveryRowTouchesOneIntervalAtMost) {
   const Scenario s = Resampled(LoadExample("mopick_scenario1.yaml"), 9);

@@ -54,10 +54,8 @@ TEST(Replanner, ReplansFromTheMeasuredStateContinuously) {
   EXPECT_NEAR(start.rates.wheels[1].left, measured.rates.wheels[1].left, 1e-9);
   EXPECT_NEAR((start.platform_acceleration - planned.platform_acceleration).norm(), 0, 1e-6);
   const DriveProfile original(plan.scenario.robot, plan.plan.nodes, plan.plan.drive, plan.plan.dt);
-  // The replan is taken at its first check (4 iterations), an unconverged iterate whose equality
-  // rows are within the continuity tolerance: its end meets the plan to 1e-5 here.
   const DriveState end = replanner.motion().StateAt(5.25), reference = original.StateAt(5.25);
-  EXPECT_NEAR((end.config - reference.config).norm(), 0, 1e-5);
+  EXPECT_NEAR((end.config - reference.config).norm(), 0, 1e-6);
   EXPECT_NEAR(end.rates.wheels[2].right, reference.rates.wheels[2].right, 1e-6);
   EXPECT_NEAR((end.platform_acceleration - reference.platform_acceleration).norm(), 0, 1e-5);
   // The next replan starts from the previous one, multipliers included.

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <concepts>
 #include <memory>
 #include <stdexcept>
@@ -278,20 +277,19 @@ struct MovingClearanceElement {
 // Cable j clear of every table and obstacle volume (beyond the paper, which only asks it of the
 // bases; CASPR and WireX check it), one row per point and cable. Along the cable from the
 // platform P to its exit point A, the part below a volume's top H is the first
-// lambda_H = (H - P_z) / (A_z - P_z) of it (lambda_H smoothed from above, so that it covers that
-// part), and it is clear when its plan view misses the footprint (grown by the safety margin),
-// unless P is above the top (then the whole cable is):
-//   g = smooth max((min_{s in [0, lambda_H]} rho^q(S(s)) - 1) / q, (P_z - H) / a) >= 0,
-// a the footprint's smaller semi-axis. The minimum is exact, not sampled: rho^q is convex along
-// the line, its minimizer s* is found in double precision (safeguarded Newton on its derivative),
-// and taken in the derivative types as s* - f'(s*) / f''(s*), one Newton step from the root:
-// value, gradient and Hessian are then the envelope's, f_x and f_xx - f_xs^2 / f_ss. At an end of
-// the interval the end itself is the minimizer. The row is a soft minimum over volumes,
-// -log(sum exp(-k g)) / k, below the true minimum by at most log(terms) / k.
+// lambda_H = (H - P_z) / (A_z - P_z) of it; kSamples + 1 points spread over that part (lambda_H
+// smoothed from above, so that they cover it) must each be outside the volume's footprint or
+// above its top:  g = smooth max(rho(S_xy) - 1, (S_z - H) / a) >= 0, a the footprint's smaller
+// semi-axis. The row is a soft minimum over volumes and samples, -log(sum exp(-k g)) / k, below
+// the true minimum by at most log(terms) / k.
 template <PointLayout L>
 struct CableClearanceElement : PerPointBase<L> {
   using PerPointBase<L>::layout, PerPointBase<L>::Point, PerPointBase<L>::Base;
   static constexpr int kVars = 5;
+  static constexpr int kSamples = 4;
+  // A moving obstacle may be as tall as the cable (a person): 16 samples along a 2.5 m cable are
+  // 16 cm apart, and a cable passing between two of them enters a 30 cm disc by under 1 cm.
+  static constexpr int kMovingSamples = 16;
   static constexpr double kSharpness = 50;  // k
   static constexpr double kSmoothing = 1e-3;
   struct Volume {
@@ -309,42 +307,8 @@ struct CableClearanceElement : PerPointBase<L> {
     for (int a = 0; a < 2; ++a) index[3 + a] = layout.BaseVar(Point(e), Base(e), a);
   }
   void RowBounds(int, int, double* lo, double* hi) const { *lo = 0, *hi = nlp::kInfinity; }
-  // rho^q along the line X = x0 + s bx, Y = y0 + s by (the footprint's scaled coordinates), and
-  // its first two derivatives in s.
-  template <class T>
-  struct Line {
-    T x0, bx, y0, by;
-    int q;
-    void At(const T& s, T* f, T* df, T* ddf) const {
-      const T x = x0 + s * bx, y = y0 + s * by;
-      T xq2 = T(1.0), yq2 = T(1.0);  // x^(q-2), y^(q-2)
-      for (int k = 2; k < q; ++k) xq2 = xq2 * x, yq2 = yq2 * y;
-      const T xq1 = xq2 * x, yq1 = yq2 * y;
-      *f = xq1 * x + yq1 * y;
-      *df = (bx * xq1 + by * yq1) * static_cast<double>(q);
-      *ddf = (bx * bx * xq2 + by * by * yq2) * static_cast<double>(q * (q - 1));
-    }
-  };
-  // The minimizer of a convex f on [0, end], in double precision.
-  static double Minimizer(const Line<double>& line, double end) {
-    double f, df, ddf;
-    line.At(0.0, &f, &df, &ddf);
-    if (df >= 0) return 0;
-    line.At(end, &f, &df, &ddf);
-    if (df <= 0) return end;
-    double lo = 0, hi = end, s = 0.5 * end;
-    for (int it = 0; it < 100; ++it) {
-      line.At(s, &f, &df, &ddf);
-      (df > 0 ? hi : lo) = s;
-      const double next = ddf > 0 ? s - df / ddf : 0.5 * (lo + hi);
-      const double step = next > lo && next < hi ? next : 0.5 * (lo + hi);
-      if (std::abs(step - s) <= 1e-15 * (1 + std::abs(s))) return step;
-      s = step;
-    }
-    return s;
-  }
-  // The terms of the soft minimum, one per volume; `wanted` (one flag per term, or null: all)
-  // leaves the others out of the result.
+  // The terms of the soft minimum, volume by volume and sample by sample; `wanted` (one flag per
+  // term, or null: all) leaves the others out of the result.
   template <class T>
   std::vector<T> Terms(int e, const T* v, const std::vector<char>* wanted) const {
     using std::sqrt;
@@ -352,46 +316,36 @@ struct CableClearanceElement : PerPointBase<L> {
     const T dx = v[3] - v[0], dy = v[4] - v[1], dz = T(az) - v[2];
     std::vector<T> g;
     int term = 0;
-    auto clear_of = [&](const Volume& f) {
-      const bool left_out = wanted && !(*wanted)[term];
-      ++term;
-      if (left_out) return;
+    auto clear_of = [&](const Volume& f, int samples) {
+      if (wanted && std::none_of(wanted->begin() + term, wanted->begin() + term + samples + 1,
+                                 [](char w) { return w != 0; })) {
+        term += samples + 1;
+        return;
+      }
       // The smooth upper bound 0.5 (c + sqrt(c^2 + eps^2)) of max(c, 0).
       const T c = (T(f.height) - v[2]) / dz;
       T lambda = 0.5 * (c + sqrt(c * c + kSmoothing * kSmoothing));
       if (f.height >= az) {
-        // A volume as tall as the exit point (a person) covers the whole cable: the part stops
+        // A volume as tall as the exit point (a person) covers the whole cable: the samples stop
         // at A (a smooth min(lambda, 1)), not past it.
         const T over = lambda - 1.0;
         lambda = 0.5 * (lambda + 1.0 - sqrt(over * over + kSmoothing * kSmoothing));
       }
-      const KeepOutRegion& r = f.footprint;
-      const double ia = 1.0 / r.semi_axes.x(), ib = 1.0 / r.semi_axes.y();
-      const Line<T> line{(v[0] - r.center.x()) * ia, dx * ia, (v[1] - r.center.y()) * ib, dy * ib,
-                         r.exponent};
-      const Line<double> plain{ad::Value(line.x0), ad::Value(line.bx), ad::Value(line.y0),
-                               ad::Value(line.by), r.exponent};
-      const double end = ad::Value(lambda), star = Minimizer(plain, end);
-      T s_min;
-      if (star <= 0) {
-        s_min = T(0.0);
-      } else if (star >= end) {
-        s_min = lambda;
-      } else {
-        T f0, df, ddf;
-        line.At(T(star), &f0, &df, &ddf);
-        s_min = T(star) - df / ddf;
+      const double scale = f.footprint.semi_axes.minCoeff();
+      for (int m = 0; m <= samples; ++m, ++term) {
+        if (wanted && !(*wanted)[term]) continue;
+        const T at = lambda * (static_cast<double>(m) / samples);
+        const T x = v[0] + at * dx, y = v[1] + at * dy, z = v[2] + at * dz;
+        // (rho^q - 1) / q: the sign of rho - 1 and its slope at the boundary, smooth everywhere.
+        const T outside = (f.footprint.RadiusPower(x, y) - 1.0) * (1.0 / f.footprint.exponent);
+        const T above = (z - f.height) * (1.0 / scale);
+        const T d = outside - above;
+        g.push_back(0.5 * (outside + above + sqrt(d * d + kSmoothing * kSmoothing) - kSmoothing));
       }
-      T least, unused1, unused2;
-      line.At(s_min, &least, &unused1, &unused2);
-      // (rho^q - 1) / q: the sign of rho - 1 and its slope at the boundary, smooth everywhere.
-      const T outside = (least - 1.0) * (1.0 / r.exponent);
-      const T above = (v[2] - f.height) * (1.0 / r.semi_axes.minCoeff());
-      const T d = outside - above;
-      g.push_back(0.5 * (outside + above + sqrt(d * d + kSmoothing * kSmoothing) - kSmoothing));
     };
-    for (const Volume& f : volumes) clear_of(f);
-    for (int m = 0; m < moving_per_point; ++m) clear_of(moving[Point(e) * moving_per_point + m]);
+    for (const Volume& f : volumes) clear_of(f, kSamples);
+    for (int m = 0; m < moving_per_point; ++m)
+      clear_of(moving[Point(e) * moving_per_point + m], kMovingSamples);
     return g;
   }
   // A term with k (g - min g) above this weighs under e^-50 = 2e-22 in the soft minimum: leaving
