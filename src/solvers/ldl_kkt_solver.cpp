@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "../common/buckets.h"
-#include "../common/format.h"
 #include "supernodal_ldl.h"
 
 extern "C" {
@@ -277,13 +276,13 @@ void Ma27ad(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, ipfint*
   *iflag = 0;
 }
 
-// The first pivot of P A P' = L D L' that cannot be trusted. `magnitude` holds |a_kk| of
-// P A P' and becomes the size of the terms each pivot is the sum of: d_k = a_kk - sum_j L_kj^2 d_j.
-// The columns of L before `rank` are complete.
+// The first pivot of P A P' = L D L' that cannot be trusted: not finite, or within a few
+// roundings of the terms it is the sum of. `magnitude` holds |a_kk| of P A P' and becomes the
+// size of the terms each pivot is the sum of: d_k = a_kk - sum_j L_kj^2 d_j. The columns of L
+// before `rank` are complete.
 struct UnsoundPivot {
   int index;  // 0-based
   bool finite;
-  std::string why;
 };
 std::optional<UnsoundPivot> Unsound(const SupernodalLdl& factor, const double* panels, int rank,
                                     const double* d, double* magnitude) {
@@ -293,15 +292,8 @@ std::optional<UnsoundPivot> Unsound(const SupernodalLdl& factor, const double* p
   });
   for (int k = 0; k < std::min(rank + 1, n); ++k) {
     const double pivot = k < rank ? d[k] : 0.0;
-    const std::string which = "pivot " + std::to_string(k + 1) + " of " + std::to_string(n);
-    if (!std::isfinite(pivot) || !std::isfinite(magnitude[k]))
-      return UnsoundPivot{k, false, which + " is not finite"};
-    if (std::abs(pivot) < kCancellation * magnitude[k]) {
-      return UnsoundPivot{k, true,
-                          which + " (" + FormatNumber(pivot, 3) + ", from terms of size " +
-                              FormatNumber(magnitude[k], 3) +
-                              ") is below the rounding error of the terms it is the sum of"};
-    }
+    if (!std::isfinite(pivot) || !std::isfinite(magnitude[k])) return UnsoundPivot{k, false};
+    if (std::abs(pivot) < kCancellation * magnitude[k]) return UnsoundPivot{k, true};
   }
   return std::nullopt;
 }
@@ -354,7 +346,8 @@ void Ma27bd(ipfint* N, ipfint* NZ, const ipfint* irn, const ipfint* icn, double*
   int trusted = rank;
   if (std::optional<UnsoundPivot> unsound = Unsound(factor, panels, rank, d, magnitude)) {
     if (!unsound->finite) {
-      t_scope->Refuse(std::move(unsound->why));
+      t_scope->Refuse("pivot " + std::to_string(unsound->index + 1) + " of " + std::to_string(n) +
+                      " is not finite");
       info[0] = kHandOver;
       return;
     }
