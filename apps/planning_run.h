@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "mcdpr/orchestration/motion_planning.h"
 #include "mcdpr/planning/planner.h"
-#include "mcdpr/trajectory/motion_planning.h"
 
 namespace mcdpr::cli {
 

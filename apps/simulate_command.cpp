@@ -16,10 +16,10 @@
 #include "mcdpr/io/staged_folder.h"
 #include "mcdpr/model/resample.h"
 #include "mcdpr/model/validation.h"
+#include "mcdpr/orchestration/motion_planning.h"
 #include "mcdpr/simulation/closed_loop.h"
 #include "mcdpr/simulation/report.h"
 #include "mcdpr/solvers/ipopt_solver.h"
-#include "mcdpr/trajectory/motion_planning.h"
 #include "output_folder.h"
 #include "report_run.h"
 #ifdef MCDPR_WITH_PLOTS

@@ -20,9 +20,9 @@
 
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/random_task.h"
+#include "mcdpr/orchestration/motion_planning.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/solvers/ipopt_solver.h"
-#include "mcdpr/trajectory/motion_planning.h"
 #ifdef MCDPR_WITH_SIMULATION
 #include "mcdpr/simulation/simulator.h"
 #endif

@@ -1,17 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Replanning latency (planning/replanner.h): one warm-started replan of scenario 1, and the whole
-// closed loop of the bundled crossing example (examples/crossing_actual.yaml) in MuJoCo with the
-// distribution of its replans' wall times and iteration counts as counters.
+// Replanning latency (orchestration/replanner.h): one warm-started replan of scenario 1, and the
+// whole closed loop of the bundled crossing example (examples/crossing_actual.yaml) in MuJoCo with
+// the distribution of its replans' wall times and iteration counts as counters.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 
 #include "mcdpr/io/scenario_loader.h"
-#include "mcdpr/planning/replanner.h"
+#include "mcdpr/orchestration/motion_planning.h"
+#include "mcdpr/orchestration/replanner.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/simulation/closed_loop.h"
 #include "mcdpr/solvers/ipopt_solver.h"
-#include "mcdpr/trajectory/motion_planning.h"
 
 namespace mcdpr {
 namespace {

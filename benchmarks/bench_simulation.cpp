@@ -4,10 +4,10 @@
 #include <benchmark/benchmark.h>
 
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/orchestration/motion_planning.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/simulation/simulator.h"
 #include "mcdpr/solvers/ipopt_solver.h"
-#include "mcdpr/trajectory/motion_planning.h"
 
 namespace mcdpr {
 namespace {

@@ -14,8 +14,14 @@ endif()
 configure_file(mcdpr.pyi ${CMAKE_CURRENT_BINARY_DIR}/mcdpr.pyi COPYONLY)
 
 if(MCDPR_BUILD_TESTS)
+  execute_process(COMMAND ${PYTHON_EXECUTABLE} -c "import pytest, numpy"
+    RESULT_VARIABLE python_tests OUTPUT_QUIET ERROR_QUIET)
+  if(NOT python_tests EQUAL 0)
+    message(FATAL_ERROR "The Python tests need python3-pytest and python3-numpy (scripts/setup.sh "
+      "installs them), or -DMCDPR_BUILD_PYTHON=OFF")
+  endif()
   add_test(NAME Python.pytest
     COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(Python.pytest PROPERTIES ENVIRONMENT
+  set_tests_properties(Python.pytest PROPERTIES LABELS python ENVIRONMENT
     "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};MCDPR_EXAMPLES_DIR=${CMAKE_SOURCE_DIR}/examples;MCDPR_BINARY=$<TARGET_FILE:mcdpr>")
 endif()

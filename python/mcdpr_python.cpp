@@ -21,11 +21,11 @@
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/validation.h"
+#include "mcdpr/orchestration/motion_planning.h"
 #include "mcdpr/planning/greedy_planner.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/report/plan_folder.h"
 #include "mcdpr/solvers/ipopt_solver.h"
-#include "mcdpr/trajectory/motion_planning.h"
 #include "mcdpr/wrench/wrench_model.h"
 #if MCDPR_WITH_SIMULATION
 #include "mcdpr/simulation/simulator.h"

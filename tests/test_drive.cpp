@@ -7,16 +7,16 @@
 #include <random>
 
 #include "examples.h"
+#include "mcdpr/kinematics/drive_kinematics.h"
 #include "mcdpr/model/geometry.h"
 #include "mcdpr/model/resample.h"
+#include "mcdpr/orchestration/motion_planning.h"
 #include "mcdpr/planning/drive_transcription.h"
 #include "mcdpr/planning/initial_guess.h"
 #include "mcdpr/planning/plan_check.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/solvers/ipopt_solver.h"
-#include "mcdpr/trajectory/drive_kinematics.h"
 #include "mcdpr/trajectory/drive_profile.h"
-#include "mcdpr/trajectory/motion_planning.h"
 #include "nlp_check.h"
 #include "test_robots.h"
 
@@ -237,12 +237,14 @@ TEST_P(EveryDriveBlock, DerivativesMatchFiniteDifferencesAndPattern) {
 }
 
 // The moving obstacles on one scenario: each case takes about 2 minutes under the sanitizers.
-INSTANTIATE_TEST_SUITE_P(Scenarios, EveryDriveBlock,
+// Scenario two's cases take about a minute each sanitized (label slow, tests/CMakeLists.txt).
+INSTANTIATE_TEST_SUITE_P(ScenarioOne, EveryDriveBlock,
                          ::testing::Values(DriveBlocksCase{"mopick_scenario1.yaml", true},
-                                           DriveBlocksCase{"mopick_scenario2.yaml", false},
-                                           DriveBlocksCase{"mopick_scenario2.yaml", false, true},
                                            DriveBlocksCase{"mopick_scenario1.yaml", false, false,
                                                            true}));
+INSTANTIATE_TEST_SUITE_P(ScenarioTwo, EveryDriveBlock,
+                         ::testing::Values(DriveBlocksCase{"mopick_scenario2.yaml", false},
+                                           DriveBlocksCase{"mopick_scenario2.yaml", false, true}));
 
 // No row couples more than one interval: the sparsity stays local (no global spline solve).
 TEST(DriveTranscription, EveryRowTouchesOneIntervalAtMost) {

@@ -14,6 +14,7 @@
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/resample.h"
+#include "mcdpr/orchestration/motion_planning.h"
 #include "mcdpr/planning/drive_transcription.h"
 #include "mcdpr/planning/greedy_planner.h"
 #include "mcdpr/planning/initial_guess.h"
@@ -21,7 +22,6 @@
 #include "mcdpr/planning/task_precheck.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/solvers/ipopt_solver.h"
-#include "mcdpr/trajectory/motion_planning.h"
 #include "test_robots.h"
 
 namespace mcdpr {

@@ -9,10 +9,10 @@
 #include "canvas.h"
 #include "examples.h"
 #include "image_check.h"
+#include "mcdpr/orchestration/motion_planning.h"
 #include "mcdpr/planning/greedy_planner.h"
 #include "mcdpr/planning/plan_metrics.h"
 #include "mcdpr/plotting/figures.h"
-#include "mcdpr/trajectory/motion_planning.h"
 
 namespace mcdpr {
 namespace {

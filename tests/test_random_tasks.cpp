@@ -12,10 +12,10 @@
 #include "mcdpr/model/resample.h"
 #include "mcdpr/model/validation.h"
 #include "mcdpr/nlp/solver.h"
+#include "mcdpr/orchestration/motion_planning.h"
 #include "mcdpr/planning/drive_transcription.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/solvers/ipopt_solver.h"
-#include "mcdpr/trajectory/motion_planning.h"
 
 namespace mcdpr {
 namespace {

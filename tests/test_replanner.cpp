@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The receding-horizon replanner (planning/replanner.h) and its closed loop in MuJoCo
+// The receding-horizon replanner (orchestration/replanner.h) and its closed loop in MuJoCo
 // (simulation/closed_loop.h), on scenario 1's drive plan and the person of
 // examples/crossing_actual.yaml, who crosses M3's way at t = 16-28 s.
 #include <gtest/gtest.h>
 
 #include "examples.h"
 #include "mcdpr/model/geometry.h"
-#include "mcdpr/planning/replanner.h"
+#include "mcdpr/orchestration/motion_planning.h"
+#include "mcdpr/orchestration/replanner.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/simulation/closed_loop.h"
 #include "mcdpr/solvers/ipopt_solver.h"
-#include "mcdpr/trajectory/motion_planning.h"
 
 namespace mcdpr {
 namespace {

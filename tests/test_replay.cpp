@@ -151,15 +151,13 @@ TEST_F(ReplayOfScenarioOne, TheSceneHoldsTheFurnitureTheRobotAndEveryFrame) {
   EXPECT_NEAR(t["platform"][3 * 3 + 2].get<double>(), f.x(Config::Platform(2)), 5e-5);
 }
 
+#ifdef MCDPR_WITH_REPLAY
 TEST_F(ReplayOfScenarioOne, TheReportInlinesTheReplayAndItsScripts) {
   io::Report report;
   report.title = "t";
   report.replay_scene = io::ReplaySceneJson(*scenario_, {PlannedTrack("plan", *motion_)});
   const std::string page = io::ReportHtml(report);
-  if (!io::ReplayAvailable()) {
-    EXPECT_EQ(page.find("mcdpr-replay"), std::string::npos);
-    GTEST_SKIP() << "built without libjs-three";
-  }
+  ASSERT_TRUE(io::ReplayAvailable());
   EXPECT_NE(page.find("<div id=\"mcdpr-replay\">"), std::string::npos);
   EXPECT_NE(page.find(report.replay_scene), std::string::npos);
   EXPECT_NE(page.find("REVISION=\"111\""), std::string::npos);  // three.js itself
@@ -168,6 +166,15 @@ TEST_F(ReplayOfScenarioOne, TheReportInlinesTheReplayAndItsScripts) {
   report.replay_scene.clear();
   EXPECT_EQ(io::ReportHtml(report).find("mcdpr-replay"), std::string::npos);
 }
+#else
+TEST_F(ReplayOfScenarioOne, WithoutTheReplayTheReportHasNoViewer) {
+  io::Report report;
+  report.title = "t";
+  report.replay_scene = io::ReplaySceneJson(*scenario_, {PlannedTrack("plan", *motion_)});
+  EXPECT_FALSE(io::ReplayAvailable());
+  EXPECT_EQ(io::ReportHtml(report).find("mcdpr-replay"), std::string::npos);
+}
+#endif
 
 }  // namespace
 }  // namespace mcdpr

@@ -10,10 +10,10 @@
 #include <memory>
 
 #include "examples.h"
+#include "mcdpr/orchestration/motion_planning.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/simulation/simulator.h"
 #include "mcdpr/solvers/ipopt_solver.h"
-#include "mcdpr/trajectory/motion_planning.h"
 #include "mcdpr/wrench/wrench_model.h"
 #include "test_robots.h"
 

@@ -13,12 +13,12 @@
 #include "mcdpr/io/motion_csv.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/geometry.h"
+#include "mcdpr/orchestration/motion_planning.h"
 #include "mcdpr/planning/plan_check.h"
 #include "mcdpr/planning/transcription.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/solvers/ipopt_solver.h"
 #include "mcdpr/trajectory/motion_check.h"
-#include "mcdpr/trajectory/motion_planning.h"
 #include "test_robots.h"
 
 namespace mcdpr {

@@ -124,11 +124,8 @@ void CheckFootprint(Checker& c, const BaseSpec& base, const std::string& path) {
             "centre of gravity is not inside the footprint: the base would tip by itself");
 }
 
-}  // namespace
-
-std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
-  Checker c;
-  const Robot& r = s.robot;
+// The robot's scalars: gravity, masses, the cables' bounds, the bases' spacing.
+void CheckRobot(Checker& c, const Robot& r) {
   c.InRange(r.gravity, kMinGravity, kMaxGravity, "robot.gravity");
   c.InRange(r.platform_mass, kMinMass, kMaxMass, "robot.platform.mass");
   c.NonNegative(r.cables.tension_min, "robot.cables.tension_min");
@@ -143,57 +140,81 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
             "must be > length_min (" + Fmt(r.cables.length_max) +
                 " <= " + Fmt(r.cables.length_min) + ")");
   c.NonNegative(r.min_base_distance, "robot.min_base_distance");
+}
 
-  const int p = r.num_bases();
+// Base j: its parameters, footprint, and a start on the floor, clear and apart from the others.
+void CheckBase(Checker& c, const Scenario& s, int j, std::set<std::string>& names) {
+  const Robot& r = s.robot;
+  const Environment& env = s.environment;
+  const BaseSpec& b = r.bases[j];
+  const std::string path = "robot.bases[" + std::to_string(j) + "]";
+  CheckName(c, b.name, path + ".name");
+  c.Require(names.insert(b.name).second, path + ".name", "duplicate base name '" + b.name + "'");
+  c.Positive(b.exit_height, path + ".exit_height");
+  c.NonNegative(b.radius, path + ".radius");
+  c.InRange(b.mass, kMinMass, kMaxMass, path + ".mass");
+  c.Positive(b.wheel_radius, path + ".wheel_radius");
+  c.Positive(b.wheel_separation, path + ".wheel_separation");
+  c.Positive(b.max_wheel_speed, path + ".max_wheel_speed");
+  c.Positive(b.max_wheel_acceleration, path + ".max_wheel_acceleration");
+  c.Positive(b.wheel_friction, path + ".wheel_friction");
+  c.Finite(b.start_heading, path + ".start_heading");
+  c.Positive(b.drum_radius, path + ".drum_radius");
+  c.AtMost(b.start, kMaxLength, path + ".start");
+  c.AtMost(Eigen::Vector3d(b.exit_height, b.radius, b.wheel_radius).cwiseAbs().maxCoeff(),
+           kMaxLength, path + ".exit_height, radius, wheel_radius");
+  c.AtMost(b.wheel_separation, kMaxLength, path + ".wheel_separation");
+  c.AtMost(b.drum_radius, kMaxLength, path + ".drum_radius");
+  c.AtMost(b.cog, kMaxLength, path + ".cog");
+  c.AtMost(b.max_wheel_speed, kMaxWheelSpeed, path + ".max_wheel_speed");
+  c.AtMost(b.max_wheel_acceleration, kMaxWheelAcceleration, path + ".max_wheel_acceleration");
+  c.AtMost(b.wheel_friction, kMaxFriction, path + ".wheel_friction");
+  c.AtMost(b.start_heading, kMaxAngle, path + ".start_heading");
+  CheckFootprint(c, b, path);
+  const bool on_floor = (b.start.array() >= env.floor_min.array()).all() &&
+                        (b.start.array() <= env.floor_max.array()).all();
+  c.Require(on_floor, path + ".start", "is outside environment.floor");
+  int nearest = -1;
+  const double clearance = InflatedClearance(b.start, Inflation(b, env), env, &nearest);
+  c.Require(clearance >= 0, path + ".start",
+            "lies inside the inflated " + ObstacleName(env, nearest) + " (clearance " +
+                Fmt(clearance) + " m)");
+  for (int h = 0; h < j; ++h) {
+    const double d = (b.start - r.bases[h].start).norm();
+    c.Require(d >= r.min_base_distance, path + ".start",
+              "is " + Fmt(d) + " m from base " + r.bases[h].name + ", below min_base_distance " +
+                  Fmt(r.min_base_distance));
+  }
+}
+
+void CheckBases(Checker& c, const Scenario& s) {
+  const int p = s.robot.num_bases();
   c.Require(p >= 3, "robot.bases",
             "needs at least 3 bases to hold a point-mass platform (got " + std::to_string(p) + ")");
   c.Require(p <= kMaxBases, "robot.bases",
             "at most " + std::to_string(kMaxBases) + " bases are supported (got " +
                 std::to_string(p) + ")");
-  const Environment& env = s.environment;
   std::set<std::string> names;
-  for (int j = 0; j < p; ++j) {
-    const BaseSpec& b = r.bases[j];
-    const std::string path = "robot.bases[" + std::to_string(j) + "]";
-    CheckName(c, b.name, path + ".name");
-    c.Require(names.insert(b.name).second, path + ".name", "duplicate base name '" + b.name + "'");
-    c.Positive(b.exit_height, path + ".exit_height");
-    c.NonNegative(b.radius, path + ".radius");
-    c.InRange(b.mass, kMinMass, kMaxMass, path + ".mass");
-    c.Positive(b.wheel_radius, path + ".wheel_radius");
-    c.Positive(b.wheel_separation, path + ".wheel_separation");
-    c.Positive(b.max_wheel_speed, path + ".max_wheel_speed");
-    c.Positive(b.max_wheel_acceleration, path + ".max_wheel_acceleration");
-    c.Positive(b.wheel_friction, path + ".wheel_friction");
-    c.Finite(b.start_heading, path + ".start_heading");
-    c.Positive(b.drum_radius, path + ".drum_radius");
-    c.AtMost(b.start, kMaxLength, path + ".start");
-    c.AtMost(Eigen::Vector3d(b.exit_height, b.radius, b.wheel_radius).cwiseAbs().maxCoeff(),
-             kMaxLength, path + ".exit_height, radius, wheel_radius");
-    c.AtMost(b.wheel_separation, kMaxLength, path + ".wheel_separation");
-    c.AtMost(b.drum_radius, kMaxLength, path + ".drum_radius");
-    c.AtMost(b.cog, kMaxLength, path + ".cog");
-    c.AtMost(b.max_wheel_speed, kMaxWheelSpeed, path + ".max_wheel_speed");
-    c.AtMost(b.max_wheel_acceleration, kMaxWheelAcceleration, path + ".max_wheel_acceleration");
-    c.AtMost(b.wheel_friction, kMaxFriction, path + ".wheel_friction");
-    c.AtMost(b.start_heading, kMaxAngle, path + ".start_heading");
-    CheckFootprint(c, b, path);
-    const bool on_floor = (b.start.array() >= env.floor_min.array()).all() &&
-                          (b.start.array() <= env.floor_max.array()).all();
-    c.Require(on_floor, path + ".start", "is outside environment.floor");
-    int nearest = -1;
-    const double clearance = InflatedClearance(b.start, Inflation(b, env), env, &nearest);
-    c.Require(clearance >= 0, path + ".start",
-              "lies inside the inflated " + ObstacleName(env, nearest) + " (clearance " +
-                  Fmt(clearance) + " m)");
-    for (int h = 0; h < j; ++h) {
-      const double d = (b.start - r.bases[h].start).norm();
-      c.Require(d >= r.min_base_distance, path + ".start",
-                "is " + Fmt(d) + " m from base " + r.bases[h].name + ", below min_base_distance " +
-                    Fmt(r.min_base_distance));
-    }
+  for (int j = 0; j < p; ++j) CheckBase(c, s, j, names);
+}
+
+// Table and obstacle names are one namespace, the moving obstacles' included.
+class FurnitureNames {
+ public:
+  explicit FurnitureNames(Checker& c) : c_(c) {}
+  void Add(const std::string& name, const std::string& path) {
+    CheckName(c_, name, path + ".name");
+    c_.Require(names_.insert(name).second, path + ".name",
+               "duplicate table or obstacle name '" + name + "'");
   }
 
+ private:
+  Checker& c_;
+  std::set<std::string> names_;
+};
+
+// The floor, the safety margin, the tables and the obstacles.
+void CheckFurniture(Checker& c, const Environment& env, FurnitureNames& unique_name) {
   c.Require((env.floor_max.array() > env.floor_min.array()).all(), "environment.floor",
             "each axis needs min < max");
   c.AtMost(env.floor_min, kMaxLength, "environment.floor.min");
@@ -204,12 +225,6 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
   c.Require(furniture <= kMaxFurniture, "environment",
             std::to_string(furniture) + " tables and obstacles, above the limit of " +
                 std::to_string(kMaxFurniture));
-  std::set<std::string> furniture_names;
-  auto unique_name = [&](const std::string& name, const std::string& path) {
-    CheckName(c, name, path + ".name");
-    c.Require(furniture_names.insert(name).second, path + ".name",
-              "duplicate table or obstacle name '" + name + "'");
-  };
   for (int i = 0; i < static_cast<int>(env.tables.size()); ++i) {
     const std::string path = "environment.tables[" + std::to_string(i) + "]";
     c.Require((env.tables[i].size.array() > 0).all(), path + ".size", "must be > 0 on both axes");
@@ -217,7 +232,7 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
     c.AtMost(env.tables[i].center, kMaxLength, path + ".center");
     c.AtMost(env.tables[i].size, kMaxLength, path + ".size");
     c.AtMost(env.tables[i].height, kMaxLength, path + ".height");
-    unique_name(env.tables[i].name, path);
+    unique_name.Add(env.tables[i].name, path);
   }
   for (int i = 0; i < static_cast<int>(env.obstacles.size()); ++i) {
     const std::string path = "environment.obstacles[" + std::to_string(i) + "]";
@@ -226,8 +241,11 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
     c.AtMost(env.obstacles[i].center, kMaxLength, path + ".center");
     c.AtMost(env.obstacles[i].radius, kMaxLength, path + ".radius");
     c.AtMost(env.obstacles[i].height, kMaxLength, path + ".height");
-    unique_name(env.obstacles[i].name, path);
+    unique_name.Add(env.obstacles[i].name, path);
   }
+}
+
+void CheckMovingObstacles(Checker& c, const Environment& env, FurnitureNames& unique_name) {
   c.Require(env.moving_obstacles.size() <= kMaxMovingObstacles, "environment.moving_obstacles",
             std::to_string(env.moving_obstacles.size()) + " moving obstacles, above the limit of " +
                 std::to_string(kMaxMovingObstacles));
@@ -238,7 +256,7 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
     c.Positive(o.height, path + ".height");
     c.AtMost(o.radius, kMaxLength, path + ".radius");
     c.AtMost(o.height, kMaxLength, path + ".height");
-    unique_name(o.name, path);
+    unique_name.Add(o.name, path);
     c.Require(!o.path.empty() && o.path.size() <= kMaxObstaclePathPoints, path + ".path",
               "needs 1.." + std::to_string(kMaxObstaclePathPoints) + " points (got " +
                   std::to_string(o.path.size()) + ")");
@@ -253,7 +271,11 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
       }
     }
   }
+}
 
+// The grid, the start, the waypoints and the disturbance.
+void CheckTask(Checker& c, const Scenario& s) {
+  const Environment& env = s.environment;
   const Task& t = s.task;
   const PlannerSettings& pl = s.planner;
   c.InRange(t.dt, kMinStep, kMaxDuration, "task.dt");
@@ -291,7 +313,11 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
   }
   c.Require((t.disturbance.array() >= 0).all(), "task.required_wrench.disturbance",
             "must be >= 0 on every axis");
+}
 
+void CheckPlannerSettings(Checker& c, const Scenario& s) {
+  const Task& t = s.task;
+  const PlannerSettings& pl = s.planner;
   c.NonNegative(pl.weight_capacity_margin, "planner.weights.capacity_margin");
   c.NonNegative(pl.weight_base_motion, "planner.weights.base_motion");
   c.AtMost(pl.weight_capacity_margin, kMaxWeight, "planner.weights.capacity_margin");
@@ -305,6 +331,19 @@ std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
   c.Require(pl.platform_z_max > pl.platform_z_min, "planner.platform_z", "needs min < max");
   c.Require(t.start.z() >= pl.platform_z_min && t.start.z() <= pl.platform_z_max, "task.start",
             "z = " + Fmt(t.start.z()) + " is outside planner.platform_z");
+}
+
+}  // namespace
+
+std::vector<ValidationIssue> ValidateScenario(const Scenario& s) {
+  Checker c;
+  CheckRobot(c, s.robot);
+  CheckBases(c, s);
+  FurnitureNames furniture(c);
+  CheckFurniture(c, s.environment, furniture);
+  CheckMovingObstacles(c, s.environment, furniture);
+  CheckTask(c, s);
+  CheckPlannerSettings(c, s);
   return c.issues;
 }
 

@@ -2,13 +2,14 @@
 #include "mcdpr/planning/drive_transcription.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
 #include "../common/format.h"
-#include "drive_elements.h"
+#include "elements/drive_elements.h"
+#include "elements/pose_constraints.h"
 #include "mcdpr/common/throw.h"
-#include "transcription_elements.h"
 
 namespace mcdpr {
 namespace {
@@ -61,15 +62,12 @@ bool GrowsWithCheckPoints(const std::string& part) {
   return part.rfind("base ", 0) != 0;  // the base sets are per node
 }
 
-drive::WheelGeometry WheelGeometryOf(const BaseSpec& base) {
-  return {base.wheel_radius, base.wheel_separation};
-}
+namespace {
 
-std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const WrenchModel& model,
-                                                      const TranscriptionSpec& spec,
-                                                      DriveLayout* layout_out) {
+// Each step below builds one part of the NLP (towr's one Make...Constraint per set).
+
+void CheckDriveInput(const Scenario& s, const TranscriptionSpec& spec) {
   const int p = s.robot.num_bases();
-  const int n = spec.num_nodes;
   detail::CheckTranscriptionInput(p, spec);
   for (const std::optional<DriveState>* m : {&spec.start_motion, &spec.end_motion}) {
     if (!*m) continue;
@@ -77,49 +75,63 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
         (*m)->config.size() == Config::Size(p) && static_cast<int>((*m)->rates.wheels.size()) == p,
         (*m)->config.size(), (*m)->rates.wheels.size(), p);
   }
-  MCDPR_THROW_UNLESS(spec.reference.empty() || static_cast<int>(spec.reference.size()) == n,
-                     spec.reference.size(), n);
-  const Tightening& tight = spec.tightening;
-  auto problem = std::make_unique<nlp::Problem>();
+  MCDPR_THROW_UNLESS(
+      spec.reference.empty() || static_cast<int>(spec.reference.size()) == spec.num_nodes,
+      spec.reference.size(), spec.num_nodes);
+  MCDPR_THROW_UNLESS(spec.first_dt >= 0 && std::isfinite(spec.first_dt), spec.first_dt);
+}
+
+// The variable sets, and the layout that indexes them.
+DriveLayout AddDriveVariables(nlp::Problem& problem, const Scenario& s,
+                              const TranscriptionSpec& spec) {
+  const int p = s.robot.num_bases(), n = spec.num_nodes;
   DriveLayout l;
   l.num_nodes = n;
   l.num_bases = p;
   l.dt = spec.dt;
   l.start_time = spec.start_time;
-  MCDPR_THROW_UNLESS(spec.first_dt >= 0 && std::isfinite(spec.first_dt), spec.first_dt);
   l.first_dt = spec.first_dt;
-  l.checks = CheckPointsAt(l, tight.check_times);
-  l.platform = problem->AddVariables("platform", n * DriveLayout::kPlatformPerNode);
+  l.checks = CheckPointsAt(l, spec.tightening.check_times);
+  l.platform = problem.AddVariables("platform", n * DriveLayout::kPlatformPerNode);
   for (const BaseSpec& b : s.robot.bases)
-    l.base_sets.push_back(problem->AddVariables("base " + b.name, n * DriveLayout::kBasePerNode));
+    l.base_sets.push_back(problem.AddVariables("base " + b.name, n * DriveLayout::kBasePerNode));
   const int interior_points = l.num_points() - (n - 1);
-  l.interior_configs = problem->AddVariables("interior", interior_points * Config::Size(p));
-  l.capacities = problem->AddVariables("capacities", l.num_points() * p);
-  l.margins = problem->AddVariables("margins", l.num_points());
+  l.interior_configs = problem.AddVariables("interior", interior_points * Config::Size(p));
+  l.capacities = problem.AddVariables("capacities", l.num_points() * p);
+  l.margins = problem.AddVariables("margins", l.num_points());
+  return l;
+}
 
-  auto fix = [&](int v, double value) { problem->Fix(v, value); };
-  auto bound = [&](int v, double low, double high) { problem->SetBounds(v, low, high); };
-  const Environment& env = s.environment;
-  // The floor and platform_z bounds of configuration component c at point q, with the margin.
-  auto position_bounds = [&](int q, int c, int v) {
-    const int j = Config::BaseOfComponent(c);
-    const int axis = j < 0 ? c : c - Config::Base(j);
-    const double inside = j >= 0 ? kFloorMargin : 0.0;
-    double low = (axis < 2 ? env.floor_min[axis] : s.planner.platform_z_min) + inside;
-    double high = (axis < 2 ? env.floor_max[axis] : s.planner.platform_z_max) - inside;
-    if (!tight.bound_margin.empty()) {
-      const double margin = std::min(tight.bound_margin[NodeOfPoint(l, q)][c], 0.5 * (high - low));
-      low += margin;
-      high -= margin;
-    }
-    bound(v, low, high);
-  };
-  // A given motion at an end fixes that node's configuration and rates; without one, the paper's
-  // zero velocity and acceleration at both ends are the platform's and the wheels' rest.
+// Configuration component k at point q within the floor (kFloorMargin inside it for a base) and
+// platform_z.
+void BoundPosition(nlp::Problem& problem, const Scenario& s, const TranscriptionSpec& spec,
+                   const DriveLayout& l, int q, int k, int v) {
+  const double inside = Config::BaseOfComponent(k) >= 0 ? kFloorMargin : 0.0;
+  const auto [low, high] =
+      detail::ComponentBounds(s, spec.tightening, NodeOfPoint(l, q), k, inside);
+  problem.SetBounds(v, low, high);
+}
+
+// The nodes' bounds: a given motion at an end fixes that node's configuration and rates; without
+// one, the paper's zero velocity and acceleration at both ends are the platform's and the wheels'
+// rest; the start and the waypoints are fixed.
+void BoundDriveNodes(nlp::Problem& problem, const Scenario& s, const TranscriptionSpec& spec,
+                     const DriveLayout& l) {
+  const int p = s.robot.num_bases(), n = spec.num_nodes;
+  const Tightening& tight = spec.tightening;
   const auto motion_at = [&](int i) -> const DriveState* {
     if (i == 0 && spec.start_motion) return &*spec.start_motion;
     if (i == n - 1 && spec.end_motion) return &*spec.end_motion;
     return nullptr;
+  };
+  // A given value, rest at an end, or the symmetric bound.
+  const auto rate = [&](int v, const DriveState* given, double value, bool end, double limit) {
+    if (given)
+      problem.Fix(v, value);
+    else if (end)
+      problem.Fix(v, 0.0);
+    else
+      problem.SetBounds(v, -limit, limit);
   };
   for (int i = 0; i < n; ++i) {
     const bool end = i == 0 || i == n - 1;
@@ -127,19 +139,13 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
     for (int a = 0; a < 3; ++a) {
       const double vmax =
           spec.max_speed_platform * (tight.speed_scale.empty() ? 1.0 : tight.speed_scale[i][a]);
+      rate(l.Velocity(i, a), given, given ? given->rates.platform_velocity[a] : 0.0, end, vmax);
       if (given) {
-        fix(l.Velocity(i, a), given->rates.platform_velocity[a]);
-      } else if (end) {
-        fix(l.Velocity(i, a), 0.0);
-      } else {
-        bound(l.Velocity(i, a), -vmax, vmax);
-      }
-      if (given) {
-        fix(l.Position(i, a), given->config[Config::Platform(a)]);
+        problem.Fix(l.Position(i, a), given->config[Config::Platform(a)]);
       } else if (i == 0) {
-        fix(l.Position(i, a), spec.start[Config::Platform(a)]);
+        problem.Fix(l.Position(i, a), spec.start[Config::Platform(a)]);
       } else {
-        position_bounds(i - 1, Config::Platform(a), l.Position(i, a));
+        BoundPosition(problem, s, spec, l, i - 1, Config::Platform(a), l.Position(i, a));
       }
     }
     for (int j = 0; j < p; ++j) {
@@ -147,50 +153,54 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
       for (int c = 0; c < 3; ++c) {
         const int k = c < 2 ? Config::Base(j, c) : Config::Heading(j);
         if (given) {
-          fix(l.Pose(i, j, c), given->config[k]);
+          problem.Fix(l.Pose(i, j, c), given->config[k]);
         } else if (i == 0) {
-          fix(l.Pose(i, j, c), spec.start[k]);
+          problem.Fix(l.Pose(i, j, c), spec.start[k]);
         } else if (c < 2) {
-          position_bounds(i - 1, k, l.Pose(i, j, c));
+          BoundPosition(problem, s, spec, l, i - 1, k, l.Pose(i, j, c));
         }
       }
       for (int w = 0; w < 4; ++w) {
-        const int v = l.WheelVar(i, j, DriveLayout::Wheel(w));
-        const double limit = w < 2 ? b.max_wheel_speed : b.max_wheel_acceleration;
+        double value = 0;
         if (given) {
           const WheelState& ws = given->rates.wheels[j];
-          const double value[4] = {ws.left, ws.right, ws.left_acceleration, ws.right_acceleration};
-          fix(v, value[w]);
-        } else if (end) {
-          fix(v, 0.0);
-        } else {
-          bound(v, -limit, limit);
+          value = std::array{ws.left, ws.right, ws.left_acceleration, ws.right_acceleration}[w];
         }
+        rate(l.WheelVar(i, j, DriveLayout::Wheel(w)), given, value, end,
+             w < 2 ? b.max_wheel_speed : b.max_wheel_acceleration);
       }
     }
   }
-  for (int q = n - 1; q < l.num_points(); ++q) {
-    for (int a = 0; a < 3; ++a) position_bounds(q, Config::Platform(a), l.PlatformVar(q, a));
-    for (int j = 0; j < p; ++j) {
-      for (int a = 0; a < 2; ++a) position_bounds(q, Config::Base(j, a), l.BaseVar(q, j, a));
+  for (const auto& [node, position] : spec.platform_fixed) {
+    for (int a = 0; a < 3; ++a) problem.Fix(l.Position(node, a), position[a]);
+  }
+}
+
+// The interior and check points' positions and every point's wrench variables.
+void BoundDrivePoints(nlp::Problem& problem, const Scenario& s, const TranscriptionSpec& spec,
+                      const DriveLayout& l) {
+  for (int q = spec.num_nodes - 1; q < l.num_points(); ++q) {
+    for (int a = 0; a < 3; ++a)
+      BoundPosition(problem, s, spec, l, q, Config::Platform(a), l.PlatformVar(q, a));
+    for (int j = 0; j < l.num_bases; ++j) {
+      for (int a = 0; a < 2; ++a)
+        BoundPosition(problem, s, spec, l, q, Config::Base(j, a), l.BaseVar(q, j, a));
     }
   }
-  for (int q = 0; q < l.num_points(); ++q) {
-    bound(l.MarginVar(q), 0.0, nlp::kInfinity);
-    for (int j = 0; j < p; ++j)
-      bound(l.CapacityVar(q, j), s.robot.cables.tension_min, s.robot.cables.tension_max);
-  }
-  for (const auto& [node, position] : spec.platform_fixed) {
-    for (int a = 0; a < 3; ++a) fix(l.Position(node, a), position[a]);
-  }
+  detail::BoundWrenchVariables(problem, s, l);
+}
 
-  problem->AddConstraint(Block("platform_c2", detail::PlatformC2Element{l}));
+// The platform's node spline: C2 inside, the ends' accelerations, its speed, its interior points.
+void AddPlatformConstraints(nlp::Problem& problem, const TranscriptionSpec& spec,
+                            const DriveLayout& l) {
+  const Tightening& tight = spec.tightening;
+  problem.AddConstraint(Block("platform_c2", detail::PlatformC2Element{l}));
   detail::PlatformEndAccelerationElement ends{l};
   if (spec.start_motion) ends.start = spec.start_motion->platform_acceleration;
   if (spec.end_motion) ends.end = spec.end_motion->platform_acceleration;
-  problem->AddConstraint(Block("platform_end_acceleration", std::move(ends)));
+  problem.AddConstraint(Block("platform_end_acceleration", std::move(ends)));
   detail::PlatformSpeedElement speed{l, {}};
-  for (int k = 0; k + 1 < n; ++k) {
+  for (int k = 0; k + 1 < spec.num_nodes; ++k) {
     for (int a = 0; a < 3; ++a) {
       // The tighter of the interval's two nodes.
       const double scale = tight.speed_scale.empty()
@@ -199,10 +209,15 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
       speed.bound.push_back(scale * spec.max_speed_platform);
     }
   }
-  problem->AddConstraint(Block("platform_speed", std::move(speed)));
-  if (l.num_points() > n - 1)
-    problem->AddConstraint(Block("platform_interior", detail::PlatformInteriorElement{l}));
+  problem.AddConstraint(Block("platform_speed", std::move(speed)));
+  if (l.num_points() > spec.num_nodes - 1)
+    problem.AddConstraint(Block("platform_interior", detail::PlatformInteriorElement{l}));
+}
 
+// The bases' paths integrated from their wheels, and the wheels' and bases' speed bounds.
+void AddBaseConstraints(nlp::Problem& problem, const Scenario& s, const TranscriptionSpec& spec,
+                        const DriveLayout& l) {
+  const Tightening& tight = spec.tightening;
   detail::BasePathElement path{l, {}};
   detail::WheelBoundsElement wheels{l, s.robot.bases, {}};
   for (const BaseSpec& b : s.robot.bases) path.geometry.push_back(WheelGeometryOf(b));
@@ -217,44 +232,55 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
     }
     wheels.speed_bound.push_back(scale * spec.max_speed_base);
   }
-  problem->AddConstraint(Block("base_path", std::move(path)));
-  problem->AddConstraint(Block("wheel_bounds", std::move(wheels)));
+  problem.AddConstraint(Block("base_path", std::move(path)));
+  problem.AddConstraint(Block("wheel_bounds", std::move(wheels)));
+}
 
+double Sagitta(double chord, double radius) { return chord * chord / (8 * radius); }
+
+// The paper's pose constraints and the moving obstacles' clearance at every point, each with
+// the margin that holds it between two neighbouring points.
+void AddDrivePoseConstraints(nlp::Problem& problem, const Scenario& s, const WrenchModel& model,
+                             const TranscriptionSpec& spec, const DriveLayout& l,
+                             const StaticKeepOut& keep_out) {
+  const Environment& env = s.environment;
+  const Tightening& tight = spec.tightening;
+  const auto tightened = [&](int q, int j) {
+    return tight.clearance_margin.empty() ? 0.0 : tight.clearance_margin[NodeOfPoint(l, q)][j];
+  };
   // Between two neighbouring points a base travels at most max_speed dt / (K + 1); a straight
   // chord of that length dips into a round keep-out region of radius R by at most its sagitta
   // chord^2 / (8 R), R at least the base's inflation. Every point keeps that much more clearance.
   const double chord = spec.max_speed_base * spec.dt / (l.interior + 1);
-  const auto sagitta_of = [](double c, double radius) { return c * c / (8 * radius); };
   std::vector<double> sagitta;
   for (const BaseSpec& b : s.robot.bases)
-    sagitta.push_back(sagitta_of(chord, std::max(Inflation(b, env), 1e-3)));
+    sagitta.push_back(Sagitta(chord, std::max(Inflation(b, env), 1e-3)));
   // Two bases close in by at most twice that chord between two points: seen from one, the other
   // moves along a chord of 2 c outside the disc of radius min_base_distance D, which it enters by
   // at most (2 c)^2 / (8 D).
-  const double base_distance_margin =
-      sagitta_of(2 * chord, std::max(s.robot.min_base_distance, 1e-3));
-  const std::shared_ptr<const StaticKeepOut> keep_out = detail::KeepOutOf(s, spec);
-  detail::AddPoseConstraints(*problem, s, model, l, *keep_out, {},
-                             {kCableLengthMargin, base_distance_margin}, [&](int q, int j) {
-                               return sagitta[j] +
-                                      (tight.clearance_margin.empty()
-                                           ? 0.0
-                                           : tight.clearance_margin[NodeOfPoint(l, q)][j]);
-                             });
+  const double base_distance_margin = Sagitta(2 * chord, std::max(s.robot.min_base_distance, 1e-3));
+  detail::AddPoseConstraints(problem, s, model, l, keep_out, {},
+                             {kCableLengthMargin, base_distance_margin},
+                             [&](int q, int j) { return sagitta[j] + tightened(q, j); });
   // A moving obstacle closes in too: the chord between two points is the base's travel plus the
   // obstacle's, relative to each other.
-  detail::AddMovingClearance(*problem, s, l, [&](int q, int j, int m) {
+  detail::AddMovingClearance(problem, s, l, [&](int q, int j, int m) {
     const double relative = chord + MaxSpeed(env.moving_obstacles[m]) * spec.dt / (l.interior + 1);
-    return sagitta_of(relative, env.moving_obstacles[m].radius + Inflation(s.robot.bases[j], env)) +
-           (tight.clearance_margin.empty() ? 0.0 : tight.clearance_margin[NodeOfPoint(l, q)][j]);
+    return Sagitta(relative, env.moving_obstacles[m].radius + Inflation(s.robot.bases[j], env)) +
+           tightened(q, j);
   });
+}
 
+// Every cable clear of the furniture and of the moving obstacles where they are at each point.
+void AddCableClearance(nlp::Problem& problem, const Scenario& s, const DriveLayout& l,
+                       const StaticKeepOut& keep_out) {
+  const Environment& env = s.environment;
   detail::CableClearanceElement<DriveLayout> cables;
   cables.layout = l;
   for (const BaseSpec& b : s.robot.bases) cables.exit_height.push_back(b.exit_height);
   // The furniture's footprints inflated by the safety margin alone (a cable is thin), with their
   // heights, in the order of MakeKeepOutRegions: tables, then obstacles.
-  const std::vector<KeepOutRegion>& footprints = keep_out->footprints;
+  const std::vector<KeepOutRegion>& footprints = keep_out.footprints;
   for (std::size_t f = 0; f < footprints.size(); ++f) {
     const bool table = f < env.tables.size();
     cables.volumes.push_back({footprints[f], table ? env.tables[f].height
@@ -269,22 +295,45 @@ std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const W
     }
   }
   if (!cables.volumes.empty() || !cables.moving.empty())
-    problem->AddConstraint(Block("cable_clearance", std::move(cables)));
+    problem.AddConstraint(Block("cable_clearance", std::move(cables)));
+}
 
+// The paper's cost at the nodes (or, for a replan, the distance to the motion it revises) and
+// the wheel effort.
+void AddDriveCosts(nlp::Problem& problem, const TranscriptionSpec& spec, const DriveLayout& l) {
+  const int n = spec.num_nodes;
   if (spec.reference.empty()) {
-    problem->AddCost(Block("margin",
-                           detail::MarginCostElement<DriveLayout>{l, n - 1, spec.weight_margin},
-                           nlp::Sum::kYes));
-    problem->AddCost(Block("base_motion",
-                           detail::DriveBaseMotionCostElement{l, spec.weight_base_motion},
-                           nlp::Sum::kYes));
+    problem.AddCost(Block("margin",
+                          detail::MarginCostElement<DriveLayout>{l, n - 1, spec.weight_margin},
+                          nlp::Sum::kYes));
+    problem.AddCost(Block("base_motion",
+                          detail::DriveBaseMotionCostElement{l, spec.weight_base_motion},
+                          nlp::Sum::kYes));
   } else {
-    problem->AddCost(Block(
+    problem.AddCost(Block(
         "tracking", detail::ReferenceTrackingCostElement{l, spec.weight_tracking, spec.reference},
         nlp::Sum::kYes));
   }
-  problem->AddCost(Block(
-      "wheel_effort", detail::WheelEffortCostElement{l, spec.weight_wheel_effort}, nlp::Sum::kYes));
+  problem.AddCost(Block("wheel_effort", detail::WheelEffortCostElement{l, spec.weight_wheel_effort},
+                        nlp::Sum::kYes));
+}
+
+}  // namespace
+
+std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const WrenchModel& model,
+                                                      const TranscriptionSpec& spec,
+                                                      DriveLayout* layout_out) {
+  CheckDriveInput(s, spec);
+  auto problem = std::make_unique<nlp::Problem>();
+  const DriveLayout l = AddDriveVariables(*problem, s, spec);
+  BoundDriveNodes(*problem, s, spec, l);
+  BoundDrivePoints(*problem, s, spec, l);
+  AddPlatformConstraints(*problem, spec, l);
+  AddBaseConstraints(*problem, s, spec, l);
+  const std::shared_ptr<const StaticKeepOut> keep_out = detail::KeepOutOf(s, spec);
+  AddDrivePoseConstraints(*problem, s, model, spec, l, *keep_out);
+  AddCableClearance(*problem, s, l, *keep_out);
+  AddDriveCosts(*problem, spec, l);
   if (layout_out) *layout_out = l;
   return problem;
 }
@@ -417,17 +466,6 @@ std::vector<DriveNode> DriveRatesOf(const DriveLayout& l, const double* x) {
     }
   }
   return out;
-}
-
-drive::BaseInterval<double> BaseIntervalOf(const std::vector<Eigen::VectorXd>& nodes,
-                                           const std::vector<DriveNode>& drive, int k, int j) {
-  const WheelState& a = drive[k].wheels[j];
-  const WheelState& b = drive[k + 1].wheels[j];
-  return {nodes[k][Config::Base(j, 0)],
-          nodes[k][Config::Base(j, 1)],
-          nodes[k][Config::Heading(j)],
-          {a.left, a.left_acceleration, b.left, b.left_acceleration},
-          {a.right, a.right_acceleration, b.right, b.right_acceleration}};
 }
 
 }  // namespace mcdpr

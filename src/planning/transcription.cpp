@@ -4,9 +4,10 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "elements/paper_elements.h"
+#include "elements/pose_constraints.h"
 #include "mcdpr/model/geometry.h"
 #include "mcdpr/wrench/differentiable.h"
-#include "transcription_elements.h"
 
 namespace mcdpr {
 namespace {
@@ -51,7 +52,6 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
   layout.capacities = problem->AddVariables("capacities", (n - 1) * p);
 
   // Bounds (Eq. 14, 19): the start is fixed, then floor, platform height, speeds, waypoints.
-  const Environment& env = s.environment;
   for (int i = 0; i < n; ++i) {
     for (int c = 0; c < size; ++c) {
       const int v = layout.State(i, c);
@@ -60,15 +60,8 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
         problem->Fix(v, spec.start[k]);
         continue;
       }
-      const int axis = c < 3 ? c : (c - 3) % 2;
-      double lo = axis < 2 ? env.floor_min[axis] : s.planner.platform_z_min;
-      double hi = axis < 2 ? env.floor_max[axis] : s.planner.platform_z_max;
-      if (!tight.bound_margin.empty()) {
-        const double margin = std::min(tight.bound_margin[i][k], 0.5 * (hi - lo));
-        lo += margin;
-        hi -= margin;
-      }
-      problem->SetBounds(v, lo, hi);
+      const auto [low, high] = detail::ComponentBounds(s, tight, i, k, 0.0);
+      problem->SetBounds(v, low, high);
     }
     if (i == 0) continue;
     for (int c = 0; c < size; ++c) {
@@ -77,12 +70,8 @@ std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const Wrench
         vmax *= tight.speed_scale[i][TranscriptionLayout::ConfigComponent(c)];
       problem->SetBounds(layout.Velocity(i, c), -vmax, vmax);
     }
-    problem->SetBounds(layout.Margin(i), 0.0, nlp::kInfinity);
-    for (int j = 0; j < p; ++j) {
-      problem->SetBounds(layout.Capacity(i, j), s.robot.cables.tension_min,
-                         s.robot.cables.tension_max);
-    }
   }
+  detail::BoundWrenchVariables(*problem, s, layout);
   for (const auto& [node, position] : spec.platform_fixed) {
     for (int a = 0; a < 3; ++a) problem->Fix(layout.Platform(node, a), position[a]);
   }

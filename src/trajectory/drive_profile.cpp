@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "mcdpr/common/throw.h"
+#include "mcdpr/kinematics/drive_geometry.h"
 #include "mcdpr/model/configuration.h"
-#include "mcdpr/planning/drive_transcription.h"
 
 namespace mcdpr {
 

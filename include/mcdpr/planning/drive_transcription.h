@@ -29,13 +29,13 @@
 #include <string>
 #include <vector>
 
+#include "mcdpr/kinematics/drive_geometry.h"
 #include "mcdpr/model/configuration.h"
 #include "mcdpr/model/scenario.h"
 #include "mcdpr/nlp/problem.h"
 #include "mcdpr/planning/plan.h"
 #include "mcdpr/planning/planner.h"
 #include "mcdpr/planning/transcription.h"
-#include "mcdpr/trajectory/drive_kinematics.h"
 #include "mcdpr/wrench/wrench_model.h"
 
 namespace mcdpr {
@@ -149,10 +149,5 @@ void FillDriveInitialPoint(const Scenario& scenario, const WrenchModel& model,
 // The node configurations and rates held in a decision vector.
 std::vector<Eigen::VectorXd> DriveNodesOf(const DriveLayout& layout, const double* x);
 std::vector<DriveNode> DriveRatesOf(const DriveLayout& layout, const double* x);
-
-// One base's motion over interval k of a plan's nodes and rates.
-drive::BaseInterval<double> BaseIntervalOf(const std::vector<Eigen::VectorXd>& nodes,
-                                           const std::vector<DriveNode>& drive, int k, int j);
-drive::WheelGeometry WheelGeometryOf(const BaseSpec& base);
 
 }  // namespace mcdpr

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "mcdpr/kinematics/drive_state.h"
 #include "mcdpr/model/scenario.h"
 #include "mcdpr/nlp/solver.h"
 #include "mcdpr/wrench/wrench_model.h"
@@ -60,25 +61,6 @@ struct Violation {
   // The configuration component it bounds (0-2 platform x y z, 3 + 2j + a base j's axis a; a
   // constraint on a whole base names its x component), -1 when it is about none in particular.
   int component = -1;
-};
-
-// The rates at one node of a differential-drive plan (docs/formulation.md): with the node
-// configurations they define the whole motion (trajectory/drive_kinematics.h).
-struct WheelState {
-  double left = 0, right = 0;                            // wheel speeds, rad/s
-  double left_acceleration = 0, right_acceleration = 0;  // rad/s^2
-};
-struct DriveNode {
-  Eigen::Vector3d platform_velocity = Eigen::Vector3d::Zero();  // F0, m/s
-  std::vector<WheelState> wheels;                               // per base
-};
-// The motion state of a differential-drive robot at one instant: where it is, its rates, and
-// the platform's acceleration (which the rates do not hold). A replan starts from one and may end
-// on one.
-struct DriveState {
-  Eigen::VectorXd config;  // model/configuration.h, headings included
-  DriveNode rates;
-  Eigen::Vector3d platform_acceleration = Eigen::Vector3d::Zero();  // m/s^2
 };
 
 struct SolverSummary {

@@ -45,7 +45,7 @@ struct TranscriptionSpec {
   double weight_margin = 0;       // k1
   double weight_base_motion = 0;  // k2
   Tightening tightening;          // per-node bounds tighter than the task's
-  // The differential-drive formulation only (a replan's, planning/replanner.h): the motion at
+  // The differential-drive formulation only (a replan's, orchestration/replanner.h): the motion at
   // node 0 (default: at rest at `start`) and at node N-1 (default: at rest, its configuration
   // free), and the task time of node 0, s, the clock of the moving obstacles.
   std::optional<DriveState> start_motion, end_motion;

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "mcdpr/io/report_html.h"
-#include "mcdpr/trajectory/motion_planning.h"
+#include "mcdpr/trajectory/motion_plan.h"
 #include "mcdpr/trajectory/replay_track.h"
 
 namespace mcdpr::report {

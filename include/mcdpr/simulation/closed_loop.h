@@ -1,18 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Closed-loop execution of a differential-drive plan in MuJoCo (planning/replanner.h): the moving
-// obstacles move as they really do, and every period the replanner plans the next horizon again
-// from the simulated state (platform position and velocity, each base's pose and wheel speeds)
-// against each obstacle as it is seen then (its position and velocity, predicted at constant
-// velocity). The controllers follow the revised motion from the replan's sample on. The replan
-// happens at the sample's simulated time (the simulation waits for it), so the run depends on the
-// simulation step and not on the machine's speed, unless a replan meets its wall-clock deadline.
+// Closed-loop execution of a differential-drive plan in MuJoCo (orchestration/replanner.h): the
+// moving obstacles move as they really do, and every period the replanner plans the next horizon
+// again from the simulated state (platform position and velocity, each base's pose and wheel
+// speeds) against each obstacle as it is seen then (its position and velocity, predicted at
+// constant velocity). The controllers follow the revised motion from the replan's sample on. The
+// replan happens at the sample's simulated time (the simulation waits for it), so the run depends
+// on the simulation step and not on the machine's speed, unless a replan meets its wall-clock
+// deadline.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "mcdpr/nlp/solver.h"
-#include "mcdpr/planning/replanner.h"
+#include "mcdpr/orchestration/replanner.h"
 #include "mcdpr/simulation/simulator.h"
 
 namespace mcdpr::sim {

@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "mcdpr/simulation/mjcf_model.h"
-#include "mcdpr/trajectory/motion_planning.h"
+#include "mcdpr/trajectory/motion_plan.h"
 #include "mcdpr/trajectory/robot_commands.h"
 
 namespace mcdpr::sim {

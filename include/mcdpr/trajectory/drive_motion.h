@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The motion of a differential-drive plan as replanning revises it (planning/replanner.h): the
+// The motion of a differential-drive plan as replanning revises it (orchestration/replanner.h): the
 // plan's own profile, overridden from each replan's time by the profile of its horizon, which ends
 // on the motion it replaced (its state there, rates and accelerations included), so that the
 // motion stays continuous where the horizon ends. A stop overrides everything after it: the robot

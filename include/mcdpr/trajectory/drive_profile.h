@@ -6,9 +6,9 @@
 
 #include <vector>
 
+#include "mcdpr/kinematics/drive_kinematics.h"
+#include "mcdpr/kinematics/drive_state.h"
 #include "mcdpr/model/scenario.h"
-#include "mcdpr/planning/plan.h"
-#include "mcdpr/trajectory/drive_kinematics.h"
 #include "mcdpr/trajectory/motion_profile.h"
 
 namespace mcdpr {

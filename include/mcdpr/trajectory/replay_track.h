@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "mcdpr/trajectory/motion_planning.h"
+#include "mcdpr/trajectory/motion_plan.h"
 
 namespace mcdpr {
 

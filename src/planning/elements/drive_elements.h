@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "mcdpr/kinematics/drive_kinematics.h"
 #include "mcdpr/nlp/element_component.h"
 #include "mcdpr/planning/drive_transcription.h"
-#include "mcdpr/trajectory/drive_kinematics.h"
 
 namespace mcdpr::detail {
 

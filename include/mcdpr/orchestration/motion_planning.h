@@ -23,20 +23,10 @@
 #include <functional>
 
 #include "mcdpr/planning/planner.h"
-#include "mcdpr/trajectory/motion_check.h"
+#include "mcdpr/trajectory/motion_plan.h"
 
 namespace mcdpr {
 
-struct MotionPlan {
-  Scenario scenario;  // the task as finally planned (steps and dt after any refinement)
-  Plan plan;
-  BaseMotion base_motion = BaseMotion::kTrackPath;  // kDrive when plan.drive is not empty
-  std::vector<MotionSample> samples;
-  std::vector<CommandSample> commands;
-  std::vector<Violation> sample_violations;  // every violating sample of the motion, ungrouped
-};
-
-inline constexpr double kDefaultSampleRate = 100.0;  // Hz
 inline constexpr int kDefaultRepairs = 12;
 inline constexpr int kDefaultRefinements = 0;
 
@@ -53,11 +43,5 @@ int AddCheckTimes(const Scenario& task, const std::vector<Violation>& sample_vio
 // violating samples; false when no violation is of a kind it can repair.
 bool TightenAround(const Scenario& task, const std::vector<Violation>& sample_violations,
                    Tightening& tightening);
-
-// Motion, commands and checks of an existing plan (no planning): fills samples and commands and
-// the plan's motion_violations and warnings. When keep_going returns false between its phases it
-// returns what it has (the plan's motion_checked false).
-MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate,
-                       const std::function<bool()>& keep_going = {});
 
 }  // namespace mcdpr

@@ -21,6 +21,7 @@
 // Thread safety: one Replanner per thread (it keeps the last solve).
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -31,6 +32,7 @@
 #include "mcdpr/nlp/solver.h"
 #include "mcdpr/planning/drive_transcription.h"
 #include "mcdpr/planning/plan.h"
+#include "mcdpr/trajectory/controlled_stop.h"
 #include "mcdpr/trajectory/drive_motion.h"
 #include "mcdpr/wrench/wrench_model.h"
 
@@ -90,12 +92,6 @@ struct ReplanRecord {
 // t + span: what a tracker that measures an obstacle's position and velocity predicts.
 MovingObstacle ConstantVelocityPrediction(const MovingObstacle& observed, double t, double span);
 
-// The controlled stop from `state`: each wheel's speed a cubic from its speed and acceleration to
-// rest, the platform two Hermite pieces from its position, velocity and acceleration to rest (its
-// acceleration continuous, zero at the end), over the shortest multiple of `step` (at least two)
-// that keeps every wheel speed and acceleration, base speed and platform speed within its bound.
-DriveProfile ControlledStop(const Scenario& scenario, const DriveState& state, double step);
-
 class Replanner {
  public:
   // plan: a differential-drive plan of `scenario` (non-empty Plan::drive). Throws
@@ -113,8 +109,33 @@ class Replanner {
   double grid_step() const { return step_; }  // the plan's dt, s
 
   struct Solve;  // a horizon solve, kept for the next warm start (replanner.cpp)
+  using Clock = std::chrono::steady_clock;
 
  private:
+  // The steps of a replan.
+  struct Horizon {
+    double next = 0;      // task time of node 1, s
+    double first_dt = 0;  // of interval 0, s
+    double step = 0;      // of the others, s
+    int intervals = 0;
+    bool to_end = false;                                            // the horizon ends the task
+    double end = 0;                                                 // task time of its last node, s
+    double NodeTime(int i) const { return next + (i - 1) * step; }  // i >= 1
+  };
+  Horizon HorizonAt(const Scenario& s, double time) const;
+  TranscriptionSpec HorizonSpec(const Scenario& s, double time, const Horizon& h,
+                                const DriveState& start, std::vector<Eigen::VectorXd>* nodes,
+                                std::vector<DriveNode>* rates) const;
+  // Starts from the last solve where its variables and rows continue; false when there is none.
+  bool WarmStart(const nlp::Problem& problem, const DriveLayout& layout, std::span<double> x0,
+                 SolverOptions* o) const;
+  // True when the revised motion is taken (then motion() follows it).
+  bool SolveHorizon(const Scenario& s, double time, const Horizon& h, const DriveState& start,
+                    Clock::time_point begin, ReplanRecord* r);
+  // Keeps the motion while it stays clear, else brakes to rest.
+  void FallBack(const Scenario& s, double time, const Horizon& h, const DriveState& start,
+                ReplanRecord* r);
+
   Scenario scenario_;
   WrenchModel model_;
   std::shared_ptr<const StaticKeepOut> keep_out_;  // the tables' and obstacles', built once

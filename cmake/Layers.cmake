@@ -1,0 +1,72 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# The library's layers (docs/architecture.md): one module per folder of src/ and include/mcdpr/,
+# lowest first, and the modules each one uses directly. A module may include its own headers and
+# those of the modules it uses, directly or through them; nothing else. The table links the
+# targets (CMakeLists.txt) and mcdpr_check_layers refuses, at configure time, an include that
+# points anywhere else (tests: Layers.*).
+set(MCDPR_MODULES
+  common autodiff model wrench nlp kinematics planning trajectory orchestration solvers io
+  plotting report simulation)
+set(MCDPR_USES_common)
+set(MCDPR_USES_autodiff)
+set(MCDPR_USES_model common)
+set(MCDPR_USES_wrench model autodiff)
+set(MCDPR_USES_nlp common autodiff)
+set(MCDPR_USES_kinematics model autodiff)
+set(MCDPR_USES_planning wrench nlp kinematics)
+set(MCDPR_USES_trajectory planning)
+set(MCDPR_USES_orchestration trajectory)
+set(MCDPR_USES_solvers nlp)
+set(MCDPR_USES_io trajectory)
+set(MCDPR_USES_plotting io)
+set(MCDPR_USES_report io plotting)
+set(MCDPR_USES_simulation orchestration)
+
+# The modules `module` may include: itself and, transitively, what it uses.
+function(mcdpr_reachable module out)
+  set(seen ${module})
+  set(todo ${MCDPR_USES_${module}})
+  while(todo)
+    list(POP_FRONT todo m)
+    if(NOT m IN_LIST seen)
+      list(APPEND seen ${m})
+      list(APPEND todo ${MCDPR_USES_${m}})
+    endif()
+  endwhile()
+  set(${out} ${seen} PARENT_SCOPE)
+endfunction()
+
+# Every #include "mcdpr/<module>/..." or "../<module>/..." under root/src and root/include/mcdpr
+# against the table; a folder outside the table is refused as well.
+function(mcdpr_check_layers root)
+  set(errors)
+  foreach(dir IN ITEMS src include/mcdpr)
+    file(GLOB folders LIST_DIRECTORIES true RELATIVE ${root}/${dir} ${root}/${dir}/*)
+    foreach(folder IN LISTS folders)
+      if(NOT IS_DIRECTORY ${root}/${dir}/${folder})
+        continue()
+      endif()
+      if(NOT folder IN_LIST MCDPR_MODULES)
+        list(APPEND errors "${dir}/${folder}: a folder that is no module of cmake/Layers.cmake")
+        continue()
+      endif()
+      mcdpr_reachable(${folder} allowed)
+      file(GLOB_RECURSE files ${root}/${dir}/${folder}/*.h ${root}/${dir}/${folder}/*.cpp)
+      foreach(file IN LISTS files)
+        file(STRINGS ${file} includes REGEX "^#include \"(mcdpr|\\.\\.)/[a-z_]+/")
+        foreach(line IN LISTS includes)
+          string(REGEX REPLACE "^#include \"(mcdpr|\\.\\.)/([a-z_]+)/.*" "\\2" used "${line}")
+          if(NOT used IN_LIST allowed)
+            file(RELATIVE_PATH shown ${root} ${file})
+            list(JOIN allowed ", " may)
+            list(APPEND errors "${shown}: ${line}: ${folder} may include only ${may}")
+          endif()
+        endforeach()
+      endforeach()
+    endforeach()
+  endforeach()
+  if(errors)
+    list(JOIN errors "\n  " shown)
+    message(FATAL_ERROR "An include breaks the layers of cmake/Layers.cmake:\n  ${shown}")
+  endif()
+endfunction()
