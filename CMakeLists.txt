@@ -127,7 +127,7 @@ mcdpr_module(trajectory trajectory SOURCES src/trajectory/cubic_spline.cpp
   src/trajectory/motion_check.cpp src/trajectory/motion_plan.cpp src/trajectory/replay_track.cpp
   src/trajectory/controlled_stop.cpp)
 mcdpr_module(orchestration orchestration SOURCES src/orchestration/motion_planning.cpp
-  src/orchestration/replanner.cpp)
+  src/orchestration/planning_request.cpp src/orchestration/replanner.cpp)
 # mcdpr::core: the core's modules together.
 add_library(mcdpr_core INTERFACE)
 add_library(mcdpr::core ALIAS mcdpr_core)
@@ -195,6 +195,9 @@ endif()
 
 # Report: the output folder of a plan (files, figures, report.html) for the CLI and Python.
 mcdpr_module(report report SOURCES src/report/plan_folder.cpp)
+if(MCDPR_BUILD_SIMULATION)
+  target_sources(mcdpr_report PRIVATE src/report/simulation_page.cpp)
+endif()
 if(MCDPR_BUILD_PLOTS)
   target_compile_definitions(mcdpr_report PRIVATE MCDPR_WITH_PLOTS=1)
 endif()

@@ -11,6 +11,7 @@
 #include "mcdpr/io/compare_csv.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/io/staged_folder.h"
+#include "mcdpr/solvers/ipopt_solver.h"
 #include "output_folder.h"
 #include "planning_run.h"
 #include "report_run.h"
@@ -102,11 +103,12 @@ io::Report CompareReport(const std::string& dir, const Scenario& scenario,
 int RunCompare(const CompareOptions& o) {
   const Scenario scenario = LoadTask(o.scenario, o.planning);
   CheckOutputFolder(o.outdir, "-o");
-  const PlannerOptions options = MakePlannerOptions(o.planning);
   // Every planner's refusal before any of them plans.
+  std::vector<PlanningRequest> requests;
   std::vector<std::unique_ptr<Planner>> planners;
   for (const ComparedPlanner& c : kComparedPlanners) {
-    planners.push_back(MakePlanner(c.planner, c.formulation));
+    requests.push_back(MakeRequest(o.planning, c.planner, c.formulation));
+    planners.push_back(MakePlanner(requests.back(), SolveWithIpopt));
     if (const std::optional<Refusal> refusal = planners.back()->RefusalOf(scenario)) {
       throw io::ScenarioError(o.scenario + ": " + refusal->message);
     }
@@ -114,7 +116,7 @@ int RunCompare(const CompareOptions& o) {
   std::vector<PlanningRun> runs;
   for (std::size_t k = 0; k < planners.size(); ++k) {
     const ComparedPlanner& c = kComparedPlanners[k];
-    runs.push_back(RunPlanning(*planners[k], scenario, options, o.planning, c.name));
+    runs.push_back(RunPlanning(*planners[k], requests[k], scenario, o.planning, c.name));
     if (runs.back().interrupted) {
       std::cerr << "interrupted: nothing written\n";
       return kExitInterrupted;

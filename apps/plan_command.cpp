@@ -7,6 +7,7 @@
 #include "interrupt.h"
 #include "mcdpr/io/plan_file.h"
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/solvers/ipopt_solver.h"
 #include "output_folder.h"
 #include "planning_run.h"
 
@@ -24,7 +25,8 @@ struct PlanOptions {
 int RunPlan(const PlanOptions& o) {
   const Scenario scenario = LoadTask(o.scenario, o.planning);
   CheckOutputFolder(o.outdir, "-o");
-  PlannerOptions options = MakePlannerOptions(o.planning);
+  PlanningRequest request = MakeRequest(o.planning, PlannerKindOf(o.planner).value());
+  PlannerOptions& options = request.options;
   if (!o.init.empty()) {
     io::PlanFile init =
         io::ReadPlanFile(o.init, scenario.robot.num_bases(), [] { return !Interrupted(); });
@@ -37,11 +39,11 @@ int RunPlan(const PlanOptions& o) {
                               " nodes, the task has N = " + std::to_string(scenario.task.steps));
     }
   }
-  const std::unique_ptr<Planner> planner = MakePlanner(o.planner, o.planning.formulation);
+  const std::unique_ptr<Planner> planner = MakePlanner(request, SolveWithIpopt);
   if (const std::optional<Refusal> refusal = planner->RefusalOf(scenario)) {
     throw io::ScenarioError(o.scenario + ": " + refusal->message);
   }
-  const PlanningRun run = RunPlanning(*planner, scenario, options, o.planning);
+  const PlanningRun run = RunPlanning(*planner, std::move(request), scenario, o.planning);
   if (run.interrupted) {
     std::cerr << "interrupted: no plan written\n";
     return kExitInterrupted;

@@ -53,7 +53,7 @@ void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
   cmd.add_option("--tol", o.tolerance, "IPOPT tolerance")->check(kFiniteNumber)->check(kPositive);
   cmd.add_option("--max-iter", o.max_iterations, "IPOPT iteration limit")
       ->check(kWholeNumber)
-      ->check(InRange(0, 1000000));
+      ->check(InRange(0, RequestLimits::kMaxIterations));
   cmd.add_option("--time-limit", o.time_limit, "Wall-clock limit of the solve, s")
       ->check(kFiniteNumber)
       ->check(kNonNegative);
@@ -65,27 +65,27 @@ void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o) {
   cmd.add_option("--ipopt-option", o.ipopt_options, "Any IPOPT option as NAME=VALUE (repeatable)");
   cmd.add_option("--rate", o.rate, "Sampling rate of the command files, Hz")
       ->check(kFiniteNumber)
-      ->check(InRange(1.0, 10000.0));
+      ->check(InRange(RequestLimits::kMinRate, RequestLimits::kMaxRate));
   cmd.add_option("--refinements", o.refinements,
                  "Times N may be doubled to make the motion feasible between the nodes")
       ->check(kWholeNumber)
-      ->check(InRange(0, 4));
+      ->check(InRange(0, RequestLimits::kMaxRefinements));
   cmd.add_option("--repairs", o.repairs,
                  "Times the nodes may be planned again with bounds tightened where the motion "
                  "breaks them between the nodes (0: plan the nodes once, no end ramp)")
       ->check(kWholeNumber)
-      ->check(InRange(0, 50));
+      ->check(InRange(0, RequestLimits::kMaxRepairs));
   cmd.add_option("--starts", o.starts,
                  "Initial guesses the transcription solves from (formations and sides of the "
                  "routes), keeping the best plan (default: 1 for the drive formulation, 3 for "
                  "the paper's)")
       ->check(kWholeNumber)
-      ->check(InRange(1, kMaxStarts));
+      ->check(InRange(1, RequestLimits::kMaxStarts));
   cmd.add_option("--threads", o.threads,
                  "Threads the starts run on, those they leave free evaluating each start's NLP "
                  "(default: the cores available); the plan does not depend on it")
       ->check(kWholeNumber)
-      ->check(InRange(1, 1024));
+      ->check(InRange(1, RequestLimits::kMaxThreads));
   cmd.add_flag("-q,--quiet", o.quiet, "No progress lines on stderr");
   cmd.add_flag("-v,--verbose", o.verbose, "IPOPT's own iteration output");
   AddNoPlotsFlag(cmd, o.no_plots);
@@ -109,42 +109,57 @@ Scenario LoadTask(const std::string& path, const PlanningOptions& o) {
   return s;
 }
 
-PlannerOptions MakePlannerOptions(const PlanningOptions& o) {
-  PlannerOptions options;
-  options.solver.tolerance = o.tolerance;
-  options.solver.max_iterations = o.max_iterations;
-  options.solver.time_limit_s = o.time_limit;
-  options.solver.print_level = o.verbose ? 5 : 0;
+PlanningRequest MakeRequest(const PlanningOptions& o, PlannerKind planner,
+                            std::optional<Formulation> formulation) {
+  PlanningRequest request;
+  request.planner = planner;
+  request.formulation = formulation.value_or(FormulationOf(o.formulation).value());
+  request.sample_rate = o.rate;
+  request.max_refinements = o.refinements;
+  request.max_repairs = o.repairs;
+  SolverOptions& solver = request.options.solver;
+  solver.tolerance = o.tolerance;
+  solver.max_iterations = o.max_iterations;
+  solver.time_limit_s = o.time_limit;
+  solver.print_level = o.verbose ? 5 : 0;
   if (!o.hessian.empty()) {
-    options.solver.hessian = o.hessian == "exact" ? Hessian::kExact : Hessian::kLimitedMemory;
+    solver.hessian = o.hessian == "exact" ? Hessian::kExact : Hessian::kLimitedMemory;
   }
   for (const std::string& kv : o.ipopt_options) {
     const std::size_t eq = kv.find('=');
     if (eq == std::string::npos || eq == 0) {
       throw UsageError("--ipopt-option: expected NAME=VALUE, got '" + kv + "'");
     }
-    options.solver.extra.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    solver.extra.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
   }
-  if (const std::string bad = ValidateIpoptOptions(options.solver); !bad.empty()) {
-    throw UsageError((bad.rfind("IPOPT", 0) == 0 ? "--ipopt-option: " : "command line: ") + bad);
+  request.options.starts = o.starts;
+  request.options.threads = o.threads;
+  // The flags' own ranges are CLI11's checks, from the same limits; what is left is named here.
+  const std::vector<std::pair<std::string, std::string>> flags = {
+      {"starts", "--starts"},
+      {"threads", "--threads"},
+      {"sample_rate", "--rate"},
+      {"max_repairs", "--repairs"},
+      {"max_refinements", "--refinements"},
+      {"solver.tolerance", "--tol"},
+      {"solver.max_iterations", "--max-iter"},
+      {"solver.time_limit_s", "--time-limit"}};
+  if (const ValidationIssues bad = request.Validate(); !bad.empty()) {
+    std::string flag = "command line";
+    for (const auto& [path, name] : flags) flag = path == bad[0].path ? name : flag;
+    throw UsageError(flag + ": " + bad[0].message);
   }
-  options.starts = o.starts;
-  options.threads = o.threads;
-  return options;
+  if (const ValidationIssues bad = ValidateIpoptOptions(solver); !bad.empty()) {
+    throw UsageError(bad[0].path == "ipopt_option" ? "--ipopt-option: " + bad[0].message
+                                                   : "command line: " + FirstIssue(bad));
+  }
+  return request;
 }
 
-std::unique_ptr<Planner> MakePlanner(const std::string& name, const std::string& formulation) {
-  if (name == "greedy") return std::make_unique<GreedyPlanner>();
-  if (name == "transcription") {
-    return std::make_unique<TranscriptionPlanner>(
-        SolveWithIpopt, formulation == "paper" ? Formulation::kPaper : Formulation::kDrive);
-  }
-  throw UsageError("--planner: unknown planner '" + name + "'");
-}
-
-PlanningRun RunPlanning(const Planner& planner, const Scenario& task, PlannerOptions options,
+PlanningRun RunPlanning(const Planner& planner, PlanningRequest request, const Scenario& task,
                         const PlanningOptions& o, const std::string& label) {
   const std::string prefix = label.empty() ? "" : label + ": ";
+  PlannerOptions& options = request.options;
   options.on_iteration = [&](const IterationInfo& it) {
     if (!o.quiet) {
       std::fprintf(stderr, "%siter %4d  objective %12.6f  violation %9.3e  %.3f s\n",
@@ -164,7 +179,7 @@ PlanningRun RunPlanning(const Planner& planner, const Scenario& task, PlannerOpt
                  start.wall_time_s);
   };
   const auto begin = std::chrono::steady_clock::now();
-  PlanningRun run{PlanMotion(planner, task, options, o.rate, o.refinements, o.repairs), 0, false};
+  PlanningRun run{PlanMotion(planner, request, task), 0, false};
   run.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   run.interrupted = Interrupted();
   return run;

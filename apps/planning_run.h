@@ -9,22 +9,25 @@
 #include <vector>
 
 #include "mcdpr/orchestration/motion_planning.h"
+#include "mcdpr/orchestration/planning_request.h"
 #include "mcdpr/planning/planner.h"
 
 namespace mcdpr::cli {
 
-inline const std::vector<std::string> kPlannerNames = {"transcription", "greedy"};
+inline const std::vector<std::string> kPlannerNames = {ToString(PlannerKind::kTranscription),
+                                                       ToString(PlannerKind::kGreedy)};
 
 // What `mcdpr compare` sets side by side: the transcription of each formulation and the greedy
 // planner, each under the name of its folder.
 struct ComparedPlanner {
-  std::string name, planner, formulation;
+  std::string name;
+  PlannerKind planner;
+  Formulation formulation;
 };
-inline const std::vector<ComparedPlanner> kComparedPlanners = {{"drive", "transcription", "drive"},
-                                                               {"paper", "transcription", "paper"},
-                                                               {"greedy", "greedy", ""}};
-
-inline constexpr int kMaxStarts = 64;
+inline const std::vector<ComparedPlanner> kComparedPlanners = {
+    {"drive", PlannerKind::kTranscription, Formulation::kDrive},
+    {"paper", PlannerKind::kTranscription, Formulation::kPaper},
+    {"greedy", PlannerKind::kGreedy, Formulation::kDrive}};
 
 struct PlanningOptions {
   int steps = 0;
@@ -53,11 +56,10 @@ void AddPlanningOptions(CLI::App& cmd, PlanningOptions& o);
 // The scenario file with the command-line overrides (steps, dt, weights), validated again.
 Scenario LoadTask(const std::string& path, const PlanningOptions& o);
 
-// Solver settings from the options (throws io::ScenarioError for a malformed IPOPT option).
-PlannerOptions MakePlannerOptions(const PlanningOptions& o);
-
-// "transcription" (IPOPT, of the given formulation: "drive" or "paper") or "greedy".
-std::unique_ptr<Planner> MakePlanner(const std::string& name, const std::string& formulation);
+// The request of the options for one planner (the formulation: the options' own unless given),
+// validated (throws UsageError naming the flag, or a malformed or rejected IPOPT option).
+PlanningRequest MakeRequest(const PlanningOptions& o, PlannerKind planner,
+                            std::optional<Formulation> formulation = std::nullopt);
 
 struct PlanningRun {
   MotionPlan motion;
@@ -67,7 +69,7 @@ struct PlanningRun {
 
 // Plans with progress lines on stderr (prefixed by `label` when not empty) unless quiet; SIGINT
 // and SIGTERM stop the solver and mark the run interrupted.
-PlanningRun RunPlanning(const Planner& planner, const Scenario& task, PlannerOptions options,
+PlanningRun RunPlanning(const Planner& planner, PlanningRequest request, const Scenario& task,
                         const PlanningOptions& o, const std::string& label = "");
 
 // Writes trajectory.csv, wheels.csv, cables.csv, scenario.yaml (a copy of the scenario file, so

@@ -6,7 +6,7 @@
 # points anywhere else (tests: Layers.*).
 set(MCDPR_MODULES
   common autodiff model wrench nlp kinematics planning trajectory orchestration solvers io
-  plotting report simulation)
+  plotting simulation report)
 set(MCDPR_USES_common)
 set(MCDPR_USES_autodiff)
 set(MCDPR_USES_model common)
@@ -19,8 +19,8 @@ set(MCDPR_USES_orchestration trajectory)
 set(MCDPR_USES_solvers nlp)
 set(MCDPR_USES_io trajectory)
 set(MCDPR_USES_plotting io)
-set(MCDPR_USES_report io plotting)
 set(MCDPR_USES_simulation orchestration)
+set(MCDPR_USES_report io plotting simulation)
 
 # The modules `module` may include: itself and, transitively, what it uses.
 function(mcdpr_reachable module out)

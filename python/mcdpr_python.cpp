@@ -22,6 +22,7 @@
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/model/validation.h"
 #include "mcdpr/orchestration/motion_planning.h"
+#include "mcdpr/orchestration/planning_request.h"
 #include "mcdpr/planning/greedy_planner.h"
 #include "mcdpr/planning/transcription_planner.h"
 #include "mcdpr/report/plan_folder.h"
@@ -319,45 +320,45 @@ py::dict Motion(const MotionPlan& m) {
   return out;
 }
 
-template <class T>
-void Require(bool ok, const std::string& name, T value, const std::string& expected) {
-  if (!ok)
-    throw py::value_error(name + ": " + py::str(py::cast(value)).cast<std::string>() +
-                          " is out of range (" + expected + ")");
-}
-
 PyPlan PlanScenario(const PyScenario& ps, const std::string& planner,
                     const std::string& formulation, int starts, int threads, double time_limit,
                     int max_iterations, double tolerance, int repairs, int refinements, double rate,
                     const std::optional<py::function>& progress) {
   const Scenario& s = ps.scenario;
-  if (planner != "transcription" && planner != "greedy")
+  PlanningRequest request;
+  if (const std::optional<PlannerKind> kind = PlannerKindOf(planner))
+    request.planner = *kind;
+  else
     throw py::value_error("planner: '" + planner + "' is not 'transcription' or 'greedy'");
-  if (formulation != "drive" && formulation != "paper")
+  if (const std::optional<Formulation> f = FormulationOf(formulation))
+    request.formulation = *f;
+  else
     throw py::value_error("formulation: '" + formulation + "' is not 'drive' or 'paper'");
-  Require(starts >= 0 && starts <= 64, "starts", starts, "0 (the formulation's) .. 64");
-  Require(threads >= 0 && threads <= 1024, "threads", threads, "0 (the cores) .. 1024");
-  Require(std::isfinite(time_limit) && time_limit >= 0, "time_limit", time_limit, ">= 0 s");
-  Require(max_iterations >= 0, "max_iterations", max_iterations, ">= 0");
-  Require(std::isfinite(tolerance) && tolerance > 0, "tolerance", tolerance, "> 0");
-  Require(repairs >= 0 && repairs <= 50, "repairs", repairs, "0 .. 50");
-  Require(refinements >= 0 && refinements <= 4, "refinements", refinements, "0 .. 4");
-  Require(std::isfinite(rate) && rate >= 1 && rate <= 10000, "rate", rate, "1 .. 10000 Hz");
-  const Formulation f = formulation == "paper" ? Formulation::kPaper : Formulation::kDrive;
-  std::unique_ptr<Planner> p;
-  if (planner == "greedy") {
-    p = std::make_unique<GreedyPlanner>();
-  } else {
-    p = std::make_unique<TranscriptionPlanner>(SolveWithIpopt, f);
+  request.options.starts = starts;
+  request.options.threads = threads;
+  request.options.solver.time_limit_s = time_limit;
+  request.options.solver.max_iterations = max_iterations;
+  request.options.solver.tolerance = tolerance;
+  request.max_repairs = repairs;
+  request.max_refinements = refinements;
+  request.sample_rate = rate;
+  // The request's issues, named by this function's arguments.
+  const std::vector<std::pair<std::string, std::string>> arguments = {
+      {"sample_rate", "rate"},
+      {"max_repairs", "repairs"},
+      {"max_refinements", "refinements"},
+      {"solver.tolerance", "tolerance"},
+      {"solver.max_iterations", "max_iterations"},
+      {"solver.time_limit_s", "time_limit"}};
+  if (const ValidationIssues bad = request.Validate(); !bad.empty()) {
+    std::string name = bad[0].path;
+    for (const auto& [path, argument] : arguments) name = path == bad[0].path ? argument : name;
+    throw py::value_error(name + ": " + bad[0].message);
   }
+  const std::unique_ptr<Planner> p = MakePlanner(request, SolveWithIpopt);
   if (const std::optional<Refusal> refusal = p->RefusalOf(s))
     throw py::value_error(refusal->message);
-  PlannerOptions options;
-  options.solver.tolerance = tolerance;
-  options.solver.max_iterations = max_iterations;
-  options.solver.time_limit_s = time_limit;
-  options.starts = starts;
-  options.threads = threads;
+  PlannerOptions& options = request.options;
   Stop stop;
   options.keep_going = [&stop] { return stop.KeepGoing(); };
   if (progress) {
@@ -379,7 +380,7 @@ PyPlan PlanScenario(const PyScenario& ps, const std::string& planner,
   {
     const py::gil_scoped_release release;
     const auto begin = std::chrono::steady_clock::now();
-    out.motion = PlanMotion(*p, s, options, rate, refinements, repairs);
+    out.motion = PlanMotion(*p, request, s);
     out.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   }

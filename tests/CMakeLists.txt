@@ -94,6 +94,12 @@ mcdpr_test(test_planner unit SOURCES test_planner.cpp
     Examples/BundledScenario.*)
 target_link_libraries(test_planner PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt)
 
+mcdpr_test(test_grid_path unit SOURCES test_grid_path.cpp)
+target_link_libraries(test_grid_path PRIVATE mcdpr::planning)
+
+mcdpr_test(test_writers unit SOURCES test_writers.cpp)
+target_link_libraries(test_writers PRIVATE mcdpr::core mcdpr::io)
+
 mcdpr_test(test_keep_out unit SOURCES test_keep_out.cpp)
 target_link_libraries(test_keep_out PRIVATE mcdpr::core)
 

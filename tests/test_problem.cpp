@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -195,6 +196,7 @@ TEST(ElementConcept, AcceptsAnElementAndRejectsIncompleteOnes) {
 // their Hessian entries overlap (summed into shared places).
 struct Wave {
   static constexpr int kVars = 3;
+  static constexpr int kMaxRows = 2;
   int elements = 0, shift = 0, variables = 1;
   int num_elements() const { return elements; }
   int rows_per_element() const { return 2; }
@@ -221,6 +223,53 @@ nlp::Problem WaveProblem(int elements, int blocks) {
   problem.AddCost(std::make_unique<nlp::ElementComponent<Wave>>(
       "cost", Wave{elements, 1, elements + 2}, nlp::Sum::kYes));
   return problem;
+}
+
+// An element with more rows than its kMaxRows (its evaluations' fixed buffers) is refused when the
+// block is made, naming the block and both counts.
+struct TooManyRows : Wave {
+  int rows_per_element() const { return 3; }
+};
+
+TEST(ElementComponent, AnElementWithMoreRowsThanItsBuffersIsRefused) {
+  try {
+    nlp::ElementComponent<TooManyRows> block("too_many", TooManyRows{});
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("too_many"), std::string::npos) << message;
+    EXPECT_NE(message.find("rows_per_element_ = 3"), std::string::npos) << message;
+    EXPECT_NE(message.find("kMaxRows = 2"), std::string::npos) << message;
+  }
+}
+
+// Every evaluation entry point checks its spans against the problem's sizes before it writes.
+TEST(ProblemEvaluation, SpansOfTheWrongSizeAreRefusedWithTheirSizes) {
+  const nlp::Problem problem = WaveProblem(4, 2);
+  const int n = problem.num_variables(), m = problem.num_constraints();
+  std::vector<double> x(n, 0.3), short_x(n - 1, 0.3), g(m), long_g(m + 1);
+  std::vector<double> jacobian(problem.JacobianNonzeros()), hessian(problem.HessianNonzeros());
+  std::vector<double> multipliers(m, 1.0), gradient(n);
+  EXPECT_NO_THROW(problem.Constraints(x, g));
+  const auto refused = [](const std::function<void()>& call, const std::string& shown) {
+    try {
+      call();
+      ADD_FAILURE() << "accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(shown), std::string::npos) << e.what();
+    }
+  };
+  refused([&] { problem.Constraints(short_x, g); }, "x.size() = " + std::to_string(n - 1));
+  refused([&] { problem.Constraints(x, long_g); }, "g.size() = " + std::to_string(m + 1));
+  refused([&] { problem.Objective(short_x); }, "x.size()");
+  refused([&] { problem.ObjectiveGradient(x, std::span(gradient).first(n - 1)); },
+          "gradient.size()");
+  refused([&] { problem.JacobianValues(x, std::span(jacobian).first(jacobian.size() - 1)); },
+          "values.size()");
+  refused([&] { problem.HessianValues(x, 1.0, std::span(multipliers).first(m - 1), hessian); },
+          "multipliers.size()");
+  std::vector<int> rows(problem.JacobianNonzeros() + 1), cols(rows.size());
+  refused([&] { problem.JacobianStructure(rows, cols); }, "rows.size()");
 }
 
 struct Evaluation {

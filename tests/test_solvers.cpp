@@ -404,6 +404,7 @@ struct Hs71Objective {
 
 struct Hs71Constraints {
   static constexpr int kVars = 4;
+  static constexpr int kMaxRows = 2;
   double product_bound = 25;
   int num_elements() const { return 1; }
   int rows_per_element() const { return 2; }
@@ -559,6 +560,7 @@ TEST(LdlKkt, HandsOverWhenIpoptAsksForAMoreAccurateFactorization) {
 // Equality rows a * x = b over free variables (no bounds), and the cost sum_i w_i x_i^2.
 struct LinearRows {
   static constexpr int kVars = 3;
+  static constexpr int kMaxRows = 8;
   std::vector<std::array<double, 3>> a;
   std::vector<double> b;
   int num_elements() const { return 1; }
@@ -811,7 +813,8 @@ TEST(IpoptOptions, ValuesAreReadAsTheOptionsOwnType) {
   const auto check = [](const char* key, const char* value) {
     SolverOptions o;
     o.extra = {{key, value}};
-    return ValidateIpoptOptions(o);
+    const ValidationIssues issues = ValidateIpoptOptions(o);
+    return issues.empty() ? std::string() : issues[0].message;
   };
   EXPECT_EQ(check("max_cpu_time", "60"), "");  // a number written as an integer
   EXPECT_EQ(check("max_cpu_time", "60.5"), "");
@@ -828,7 +831,8 @@ TEST(IpoptOptions, OptionsRefusedOnlyWhenSolvingAreFoundBeforeAnySolve) {
   const auto check = [](const char* key, const char* value) {
     SolverOptions o;
     o.extra = {{key, value}};
-    return ValidateIpoptOptions(o);
+    const ValidationIssues issues = ValidateIpoptOptions(o);
+    return issues.empty() ? std::string() : issues[0].message;
   };
   const std::vector<std::array<const char*, 3>> refused = {
       {"linear_solver", "ma27", "Selected linear solver MA27 not available"},

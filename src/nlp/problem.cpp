@@ -112,6 +112,8 @@ double Problem::upper(int v) const {
 }
 
 void Problem::VariableBounds(std::span<double> lower, std::span<double> upper) const {
+  MCDPR_THROW_UNLESS(std::ssize(lower) == num_variables() && std::ssize(upper) == num_variables(),
+                     lower.size(), upper.size(), num_variables());
   for (const VariableSet& set : sets_) {
     std::copy(set.lower_.begin(), set.lower_.end(), lower.begin() + set.offset());
     std::copy(set.upper_.begin(), set.upper_.end(), upper.begin() + set.offset());
@@ -119,6 +121,8 @@ void Problem::VariableBounds(std::span<double> lower, std::span<double> upper) c
 }
 
 void Problem::ConstraintBounds(std::span<double> lower, std::span<double> upper) const {
+  MCDPR_THROW_UNLESS(std::ssize(lower) == num_rows_ && std::ssize(upper) == num_rows_, lower.size(),
+                     upper.size(), num_rows_);
   for (std::size_t c = 0; c < constraints_.size(); ++c) {
     const int rows = constraints_[c]->rows();
     constraints_[c]->Bounds(lower.subspan(row_offset_[c], rows),
@@ -127,6 +131,7 @@ void Problem::ConstraintBounds(std::span<double> lower, std::span<double> upper)
 }
 
 double Problem::Objective(std::span<const double> x) const {
+  MCDPR_THROW_UNLESS(std::ssize(x) == num_variables(), x.size(), num_variables());
   double total = 0;
   for (const auto& cost : costs_) {
     double value = 0;
@@ -137,6 +142,8 @@ double Problem::Objective(std::span<const double> x) const {
 }
 
 void Problem::ObjectiveGradient(std::span<const double> x, std::span<double> gradient) const {
+  MCDPR_THROW_UNLESS(std::ssize(x) == num_variables() && std::ssize(gradient) == num_variables(),
+                     x.size(), gradient.size(), num_variables());
   std::fill(gradient.begin(), gradient.end(), 0.0);
   for (std::size_t c = 0; c < costs_.size(); ++c) {
     const std::vector<int>& cols = cost_cols_[c];
@@ -173,6 +180,8 @@ void Problem::ForEachBlock(const std::vector<int>& order,
 }
 
 void Problem::Constraints(std::span<const double> x, std::span<double> g) const {
+  MCDPR_THROW_UNLESS(std::ssize(x) == num_variables() && std::ssize(g) == num_rows_, x.size(),
+                     g.size(), num_variables(), num_rows_);
   ForEachBlock(constraint_order_, [&](int c) {
     constraints_[c]->Values(x, g.subspan(row_offset_[c], constraints_[c]->rows()));
   });
@@ -181,6 +190,9 @@ void Problem::Constraints(std::span<const double> x, std::span<double> g) const 
 int Problem::JacobianNonzeros() const { return jacobian_nonzeros_; }
 
 void Problem::JacobianStructure(std::span<int> rows, std::span<int> cols) const {
+  MCDPR_THROW_UNLESS(
+      std::ssize(rows) == jacobian_nonzeros_ && std::ssize(cols) == jacobian_nonzeros_, rows.size(),
+      cols.size(), jacobian_nonzeros_);
   int at = 0;
   for (std::size_t c = 0; c < constraints_.size(); ++c) {
     const int nnz = constraints_[c]->JacobianNonzeros();
@@ -192,6 +204,8 @@ void Problem::JacobianStructure(std::span<int> rows, std::span<int> cols) const 
 }
 
 void Problem::JacobianValues(std::span<const double> x, std::span<double> values) const {
+  MCDPR_THROW_UNLESS(std::ssize(x) == num_variables() && std::ssize(values) == jacobian_nonzeros_,
+                     x.size(), values.size(), num_variables(), jacobian_nonzeros_);
   ForEachBlock(constraint_order_, [&](int c) {
     constraints_[c]->JacobianValues(
         x, values.subspan(jacobian_offset_[c], constraints_[c]->JacobianNonzeros()));
@@ -254,6 +268,8 @@ int Problem::HessianNonzeros() const {
 
 void Problem::HessianStructure(std::span<int> rows, std::span<int> cols) const {
   BuildHessianMap();
+  MCDPR_THROW_UNLESS(rows.size() == hessian_rows_.size() && cols.size() == hessian_rows_.size(),
+                     rows.size(), cols.size(), hessian_rows_.size());
   std::copy(hessian_rows_.begin(), hessian_rows_.end(), rows.begin());
   std::copy(hessian_cols_.begin(), hessian_cols_.end(), cols.begin());
 }
@@ -261,6 +277,10 @@ void Problem::HessianStructure(std::span<int> rows, std::span<int> cols) const {
 void Problem::HessianValues(std::span<const double> x, double objective_factor,
                             std::span<const double> multipliers, std::span<double> values) const {
   BuildHessianMap();
+  MCDPR_THROW_UNLESS(std::ssize(x) == num_variables() && std::ssize(multipliers) == num_rows_ &&
+                         values.size() == hessian_rows_.size(),
+                     x.size(), multipliers.size(), values.size(), num_variables(), num_rows_,
+                     hessian_rows_.size());
   const std::span<double> scratch(hessian_scratch_);
   const int costs = static_cast<int>(costs_.size());
   ForEachBlock(hessian_order_, [&](int b) {

@@ -5,14 +5,18 @@
 
 namespace mcdpr {
 
-std::string SolverOptions::Validate() const {
-  if (!(tolerance > 0)) return "tolerance must be > 0";
-  if (!(constraint_tolerance > 0)) return "constraint tolerance must be > 0";
-  if (max_iterations < 0) return "max_iterations must be >= 0";
-  if (!(time_limit_s >= 0)) return "time limit must be >= 0";
-  if (print_level < 0 || print_level > 12) return "print level must be in 0..12";
-  if (!(warm_start_push > 0 && warm_start_push < 0.5)) return "warm start push must be in (0, 0.5)";
-  return "";
+ValidationIssues SolverOptions::Validate() const {
+  ValidationIssues out;
+  const auto require = [&](bool ok, const char* path, const char* message) {
+    if (!ok) out.push_back({path, message});
+  };
+  require(tolerance > 0, "tolerance", "must be > 0");
+  require(constraint_tolerance > 0, "constraint_tolerance", "must be > 0");
+  require(max_iterations >= 0, "max_iterations", "must be >= 0");
+  require(time_limit_s >= 0, "time_limit_s", "must be >= 0");
+  require(print_level >= 0 && print_level <= 12, "print_level", "must be in 0..12");
+  require(warm_start_push > 0 && warm_start_push < 0.5, "warm_start_push", "must be in (0, 0.5)");
+  return out;
 }
 
 std::string ToString(Hessian hessian) {

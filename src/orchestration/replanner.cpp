@@ -234,16 +234,20 @@ std::string ToString(ReplanOutcome outcome) {
   return "stopping";
 }
 
-std::string ReplannerOptions::Validate() const {
-  if (!(period_s > 0 && period_s <= 60)) return "period must be in (0, 60] s";
-  if (!(horizon_s >= period_s && horizon_s <= 60)) return "horizon must be in [period, 60] s";
-  if (!(deadline_s >= 0 && deadline_s <= 60)) return "deadline must be in [0, 60] s";
-  if (max_iterations < 1 || max_iterations > 10000) return "max_iterations must be in 1..10000";
-  if (threads < 0 || threads > 1024) return "threads must be in 0..1024";
-  if (round_iterations < 1 || round_iterations > max_iterations)
-    return "round_iterations must be in 1..max_iterations";
-  if (!(tolerance > 0 && tolerance < 1)) return "tolerance must be in (0, 1)";
-  return "";
+ValidationIssues ReplannerOptions::Validate() const {
+  ValidationIssues out;
+  const auto require = [&](bool ok, const char* path, const char* message) {
+    if (!ok) out.push_back({path, message});
+  };
+  require(period_s > 0 && period_s <= 60, "period_s", "must be in (0, 60] s");
+  require(horizon_s >= period_s && horizon_s <= 60, "horizon_s", "must be in [period, 60] s");
+  require(deadline_s >= 0 && deadline_s <= 60, "deadline_s", "must be in [0, 60] s");
+  require(max_iterations >= 1 && max_iterations <= 10000, "max_iterations", "must be in 1..10000");
+  require(threads >= 0 && threads <= 1024, "threads", "must be in 0..1024");
+  require(round_iterations >= 1 && round_iterations <= max_iterations, "round_iterations",
+          "must be in 1..max_iterations");
+  require(tolerance > 0 && tolerance < 1, "tolerance", "must be in (0, 1)");
+  return out;
 }
 
 MovingObstacle ConstantVelocityPrediction(const MovingObstacle& observed, double t, double span) {
@@ -261,8 +265,8 @@ Replanner::Replanner(Scenario scenario, const Plan& plan, NlpSolver solver,
       solver_(std::move(solver)),
       options_(std::move(options)),
       motion_(DriveProfile(scenario_.robot, plan.nodes, plan.drive, plan.dt)) {
-  if (const std::string bad = options_.Validate(); !bad.empty())
-    throw std::invalid_argument("replanner: " + bad);
+  if (const ValidationIssues bad = options_.Validate(); !bad.empty())
+    throw std::invalid_argument("replanner: " + FirstIssue(bad));
   runner_ = nlp::ThreadedBlockRunner(nlp::ThreadsOrCores(options_.threads));
   // The horizon's nodes after its first are the plan's (its waypoints among them).
   step_ = plan.dt;

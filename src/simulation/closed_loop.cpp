@@ -25,12 +25,12 @@ DriveState MeasuredState(const SimulationSample& m, const DriveState& commanded)
   return out;
 }
 
-std::string ClosedLoopProblem(const ReplannerOptions& replanner, double rate) {
-  if (const std::string bad = replanner.Validate(); !bad.empty()) return bad;
+ValidationIssues ValidateClosedLoop(const ReplannerOptions& replanner, double rate) {
+  ValidationIssues out = replanner.Validate();
   const double every = replanner.period_s * rate;
   if (!(rate > 0) || std::abs(every - std::round(every)) > 1e-6 || std::round(every) < 1)
-    return "the replan period must be a whole number of samples";
-  return "";
+    out.push_back({"period_s", "must be a whole number of samples"});
+  return out;
 }
 
 std::vector<std::string> Failures(const Scenario& world, const ClosedLoopResult& loop) {
@@ -65,8 +65,8 @@ ClosedLoopResult SimulateClosedLoop(const Scenario& scenario, const Plan& plan,
                                     const std::vector<MovingObstacle>& actual, NlpSolver solver,
                                     const ReplannerOptions& replanner_options, double rate,
                                     const SimulationOptions& options) {
-  if (const std::string bad = ClosedLoopProblem(replanner_options, rate); !bad.empty())
-    throw std::invalid_argument("closed loop: " + bad);
+  if (const ValidationIssues bad = ValidateClosedLoop(replanner_options, rate); !bad.empty())
+    throw std::invalid_argument("closed loop: " + FirstIssue(bad));
   const long period = std::lround(replanner_options.period_s * rate);
   Replanner replanner(scenario, plan, std::move(solver), replanner_options);
   Scenario world = scenario;

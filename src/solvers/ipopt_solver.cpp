@@ -390,8 +390,10 @@ class ProbeProblem : public Ipopt::TNLP {
 
 }  // namespace
 
-std::string ValidateIpoptOptions(const SolverOptions& options) {
-  if (const std::string bad = options.Validate(); !bad.empty()) return bad;
+namespace {
+
+// What IPOPT rejects of valid options, or "".
+std::string IpoptRefusal(const SolverOptions& options) {
   SolverOptions quiet = options;
   quiet.print_level = 0;
   if (options.extra.empty()) {
@@ -430,6 +432,17 @@ std::string ValidateIpoptOptions(const SolverOptions& options) {
   }
 }
 
+}  // namespace
+
+ValidationIssues ValidateIpoptOptions(const SolverOptions& options) {
+  ValidationIssues out = options.Validate();
+  if (out.empty()) {
+    if (std::string refusal = IpoptRefusal(options); !refusal.empty())
+      out.push_back({"ipopt_option", std::move(refusal)});
+  }
+  return out;
+}
+
 namespace {
 
 // One IPOPT solve. With LDL, `trouble` receives why a factorization was refused, if one was.
@@ -437,9 +450,8 @@ SolverResult SolveOnce(const nlp::Problem& problem, const SolverOptions& options
                        std::optional<std::string>& trouble) {
   SolverResult result;
   result.solver = "ipopt";
-  const std::string invalid = options.Validate();
-  if (!invalid.empty()) {
-    result.message = "invalid solver options: " + invalid;
+  if (const ValidationIssues invalid = options.Validate(); !invalid.empty()) {
+    result.message = "invalid solver options: " + FirstIssue(invalid);
     return result;
   }
   const auto start = Clock::now();

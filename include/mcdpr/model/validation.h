@@ -8,15 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "mcdpr/common/validation_issue.h"
 #include "mcdpr/model/scenario.h"
 
 namespace mcdpr {
-
-// One problem: the dotted key path it is about (e.g. "robot.bases[2].footprint") and what is wrong.
-struct ValidationIssue {
-  std::string path;
-  std::string message;
-};
 
 // Limits that keep a scenario inside what the tool can handle on a 24 GiB machine.
 inline constexpr int kMaxSteps = 5000;

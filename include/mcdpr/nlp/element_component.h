@@ -11,11 +11,15 @@
 #include <vector>
 
 #include "mcdpr/autodiff/jet.h"
+#include "mcdpr/common/throw.h"
 #include "mcdpr/nlp/component.h"
 
 namespace mcdpr::nlp {
 
-// What ElementComponent needs of an element type. When its outputs are affine in its variables
+// What ElementComponent needs of an element type. An element with more than one row declares
+// `static constexpr int kMaxRows` (at least its rows_per_element()): the evaluations then work in
+// fixed buffers on the stack, with no allocation per call. When its outputs are affine in its
+// variables
 // it may also declare `static constexpr bool kLinear = true;` (no Hessian entries then). Where its
 // second derivatives have a closed form that forward-mode ad::Jet2 cannot exploit, it may define
 //   void WeightedHessian(int e, const double* v, const double* w, Eigen::Matrix<double, K, K>* h)
@@ -39,10 +43,19 @@ concept ComponentElement = requires(const E& e, int i, int* index, double* bound
 
 enum class Sum { kNo, kYes };
 
+template <class E>
+constexpr int MaxRowsOf() {
+  if constexpr (requires { E::kMaxRows; })
+    return E::kMaxRows;
+  else
+    return 1;
+}
+
 template <ComponentElement Element>
 class ElementComponent : public Component {
  public:
   static constexpr int K = Element::kVars;
+  static constexpr int kMaxRows = MaxRowsOf<Element>();
 
   ElementComponent(std::string name, Element element, Sum sum = Sum::kNo)
       : Component(std::move(name),
@@ -51,6 +64,8 @@ class ElementComponent : public Component {
         sum_(sum == Sum::kYes),
         rows_per_element_(element_.rows_per_element()),
         index_(element_.num_elements()) {
+    MCDPR_THROW_UNLESS(rows_per_element_ >= 1 && rows_per_element_ <= kMaxRows, this->name(),
+                       rows_per_element_, kMaxRows);
     for (int e = 0; e < element_.num_elements(); ++e) element_.Variables(e, index_[e].data());
   }
 
@@ -71,14 +86,14 @@ class ElementComponent : public Component {
   }
 
   void Values(std::span<const double> x, std::span<double> out) const override {
-    std::vector<double> buffer(rows_per_element_);
+    std::array<double, kMaxRows> buffer;
     if (sum_) out[0] = 0;
     for (int e = 0; e < element_.num_elements(); ++e) {
       const std::array<double, K> v = Local(e, x);
       double* target = sum_ ? buffer.data() : &out[e * rows_per_element_];
       element_.Evaluate(e, v.data(), target);
       if (sum_) {
-        for (double b : buffer) out[0] += b;
+        for (int r = 0; r < rows_per_element_; ++r) out[0] += buffer[r];
       }
     }
   }
@@ -101,17 +116,17 @@ class ElementComponent : public Component {
 
   void JacobianValues(std::span<const double> x, std::span<double> values) const override {
     using J = ad::Jet1<K>;
-    std::vector<J> out(rows_per_element_);
+    std::array<J, kMaxRows> out;
     int n = 0;
     for (int e = 0; e < element_.num_elements(); ++e) {
       EvaluateWithDerivatives(e, x, out.data());
       if (sum_) {
         typename J::Vec g = J::Vec::Zero();
-        for (const J& o : out) g += o.g;
+        for (int r = 0; r < rows_per_element_; ++r) g += out[r].g;
         for (int k = 0; k < K; ++k) values[n++] = g[k];
       } else {
-        for (const J& o : out) {
-          for (int k = 0; k < K; ++k) values[n++] = o.g[k];
+        for (int r = 0; r < rows_per_element_; ++r) {
+          for (int k = 0; k < K; ++k) values[n++] = out[r].g[k];
         }
       }
     }
@@ -144,7 +159,7 @@ class ElementComponent : public Component {
                      std::span<double> values) const override {
     if constexpr (kLinear) return;
     if constexpr (kClosedFormHessian) {
-      std::vector<double> w(rows_per_element_);
+      std::array<double, kMaxRows> w;
       Eigen::Matrix<double, K, K> h;
       int n = 0;
       for (int e = 0; e < element_.num_elements(); ++e) {
@@ -155,20 +170,20 @@ class ElementComponent : public Component {
           for (int b = 0; b <= a; ++b) values[n++] = h(a, b);
         }
       }
-      return;
-    }
-    using J = ad::Jet2<K>;
-    std::vector<J> out(rows_per_element_);
-    int n = 0;
-    for (int e = 0; e < element_.num_elements(); ++e) {
-      EvaluateWithDerivatives(e, x, out.data());
-      // Packed lower triangles share the (a, b <= a) order of HessianStructure.
-      typename J::Packed h = J::Packed::Zero();
-      for (int r = 0; r < rows_per_element_; ++r) {
-        const double w = RowWeight(weights, e, r);
-        if (w != 0) h += w * out[r].h;
+    } else {
+      using J = ad::Jet2<K>;
+      std::array<J, kMaxRows> out;
+      int n = 0;
+      for (int e = 0; e < element_.num_elements(); ++e) {
+        EvaluateWithDerivatives(e, x, out.data());
+        // Packed lower triangles share the (a, b <= a) order of HessianStructure.
+        typename J::Packed h = J::Packed::Zero();
+        for (int r = 0; r < rows_per_element_; ++r) {
+          const double w = RowWeight(weights, e, r);
+          if (w != 0) h += w * out[r].h;
+        }
+        for (int k = 0; k < J::kPacked; ++k) values[n++] = h[k];
       }
-      for (int k = 0; k < J::kPacked; ++k) values[n++] = h[k];
     }
   }
 

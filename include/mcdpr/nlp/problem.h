@@ -86,7 +86,8 @@ class Problem {
   std::span<const double> initial_point() const { return initial_; }
 
   // ---- evaluation, in the solver's terms (x: num_variables(), g and multipliers:
-  // num_constraints(), Jacobian and Hessian spans: their nonzero counts) ----
+  // num_constraints(), Jacobian and Hessian spans: their nonzero counts). Each call checks its
+  // spans' sizes first and throws std::invalid_argument with them on a mismatch. ----
   void ConstraintBounds(std::span<double> lower, std::span<double> upper) const;
   double Objective(std::span<const double> x) const;
   void ObjectiveGradient(std::span<const double> x, std::span<double> gradient) const;

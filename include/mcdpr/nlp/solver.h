@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "mcdpr/common/validation_issue.h"
 #include "mcdpr/nlp/problem.h"
 
 namespace mcdpr {
@@ -97,8 +98,8 @@ struct SolverOptions {
   // Null: each solve analyses its problem afresh.
   std::shared_ptr<SolverMemory> memory;
 
-  // Empty when valid, else what is wrong.
-  std::string Validate() const;
+  // Each option out of its range, named by its field (`tolerance`, `max_iterations`, ...).
+  ValidationIssues Validate() const;
 };
 
 enum class SolverStatus {

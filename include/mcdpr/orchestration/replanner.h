@@ -70,7 +70,7 @@ struct ReplannerOptions {
   // Asked after every iteration of a solve; false stops it (Ctrl-C), and the replan falls back.
   std::function<bool()> keep_going;
 
-  std::string Validate() const;  // empty when valid, else what is wrong (naming the option)
+  ValidationIssues Validate() const;  // each option out of its range, named by its field
 };
 
 struct ReplanRecord {

@@ -27,13 +27,14 @@ struct ClosedLoopResult {
   bool stopped = false;  // a replan fell back to a stop: the task was not completed
 };
 
-// What is wrong with running a closed loop with these options at `rate` Hz (the replanner's own
-// checks, and a period that is a whole number of samples), or empty.
-std::string ClosedLoopProblem(const ReplannerOptions& replanner, double rate);
+// What is wrong with running a closed loop with these options at `rate` Hz: the replanner's own
+// issues, and a period that is not a whole number of samples.
+ValidationIssues ValidateClosedLoop(const ReplannerOptions& replanner, double rate);
 
 // plan: a differential-drive plan of `scenario`, whose moving obstacles are what the plan was
 // made for; `actual`: how they really move (same names, or others). rate: Hz of the samples and
-// commands. Throws std::invalid_argument on a plan without rates or a ClosedLoopProblem.
+// commands. Throws std::invalid_argument on a plan without rates or options ValidateClosedLoop
+// refuses.
 ClosedLoopResult SimulateClosedLoop(const Scenario& scenario, const Plan& plan,
                                     const std::vector<MovingObstacle>& actual, NlpSolver solver,
                                     const ReplannerOptions& replanner, double rate,

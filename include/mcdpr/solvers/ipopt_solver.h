@@ -9,7 +9,8 @@ namespace mcdpr {
 
 SolverResult SolveWithIpopt(const nlp::Problem& problem, const SolverOptions& options);
 
-// "" when IPOPT accepts every option, else what it rejected (checked without solving).
-std::string ValidateIpoptOptions(const SolverOptions& options);
+// The options' own issues (SolverOptions::Validate), else what IPOPT rejects of them (path
+// `ipopt_option`; found by setting them and, for options beyond mcdpr's own, a probe solve).
+ValidationIssues ValidateIpoptOptions(const SolverOptions& options);
 
 }  // namespace mcdpr

@@ -129,6 +129,7 @@ struct PlatformInteriorElement {
 // Variables: pose at k (3), wheels at k (4), wheels at k+1 (4), the target's x, y, theta (3).
 struct BasePathElement {
   static constexpr int kVars = 14;
+  static constexpr int kMaxRows = 3;
   DriveLayout layout;
   std::vector<drive::WheelGeometry> geometry;  // per base
   // The uniform targets (every interval's interior points, then its end node) come first, base
@@ -213,6 +214,7 @@ struct BasePathElement {
 // v (the last one is the next interval's first; at the last node the wheels are at rest).
 struct WheelBoundsElement {
   static constexpr int kVars = 8;
+  static constexpr int kMaxRows = 9;
   static constexpr bool kLinear = true;
   DriveLayout layout;
   std::vector<BaseSpec> bases;

@@ -21,6 +21,7 @@ namespace mcdpr::detail {
 template <PointLayout L, int M>
 struct WrenchMarginElement {
   static constexpr int kVars = 3 + 3 * M + 1;
+  static constexpr int kMaxRows = M * (M - 1) * 8;  // facets times RWS vertices (RwsVertices)
   L layout;
   std::vector<double> exit_height;
   double tension_min;
