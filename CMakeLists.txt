@@ -120,7 +120,8 @@ mcdpr_module(planning planning SOURCES src/planning/keep_out_region.cpp
   src/planning/transcription.cpp src/planning/drive_transcription.cpp src/planning/plan.cpp
   src/planning/plan_check.cpp src/planning/grid_path.cpp src/planning/platform_path.cpp
   src/planning/initial_guess.cpp src/planning/greedy_planner.cpp src/planning/plan_metrics.cpp
-  src/planning/transcription_planner.cpp src/planning/task_precheck.cpp)
+  src/planning/transcription_planner.cpp src/planning/task_precheck.cpp
+  src/planning/robot_model.cpp src/planning/planner.cpp)
 mcdpr_module(trajectory trajectory SOURCES src/trajectory/cubic_spline.cpp
   src/trajectory/motion_profile.cpp src/trajectory/drive_profile.cpp
   src/trajectory/drive_motion.cpp src/trajectory/robot_commands.cpp

@@ -103,20 +103,21 @@ io::Report CompareReport(const std::string& dir, const Scenario& scenario,
 int RunCompare(const CompareOptions& o) {
   const Scenario scenario = LoadTask(o.scenario, o.planning);
   CheckOutputFolder(o.outdir, "-o");
+  const RobotModel model = MakeRobotModel(scenario);
   // Every planner's refusal before any of them plans.
   std::vector<PlanningRequest> requests;
   std::vector<std::unique_ptr<Planner>> planners;
   for (const ComparedPlanner& c : kComparedPlanners) {
     requests.push_back(MakeRequest(o.planning, c.planner, c.formulation));
     planners.push_back(MakePlanner(requests.back(), SolveWithIpopt));
-    if (const std::optional<Refusal> refusal = planners.back()->RefusalOf(scenario)) {
+    if (const std::optional<Refusal> refusal = planners.back()->RefusalOf(model)) {
       throw io::ScenarioError(o.scenario + ": " + refusal->message);
     }
   }
   std::vector<PlanningRun> runs;
   for (std::size_t k = 0; k < planners.size(); ++k) {
     const ComparedPlanner& c = kComparedPlanners[k];
-    runs.push_back(RunPlanning(*planners[k], requests[k], scenario, o.planning, c.name));
+    runs.push_back(RunPlanning(*planners[k], requests[k], model, o.planning, c.name));
     if (runs.back().interrupted) {
       std::cerr << "interrupted: nothing written\n";
       return kExitInterrupted;

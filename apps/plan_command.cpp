@@ -40,10 +40,11 @@ int RunPlan(const PlanOptions& o) {
     }
   }
   const std::unique_ptr<Planner> planner = MakePlanner(request, SolveWithIpopt);
-  if (const std::optional<Refusal> refusal = planner->RefusalOf(scenario)) {
+  const RobotModel model = MakeRobotModel(scenario);
+  if (const std::optional<Refusal> refusal = planner->RefusalOf(model)) {
     throw io::ScenarioError(o.scenario + ": " + refusal->message);
   }
-  const PlanningRun run = RunPlanning(*planner, std::move(request), scenario, o.planning);
+  const PlanningRun run = RunPlanning(*planner, std::move(request), model, o.planning);
   if (run.interrupted) {
     std::cerr << "interrupted: no plan written\n";
     return kExitInterrupted;

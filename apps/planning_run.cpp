@@ -156,7 +156,7 @@ PlanningRequest MakeRequest(const PlanningOptions& o, PlannerKind planner,
   return request;
 }
 
-PlanningRun RunPlanning(const Planner& planner, PlanningRequest request, const Scenario& task,
+PlanningRun RunPlanning(const Planner& planner, PlanningRequest request, const RobotModel& task,
                         const PlanningOptions& o, const std::string& label) {
   const std::string prefix = label.empty() ? "" : label + ": ";
   PlannerOptions& options = request.options;

@@ -69,7 +69,7 @@ struct PlanningRun {
 
 // Plans with progress lines on stderr (prefixed by `label` when not empty) unless quiet; SIGINT
 // and SIGTERM stop the solver and mark the run interrupted.
-PlanningRun RunPlanning(const Planner& planner, PlanningRequest request, const Scenario& task,
+PlanningRun RunPlanning(const Planner& planner, PlanningRequest request, const RobotModel& task,
                         const PlanningOptions& o, const std::string& label = "");
 
 // Writes trajectory.csv, wheels.csv, cables.csv, scenario.yaml (a copy of the scenario file, so

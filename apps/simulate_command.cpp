@@ -63,10 +63,11 @@ int RunSimulate(const SimulateOptions& o) {
   } else {
     CheckOutputFolder(o.outdir, "-o");
   }
-  Plan plan = MakePlan(task, WrenchModelOf(task), file.nodes);
+  const RobotModel model = MakeRobotModel(task);
+  Plan plan = MakePlan(task, *model.wrench, file.nodes);
   plan.drive = file.drive;
   const MotionPlan motion =
-      ProfilePlan(task, std::move(plan), o.rate, [] { return !Interrupted(); });
+      ProfilePlan(model, std::move(plan), o.rate, [] { return !Interrupted(); });
   if (Interrupted()) {
     std::cerr << "interrupted: nothing written\n";
     return kExitInterrupted;

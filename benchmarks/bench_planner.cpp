@@ -143,10 +143,10 @@ namespace {
 // The routed initial guess alone (key-pose solves and grid routes) of scenario 1.
 void BM_RoutedGuess(benchmark::State& state) {
   const Scenario s = io::LoadScenarioFile(MCDPR_EXAMPLES_DIR "/mopick_scenario1.yaml");
-  const WrenchModel model = WrenchModelOf(s);
   SolverOptions options;
   options.tolerance = 1e-4;
-  for (auto _ : state) benchmark::DoNotOptimize(RoutedGuess(s, model, SolveWithIpopt, options));
+  const RobotModel robot = MakeRobotModel(s);
+  for (auto _ : state) benchmark::DoNotOptimize(RoutedGuess(robot, SolveWithIpopt, options));
 }
 BENCHMARK(BM_RoutedGuess)->Unit(benchmark::kMillisecond);
 

@@ -356,7 +356,8 @@ PyPlan PlanScenario(const PyScenario& ps, const std::string& planner,
     throw py::value_error(name + ": " + bad[0].message);
   }
   const std::unique_ptr<Planner> p = MakePlanner(request, SolveWithIpopt);
-  if (const std::optional<Refusal> refusal = p->RefusalOf(s))
+  const RobotModel model = MakeRobotModel(s);
+  if (const std::optional<Refusal> refusal = p->RefusalOf(model))
     throw py::value_error(refusal->message);
   PlannerOptions& options = request.options;
   Stop stop;
@@ -380,7 +381,7 @@ PyPlan PlanScenario(const PyScenario& ps, const std::string& planner,
   {
     const py::gil_scoped_release release;
     const auto begin = std::chrono::steady_clock::now();
-    out.motion = PlanMotion(*p, request, s);
+    out.motion = PlanMotion(*p, request, model);
     out.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   }

@@ -54,19 +54,26 @@ target_link_libraries(test_wrench PRIVATE mcdpr::core mcdpr_test_qhull)
 mcdpr_test(test_scenario_loader unit SOURCES test_scenario_loader.cpp)
 target_link_libraries(test_scenario_loader PRIVATE mcdpr::core mcdpr::io)
 
-mcdpr_test(test_cli cli SOURCES test_cli.cpp
-  SLOW CliPlan.WritesAPlanFileAndExitsZero CliCompare.*
-    CliSimulate.WritesTheRunAndItsVerdictBesideThePlan CliSimulate.Replanning* CliFigures.Compare*
-    Bundled/CliDrivePlan.*
+# The program end to end, one executable per command; each sees what the build holds.
+function(mcdpr_cli_test name)
+  mcdpr_test(${name} cli SOURCES ${name}.cpp ${ARGN})
+  add_dependencies(${name} mcdpr)
+  target_link_libraries(${name} PRIVATE mcdpr::core nlohmann_json::nlohmann_json)
+  foreach(part IN ITEMS REPLAY SIMULATION PLOTS)
+    if(MCDPR_BUILD_${part})
+      target_compile_definitions(${name} PRIVATE MCDPR_WITH_${part}=1)
+    endif()
+  endforeach()
+endfunction()
+mcdpr_cli_test(test_cli_evaluate)
+mcdpr_cli_test(test_cli_plan
+  SLOW CliPlan.WritesAPlanFileAndExitsZero Bundled/CliDrivePlan.*
   UNSANITIZED CliPlan.SigintStops*)
-add_dependencies(test_cli mcdpr)
-target_link_libraries(test_cli PRIVATE mcdpr::core nlohmann_json::nlohmann_json)
-if(MCDPR_BUILD_REPLAY)
-  target_compile_definitions(test_cli PRIVATE MCDPR_WITH_REPLAY=1)
-endif()
-if(MCDPR_BUILD_SIMULATION)
-  target_compile_definitions(test_cli PRIVATE MCDPR_WITH_SIMULATION=1)
-endif()
+mcdpr_cli_test(test_cli_compare SLOW CliCompare.* CliFigures.Compare*)
+mcdpr_cli_test(test_cli_simulate
+  SLOW CliSimulate.WritesTheRunAndItsVerdictBesideThePlan CliSimulate.Replanning*)
+mcdpr_cli_test(test_cli_figures)
+mcdpr_cli_test(test_cli_workspace)
 
 mcdpr_test(test_cli_files cli SOURCES test_cli_files.cpp
   SLOW CliFiles.AFullDisk*)
@@ -126,7 +133,6 @@ if(MCDPR_BUILD_PLOTS)
   # canvas.h is internal to mcdpr::plot: the test draws an empty frame with it.
   target_include_directories(test_plotting PRIVATE ${PROJECT_SOURCE_DIR}/src/plotting)
   target_link_libraries(test_plotting PRIVATE mcdpr::core mcdpr::io mcdpr::plot PkgConfig::PLPLOT)
-  target_compile_definitions(test_cli PRIVATE MCDPR_WITH_PLOTS=1)
 endif()
 
 mcdpr_test(test_replay unit SOURCES test_replay.cpp)

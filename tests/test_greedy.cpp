@@ -151,7 +151,7 @@ TEST(Greedy, BasesTooSlowToFollowAreInfeasibleAtTheStepTheyFallBehind) {
   const Plan plan = GreedyPlanner().Solve(s, {});
   EXPECT_EQ(plan.status, PlanStatus::kInfeasible);
   // The reach test finds before the walk the waypoints they cannot get to in time...
-  const std::vector<Violation> reach = PrecheckTask(s);
+  const std::vector<Violation> reach = PrecheckTask(MakeRobotModel(s));
   ASSERT_FALSE(reach.empty());
   EXPECT_EQ(plan.violations.front().message, reach.front().message);
   // ...and the walk stops where they fall behind: its first violation is at that step.

@@ -87,7 +87,7 @@ TEST_P(BundledScenario, PlansToOptimalAndPassesTheIndependentCheck) {
 TEST_P(BundledScenario, BeatsItsInitialGuessAndIsDeterministic) {
   const Scenario s = LoadExample(GetParam());
   const WrenchModel model = ModelOf(s);
-  const InitialGuess guess = RoutedGuess(s, model, SolveWithIpopt, SolverOptions{});
+  const InitialGuess guess = RoutedGuess(MakeRobotModel(s), SolveWithIpopt, SolverOptions{});
   const Plan at_guess = MakePlan(s, model, guess.nodes);
   EXPECT_LT(PlanOf(GetParam()).objective, at_guess.objective);
   const Plan again = TranscriptionPlanner(SolveWithIpopt).Solve(s, {});
@@ -138,7 +138,7 @@ TEST(Planner, WaypointTheBasesCannotDriveToInTimeIsInfeasibleAtOnce) {
   EXPECT_EQ(plan.violations[0].kind, ViolationKind::kSpeed);
   EXPECT_EQ(plan.violations[0].component, Config::Base(0, 0));
   // The paper's point bases have no acceleration bound: the same task is not refused for them.
-  EXPECT_TRUE(PrecheckTask(s, Formulation::kPaper).empty());
+  EXPECT_TRUE(PrecheckTask(MakeRobotModel(s), Formulation::kPaper).empty());
 }
 
 // Both formulations refuse the task before solving, `first` the first violation they name.
@@ -161,11 +161,11 @@ TEST(Planner, CablesTooWeakForThePlatformAreInfeasibleAtOnce) {
       s,
       "step 2: capacity margin < 0 wherever the platform is: 4 cables x tension_max 2 N = 8 N < "
       "the platform's weight 9.81 N + the vertical disturbance 0 N");
-  EXPECT_EQ(PrecheckTask(s)[0].kind, ViolationKind::kCapacityMargin);
+  EXPECT_EQ(PrecheckTask(MakeRobotModel(s))[0].kind, ViolationKind::kCapacityMargin);
   EXPECT_EQ(GreedyPlanner().Solve(s, {}).status, PlanStatus::kInfeasible);
   // 10 N lift it somewhere, though not at the start.
   s.robot.cables.tension_max = 2.5;
-  const std::vector<Violation> v = PrecheckTask(s);
+  const std::vector<Violation> v = PrecheckTask(MakeRobotModel(s));
   ASSERT_FALSE(v.empty());
   EXPECT_EQ(v[0].message, "step 1 (the start): capacity margin -5.79 N < zero 0 N");
 }
@@ -177,10 +177,10 @@ TEST(Planner, StartTheCablesCannotHoldIsInfeasibleAtOnce) {
   Scenario s = LoadExample("mopick_scenario1.yaml");
   s.robot.platform_mass = 4.0;
   ExpectInfeasibleBeforeSolving(s, "step 1 (the start): capacity margin -17.2 N < zero 0 N");
-  EXPECT_EQ(PrecheckTask(s)[0].kind, ViolationKind::kCapacityMargin);
+  EXPECT_EQ(PrecheckTask(MakeRobotModel(s))[0].kind, ViolationKind::kCapacityMargin);
   EXPECT_EQ(GreedyPlanner().Solve(s, {}).status, PlanStatus::kInfeasible);
   s.robot.platform_mass = 1.0;
-  EXPECT_TRUE(PrecheckTask(s).empty());
+  EXPECT_TRUE(PrecheckTask(MakeRobotModel(s)).empty());
 }
 
 TEST(Planner, WaypointThePlatformCannotReachInTimeIsInfeasibleAtOnce) {
@@ -206,7 +206,7 @@ TEST(Planner, WaypointABaseCannotReachFromThePreviousOneIsNamed) {
   for (BaseSpec& b : s.robot.bases) b.start = p1 + std::sqrt(1 - dz * dz) * (p2 - p1).normalized();
   // The stacked bases break the start's base distances too; the waypoint rule is what is tested.
   const auto at_p2 = [&] {
-    std::vector<Violation> v = PrecheckTask(s, Formulation::kPaper);
+    std::vector<Violation> v = PrecheckTask(MakeRobotModel(s), Formulation::kPaper);
     v.erase(std::remove_if(v.begin(), v.end(), [](const Violation& x) { return x.step != 32; }),
             v.end());
     return v;
@@ -232,7 +232,7 @@ TEST(Planner, NoFormationHoldsAWaypointJustBelowTheExitPointsIsNamedAndNeverWron
   const double dz = 0.07;
   s.task.waypoints.back().position.z() = s.robot.bases[0].exit_height - dz;
   const auto refused = [&](const Scenario& task) {
-    for (const Violation& v : PrecheckTask(task, Formulation::kDrive)) {
+    for (const Violation& v : PrecheckTask(MakeRobotModel(task), Formulation::kDrive)) {
       if (v.message.find("in every formation") != std::string::npos) return true;
     }
     return false;
@@ -280,12 +280,12 @@ TEST(Planner, BundledTasksPassThePrecheck) {
   for (const char* file :
        {"mopick_scenario1.yaml", "mopick_scenario2.yaml", "crossing_actual.yaml"}) {
     for (const Formulation f : {Formulation::kDrive, Formulation::kPaper}) {
-      for (const Violation& v : PrecheckTask(LoadExample(file), f))
+      for (const Violation& v : PrecheckTask(MakeRobotModel(LoadExample(file)), f))
         ADD_FAILURE() << file << " " << ToString(f) << ": " << v.message;
     }
   }
   const Scenario six = testing::WithRingOfBases(LoadExample("mopick_scenario2.yaml"), 6, 0.9);
-  EXPECT_TRUE(PrecheckTask(six, Formulation::kDrive).empty());
+  EXPECT_TRUE(PrecheckTask(MakeRobotModel(six), Formulation::kDrive).empty());
 }
 
 // The bound is the distance of full acceleration then full speed: no speed profile with |a| <= A

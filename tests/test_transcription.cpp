@@ -141,16 +141,17 @@ TEST(Transcription, SizeIsMeasuredExactlyAndAnOversizedTaskIsRefused) {
     const WrenchModel model = WrenchModelOf(s);
     TranscriptionLayout layout;
     const auto nlp = BuildTranscription(s, model, TaskSpec(s), &layout);
-    const TranscriptionSize size = MeasureTranscription(s, model, Formulation::kPaper);
+    const TranscriptionSize size = MeasureTranscription(MakeRobotModel(s), Formulation::kPaper);
     EXPECT_EQ(size.variables, nlp->num_variables()) << file;
     EXPECT_EQ(size.constraints, nlp->num_constraints()) << file;
     EXPECT_EQ(size.jacobian_nonzeros, nlp->JacobianNonzeros()) << file;
     EXPECT_EQ(size.hessian_nonzeros, nlp->HessianNonzeros()) << file;
-    EXPECT_FALSE(TranscriptionRefusal(s).has_value()) << file;
+    EXPECT_FALSE(TranscriptionRefusal(MakeRobotModel(s)).has_value()) << file;
     // The drive formulation's NLP, measured the same way.
     DriveLayout drive;
     const auto driven = BuildDriveTranscription(s, model, TaskSpec(s), &drive);
-    const TranscriptionSize drive_size = MeasureTranscription(s, model, Formulation::kDrive);
+    const TranscriptionSize drive_size =
+        MeasureTranscription(MakeRobotModel(s), Formulation::kDrive);
     EXPECT_EQ(drive_size.variables, driven->num_variables()) << file;
     EXPECT_EQ(drive_size.constraints, driven->num_constraints()) << file;
     EXPECT_EQ(drive_size.jacobian_nonzeros, driven->JacobianNonzeros()) << file;
@@ -158,12 +159,13 @@ TEST(Transcription, SizeIsMeasuredExactlyAndAnOversizedTaskIsRefused) {
   }
   const Scenario s1 = testing::LoadExample("mopick_scenario1.yaml");
   const Scenario eight = Resampled(testing::WithRingOfBases(s1, 8, 1.0), kMaxSteps, 0);
-  const std::optional<Refusal> large = TranscriptionRefusal(eight);
+  const std::optional<Refusal> large = TranscriptionRefusal(MakeRobotModel(eight));
   ASSERT_TRUE(large.has_value());
   EXPECT_EQ(large->reason, RefusalReason::kTooLarge);
   EXPECT_NE(large->message.find("Jacobian nonzeros, above the limit of 5000000"), std::string::npos)
       << large->message;
-  const std::optional<Refusal> many = TranscriptionRefusal(testing::WithRingOfBases(s1, 9, 1.0));
+  const std::optional<Refusal> many =
+      TranscriptionRefusal(MakeRobotModel(testing::WithRingOfBases(s1, 9, 1.0)));
   ASSERT_TRUE(many.has_value());
   EXPECT_EQ(many->reason, RefusalReason::kTooManyBases);
   EXPECT_NE(many->message.find("at most 8"), std::string::npos) << many->message;

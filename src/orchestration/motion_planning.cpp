@@ -139,10 +139,11 @@ bool TightenAround(const Scenario& task, const std::vector<Violation>& sample_vi
 
 namespace {
 
-MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
+MotionPlan PlanNodesAndMotion(const Planner& planner, const RobotModel& model,
                               const PlannerOptions& options, double sample_rate,
                               int max_refinements, int max_repairs) {
-  Scenario task = scenario;
+  RobotModel refined = model;  // the task as planned: its grid changes with each refinement
+  const Scenario& task = refined.scenario;
   PlannerOptions opts = options;
   std::vector<StartSummary> first_starts;
   if (max_repairs > 0 && opts.tightening.empty() && !planner.PlansTheMotion())
@@ -151,7 +152,7 @@ MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
     std::optional<MotionPlan> best;  // the last motion whose nodes were planned
     std::string note;  // why the repairs stopped, when the motion still breaks a constraint
     for (int repair = 0;; ++repair) {
-      Plan plan = planner.Solve(task, opts);
+      Plan plan = planner.Solve(refined, opts);
       // The later solves are warm starts of the first: its starts stay on the record.
       if (plan.starts.empty()) plan.starts = first_starts;
       if (first_starts.empty()) first_starts = plan.starts;
@@ -166,7 +167,7 @@ MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
       // them between the nodes too is worth more than an optimum whose motion breaks one.
       const bool accepted = Planned(plan.status);
       const PlanStatus status = plan.status;
-      MotionPlan out = ProfilePlan(task, std::move(plan), sample_rate, opts.keep_going);
+      MotionPlan out = ProfilePlan(refined, std::move(plan), sample_rate, opts.keep_going);
       if (opts.stopped()) return out;
       if (!accepted) {
         if (!best) return out;
@@ -204,7 +205,8 @@ MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
     // Twice as fine, warm-started from the motion at the new node times.
     const Plan& coarse = best->plan;
     const double coarse_dt = task.task.dt;
-    task = Resampled(task, 2 * (task.task.steps - 1) + 1, task.task.dt / 2);
+    // The same robot and room on a finer grid: the derived models still hold.
+    refined.scenario = Resampled(task, 2 * (task.task.steps - 1) + 1, task.task.dt / 2);
     std::vector<Eigen::VectorXd> start;
     opts.warm_start_drive.clear();
     if (coarse.drive.empty()) {
@@ -235,8 +237,15 @@ MotionPlan PlanNodesAndMotion(const Planner& planner, const Scenario& scenario,
 MotionPlan PlanMotion(const Planner& planner, const Scenario& scenario,
                       const PlannerOptions& options, double sample_rate, int max_refinements,
                       int max_repairs) {
+  return PlanMotion(planner, MakeRobotModel(scenario), options, sample_rate, max_refinements,
+                    max_repairs);
+}
+
+MotionPlan PlanMotion(const Planner& planner, const RobotModel& model,
+                      const PlannerOptions& options, double sample_rate, int max_refinements,
+                      int max_repairs) {
   MotionPlan out =
-      PlanNodesAndMotion(planner, scenario, options, sample_rate, max_refinements, max_repairs);
+      PlanNodesAndMotion(planner, model, options, sample_rate, max_refinements, max_repairs);
   // Nodes that hold every constraint are no plan when the motion between them breaks one, nor
   // when it was stopped before its motion was checked.
   if (Planned(out.plan.status) && !out.plan.motion_violations.empty())

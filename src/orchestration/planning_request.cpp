@@ -62,11 +62,11 @@ std::unique_ptr<Planner> MakePlanner(const PlanningRequest& request, NlpSolver s
 }
 
 MotionPlan PlanMotion(const Planner& planner, const PlanningRequest& request,
-                      const Scenario& scenario) {
+                      const RobotModel& model) {
   if (const ValidationIssues bad = request.Validate(); !bad.empty())
     throw std::invalid_argument("planning request: " + FirstIssue(bad));
-  return PlanMotion(planner, scenario, request.options, request.sample_rate,
-                    request.max_refinements, request.max_repairs);
+  return PlanMotion(planner, model, request.options, request.sample_rate, request.max_refinements,
+                    request.max_repairs);
 }
 
 }  // namespace mcdpr

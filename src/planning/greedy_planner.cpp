@@ -171,13 +171,14 @@ GreedyPlanner::GreedyPlanner(GreedySettings settings) : settings_(settings) {
   if (settings_.max_sweeps < 1) throw std::invalid_argument("GreedySettings::max_sweeps < 1");
 }
 
-Plan GreedyPlanner::Solve(const Scenario& s, const PlannerOptions& options) const {
+Plan GreedyPlanner::Solve(const RobotModel& m, const PlannerOptions& options) const {
+  const Scenario& s = m.scenario;
   const auto begin = std::chrono::steady_clock::now();
   const std::function<double()> elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   };
-  const WrenchModel model = WrenchModelOf(s);
-  std::vector<Violation> blocked = PrecheckTask(s);
+  const WrenchModel& model = *m.wrench;
+  std::vector<Violation> blocked = PrecheckTask(m);
   // Finer moves cannot make a waypoint reachable that no motion within the limits reaches: walk
   // once.
   const int max_levels = blocked.empty() ? settings_.max_levels : settings_.levels;
@@ -229,8 +230,8 @@ std::optional<Refusal> GreedyRefusal(const Scenario& s) {
   return Refusal{RefusalReason::kTooMuchWork, text};
 }
 
-std::optional<Refusal> GreedyPlanner::RefusalOf(const Scenario& scenario) const {
-  return GreedyRefusal(scenario);
+std::optional<Refusal> GreedyPlanner::RefusalOf(const RobotModel& model) const {
+  return GreedyRefusal(model.scenario);
 }
 
 }  // namespace mcdpr

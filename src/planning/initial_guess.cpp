@@ -43,10 +43,13 @@ Eigen::VectorXd CarriedFormation(const Eigen::VectorXd& from, const Eigen::Vecto
 
 // The key pose at a waypoint: the rank-th best of the two-node solves from several turned
 // formations (the carried formation when none converged).
-Eigen::VectorXd KeyPose(const Scenario& s, const WrenchModel& model, const NlpSolver& solver,
-                        const SolverOptions& options, const Eigen::VectorXd& previous,
-                        const Eigen::Vector3d& platform, int steps, int rank) {
+Eigen::VectorXd KeyPose(const RobotModel& m, const NlpSolver& solver, const SolverOptions& options,
+                        const Eigen::VectorXd& previous, const Eigen::Vector3d& platform, int steps,
+                        int rank) {
+  const Scenario& s = m.scenario;
+  const WrenchModel& model = *m.wrench;
   TranscriptionSpec spec;
+  spec.keep_out = m.keep_out;
   spec.num_nodes = 2;
   spec.dt = 1.0;
   spec.start = previous;
@@ -119,8 +122,9 @@ GuessVariant VariantOfStart(int start) {
   return {start / 3, kSides[start % 3]};
 }
 
-InitialGuess RoutedGuess(const Scenario& s, const WrenchModel& model, const NlpSolver& solver,
-                         const SolverOptions& options, const GuessVariant& variant) {
+InitialGuess RoutedGuess(const RobotModel& m, const NlpSolver& solver, const SolverOptions& options,
+                         const GuessVariant& variant) {
+  const Scenario& s = m.scenario;
   InitialGuess guess = StraightFormationGuess(s);
   guess.method =
       variant.formation_rank == 0 && variant.side == RouteSide::kShortest
@@ -132,17 +136,15 @@ InitialGuess RoutedGuess(const Scenario& s, const WrenchModel& model, const NlpS
   const int p = s.robot.num_bases();
   std::vector<OccupancyGrid> grids;
   for (int j = 0; j < p; ++j) {
-    grids.emplace_back(
-        s.environment.floor_min, s.environment.floor_max,
-        MakeKeepOutRegions(s.environment, Inflation(s.robot.bases[j], s.environment)),
-        RouteResolution(s.environment));
+    grids.emplace_back(s.environment.floor_min, s.environment.floor_max, m.keep_out->bases[j],
+                       RouteResolution(s.environment));
   }
   const auto keys = KeyNodes(s);
   Eigen::VectorXd previous = StartState(s);
   for (std::size_t k = 1; k < keys.size(); ++k) {
     const int n0 = keys[k - 1].first, n1 = keys[k].first;
-    const Eigen::VectorXd key = KeyPose(s, model, solver, options, previous, keys[k].second,
-                                        n1 - n0, variant.formation_rank);
+    const Eigen::VectorXd key =
+        KeyPose(m, solver, options, previous, keys[k].second, n1 - n0, variant.formation_rank);
     for (int j = 0; j < p; ++j) {
       const Eigen::Vector2d a = Config::BaseOf(previous, j), b = Config::BaseOf(key, j);
       const std::vector<Eigen::Vector2d> points =

@@ -93,7 +93,8 @@ double FarthestFromRest(double t, double v, double a) {
   return v * t - v * v / (2 * a);
 }
 
-std::vector<Violation> PrecheckTask(const Scenario& s, Formulation formulation) {
+std::vector<Violation> PrecheckTask(const RobotModel& m, Formulation formulation) {
+  const Scenario& s = m.scenario;
   std::vector<Violation> out;
   // Each cable's force has a vertical part of at most tension_max.
   const int p = s.robot.num_bases();
@@ -109,7 +110,7 @@ std::vector<Violation> PrecheckTask(const Scenario& s, Formulation formulation) 
                        " N"});
   }
   // The first node is the scenario's start: what it breaks, every plan breaks.
-  for (Violation& v : CheckPose(s, WrenchModelOf(s), StartState(s), "step 1 (the start)", 1, -1))
+  for (Violation& v : CheckPose(s, *m.wrench, StartState(s), "step 1 (the start)", 1, -1))
     out.push_back(std::move(v));
   const bool drive = formulation == Formulation::kDrive;
   const std::string bounds = drive ? "its speed and wheel acceleration bounds" : "max_speed";

@@ -39,10 +39,12 @@ std::string ToString(Formulation formulation) {
   return formulation == Formulation::kDrive ? "drive" : "paper";
 }
 
-TranscriptionSize MeasureTranscription(const Scenario& s, const WrenchModel& model,
-                                       Formulation formulation) {
+TranscriptionSize MeasureTranscription(const RobotModel& m, Formulation formulation) {
+  const Scenario& s = m.scenario;
+  const WrenchModel& model = *m.wrench;
   const auto size = [&](int nodes) {
     TranscriptionSpec spec = TaskSpec(s);
+    spec.keep_out = m.keep_out;
     spec.num_nodes = nodes;
     spec.platform_fixed.clear();
     const std::unique_ptr<nlp::Problem> nlp = formulation == Formulation::kDrive
@@ -59,7 +61,8 @@ TranscriptionSize MeasureTranscription(const Scenario& s, const WrenchModel& mod
           two.hessian_nonzeros + extra * (three.hessian_nonzeros - two.hessian_nonzeros)};
 }
 
-std::optional<Refusal> TranscriptionRefusal(const Scenario& s, Formulation formulation) {
+std::optional<Refusal> TranscriptionRefusal(const RobotModel& m, Formulation formulation) {
+  const Scenario& s = m.scenario;
   const int p = s.robot.num_bases();
   if (p > kMaxPlannerBases) {
     return Refusal{
@@ -68,7 +71,7 @@ std::optional<Refusal> TranscriptionRefusal(const Scenario& s, Formulation formu
             std::to_string(kMaxPlannerBases) + " (the greedy planner walks more, up to N p^2 = " +
             std::to_string(static_cast<long>(kMaxGreedyWork)) + ")"};
   }
-  const TranscriptionSize size = MeasureTranscription(s, WrenchModelOf(s), formulation);
+  const TranscriptionSize size = MeasureTranscription(m, formulation);
   if (size.jacobian_nonzeros > kMaxJacobianNonzeros) {
     return Refusal{
         RefusalReason::kTooLarge,
@@ -80,11 +83,12 @@ std::optional<Refusal> TranscriptionRefusal(const Scenario& s, Formulation formu
   return std::nullopt;
 }
 
-Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& options) const {
-  const WrenchModel model = WrenchModelOf(s);
+Plan TranscriptionPlanner::Solve(const RobotModel& m, const PlannerOptions& options) const {
+  const Scenario& s = m.scenario;
+  const WrenchModel& model = *m.wrench;
 
   // What no plan can do needs no solve (task_precheck.h).
-  const std::vector<Violation> unreachable = PrecheckTask(s, formulation_);
+  const std::vector<Violation> unreachable = PrecheckTask(m, formulation_);
   if (!unreachable.empty()) {
     Plan plan = MakePlan(s, model, StraightFormationGuess(s).nodes);
     plan.planner = name();
@@ -102,7 +106,7 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
   const int threads = nlp::ThreadsOrCores(options.threads);
   // The threads the starts leave free evaluate each start's NLP.
   const int evaluation_threads = threads / std::max(1, std::min(threads, starts));
-  if (starts == 1) return SolveStart(s, model, options, 0, true, evaluation_threads);
+  if (starts == 1) return SolveStart(m, options, 0, true, evaluation_threads);
 
   // Each start writes only its own slot and every solve is deterministic, so the choice below
   // sees the same plans whatever the number of threads and the order they finish in.
@@ -119,7 +123,7 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
       }
       try {
         const auto begin = std::chrono::steady_clock::now();
-        plans[k] = SolveStart(s, model, options, k, false, evaluation_threads);
+        plans[k] = SolveStart(m, options, k, false, evaluation_threads);
         const double wall =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         plans[k].starts = {{k, plans[k].initial_guess, plans[k].status, plans[k].objective,
@@ -150,9 +154,10 @@ Plan TranscriptionPlanner::Solve(const Scenario& s, const PlannerOptions& option
   return plan;
 }
 
-Plan TranscriptionPlanner::SolveStart(const Scenario& s, const WrenchModel& model,
-                                      const PlannerOptions& options, int start,
+Plan TranscriptionPlanner::SolveStart(const RobotModel& m, const PlannerOptions& options, int start,
                                       bool report_iterations, int evaluation_threads) const {
+  const Scenario& s = m.scenario;
+  const WrenchModel& model = *m.wrench;
   // Every solve of this start goes through here, so that its plan records each hand-over.
   std::vector<std::string> hand_overs;
   const NlpSolver solver = [this, &hand_overs](const nlp::Problem& p, const SolverOptions& o) {
@@ -161,6 +166,7 @@ Plan TranscriptionPlanner::SolveStart(const Scenario& s, const WrenchModel& mode
     return r;
   };
   TranscriptionSpec spec = TaskSpec(s);
+  spec.keep_out = m.keep_out;
   spec.tightening = options.tightening;
   TranscriptionLayout layout;
   DriveLayout drive_layout;
@@ -181,7 +187,7 @@ Plan TranscriptionPlanner::SolveStart(const Scenario& s, const WrenchModel& mode
     quiet.tolerance = kKeyPoseTolerance;
     quiet.on_iteration = [&options](const IterationInfo&) { return !options.stopped(); };
     quiet.keep_going = [&options] { return !options.stopped(); };
-    guess = RoutedGuess(s, model, solver, quiet, VariantOfStart(start));
+    guess = RoutedGuess(m, solver, quiet, VariantOfStart(start));
   }
   if (drive) {
     FillDriveInitialPoint(s, model, drive_layout, guess.nodes, options.warm_start_drive,
@@ -253,8 +259,8 @@ Plan TranscriptionPlanner::SolveStart(const Scenario& s, const WrenchModel& mode
   return plan;
 }
 
-std::optional<Refusal> TranscriptionPlanner::RefusalOf(const Scenario& scenario) const {
-  return TranscriptionRefusal(scenario, formulation_);
+std::optional<Refusal> TranscriptionPlanner::RefusalOf(const RobotModel& model) const {
+  return TranscriptionRefusal(model, formulation_);
 }
 
 }  // namespace mcdpr

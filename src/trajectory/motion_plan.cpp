@@ -10,10 +10,16 @@ namespace mcdpr {
 
 MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate,
                        const std::function<bool()>& keep_going) {
+  return ProfilePlan(MakeRobotModel(scenario), std::move(plan), sample_rate, keep_going);
+}
+
+MotionPlan ProfilePlan(const RobotModel& robot, Plan plan, double sample_rate,
+                       const std::function<bool()>& keep_going) {
+  const Scenario& scenario = robot.scenario;
+  const WrenchModel& model = *robot.wrench;
   MotionPlan out{scenario, std::move(plan), BaseMotion::kTrackPath, {}, {}, {}};
   // A stop is seen between the phases, and every 256 samples within the commands and the check.
   const auto stopped = [&] { return keep_going && !keep_going(); };
-  const WrenchModel model = WrenchModelOf(scenario);
   if (out.plan.drive.empty()) {
     out.samples = MotionProfile(out.plan.nodes, scenario.task.dt).Sample(sample_rate);
   } else {

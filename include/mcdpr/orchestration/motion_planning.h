@@ -30,6 +30,10 @@ namespace mcdpr {
 inline constexpr int kDefaultRepairs = 12;
 inline constexpr int kDefaultRefinements = 0;
 
+MotionPlan PlanMotion(const Planner& planner, const RobotModel& model,
+                      const PlannerOptions& options, double sample_rate = kDefaultSampleRate,
+                      int max_refinements = kDefaultRefinements, int max_repairs = kDefaultRepairs);
+// The same of a scenario whose model is built here (MakeRobotModel).
 MotionPlan PlanMotion(const Planner& planner, const Scenario& scenario,
                       const PlannerOptions& options, double sample_rate = kDefaultSampleRate,
                       int max_refinements = kDefaultRefinements, int max_repairs = kDefaultRepairs);

@@ -58,6 +58,6 @@ std::unique_ptr<Planner> MakePlanner(const PlanningRequest& request, NlpSolver s
 // first) with the request's options. Throws std::invalid_argument with the first issue of an
 // invalid request.
 MotionPlan PlanMotion(const Planner& planner, const PlanningRequest& request,
-                      const Scenario& scenario);
+                      const RobotModel& model);
 
 }  // namespace mcdpr

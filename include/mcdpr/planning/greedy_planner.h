@@ -41,11 +41,13 @@ class GreedyPlanner : public Planner {
  public:
   explicit GreedyPlanner(GreedySettings settings = {});
   std::string name() const override { return "greedy"; }
+  using Planner::RefusalOf;
+  using Planner::Solve;
   // GreedyRefusal.
-  std::optional<Refusal> RefusalOf(const Scenario& scenario) const override;
+  std::optional<Refusal> RefusalOf(const RobotModel& model) const override;
   // Honours options.tightening (speed scales, floor and clearance margins) and
   // options.on_iteration (once per step); the warm start and the solver options do not apply.
-  Plan Solve(const Scenario& scenario, const PlannerOptions& options) const override;
+  Plan Solve(const RobotModel& model, const PlannerOptions& options) const override;
 
  private:
   GreedySettings settings_;

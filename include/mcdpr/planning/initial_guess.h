@@ -21,6 +21,7 @@
 
 #include "mcdpr/model/scenario.h"
 #include "mcdpr/nlp/solver.h"
+#include "mcdpr/planning/robot_model.h"
 #include "mcdpr/wrench/wrench_model.h"
 
 namespace mcdpr {
@@ -48,8 +49,7 @@ struct GuessVariant {
 // Start 0 is {0, shortest}; then {0, left}, {0, right}, {1, shortest}, ...
 GuessVariant VariantOfStart(int start);
 
-InitialGuess RoutedGuess(const Scenario& scenario, const WrenchModel& model,
-                         const NlpSolver& solver, const SolverOptions& options,
-                         const GuessVariant& variant = {});
+InitialGuess RoutedGuess(const RobotModel& model, const NlpSolver& solver,
+                         const SolverOptions& options, const GuessVariant& variant = {});
 
 }  // namespace mcdpr

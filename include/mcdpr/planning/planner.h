@@ -10,6 +10,7 @@
 
 #include "mcdpr/nlp/solver.h"
 #include "mcdpr/planning/plan.h"
+#include "mcdpr/planning/robot_model.h"
 
 namespace mcdpr {
 
@@ -79,10 +80,16 @@ class Planner {
   // Whether its plans constrain the motion between the nodes (Plan::drive), so that no end ramp
   // is needed before the first repair.
   virtual bool PlansTheMotion() const { return false; }
-  // Why it will not plan the scenario (a size above its limits), before any work; none: it will.
-  virtual std::optional<Refusal> RefusalOf(const Scenario&) const { return std::nullopt; }
-  // Plans the scenario's task. Never throws for an infeasible task: the status says so.
-  virtual Plan Solve(const Scenario& scenario, const PlannerOptions& options) const = 0;
+  // Why it will not plan the model's scenario (a size above its limits), before any work; none:
+  // it will.
+  virtual std::optional<Refusal> RefusalOf(const RobotModel&) const { return std::nullopt; }
+  // Plans the task of the model's scenario. Never throws for an infeasible task: the status says
+  // so.
+  virtual Plan Solve(const RobotModel& model, const PlannerOptions& options) const = 0;
+
+  // The same of a scenario whose model is built here (MakeRobotModel).
+  std::optional<Refusal> RefusalOf(const Scenario& scenario) const;
+  Plan Solve(const Scenario& scenario, const PlannerOptions& options) const;
 };
 
 }  // namespace mcdpr

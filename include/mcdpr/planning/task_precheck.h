@@ -10,6 +10,7 @@
 
 #include "mcdpr/model/scenario.h"
 #include "mcdpr/planning/plan.h"
+#include "mcdpr/planning/robot_model.h"
 #include "mcdpr/planning/transcription_planner.h"
 
 namespace mcdpr {
@@ -40,7 +41,7 @@ double FarthestFromRest(double t, double v, double a);
 // max_speed along each axis (sqrt(2) max_speed in all); differential-drive bases at up to
 // max_speed and wheel_radius max_wheel_speed along their heading, accelerating at up to
 // wheel_radius max_wheel_acceleration. The greedy planner's bases are the paper's.
-std::vector<Violation> PrecheckTask(const Scenario& scenario,
+std::vector<Violation> PrecheckTask(const RobotModel& model,
                                     Formulation formulation = Formulation::kPaper);
 
 }  // namespace mcdpr

@@ -32,15 +32,17 @@ class TranscriptionPlanner : public Planner {
   std::string name() const override { return "transcription"; }
   Formulation formulation() const { return formulation_; }
   bool PlansTheMotion() const override { return formulation_ == Formulation::kDrive; }
+  using Planner::RefusalOf;
+  using Planner::Solve;
   // TranscriptionRefusal of its formulation.
-  std::optional<Refusal> RefusalOf(const Scenario& scenario) const override;
-  Plan Solve(const Scenario& scenario, const PlannerOptions& options) const override;
+  std::optional<Refusal> RefusalOf(const RobotModel& model) const override;
+  Plan Solve(const RobotModel& model, const PlannerOptions& options) const override;
 
  private:
   // The plan from one start: the warm start, or the routed guess's variant `start`; the main
   // solve evaluates its NLP's blocks on `evaluation_threads` threads.
-  Plan SolveStart(const Scenario& scenario, const WrenchModel& model, const PlannerOptions& options,
-                  int start, bool report_iterations, int evaluation_threads) const;
+  Plan SolveStart(const RobotModel& model, const PlannerOptions& options, int start,
+                  bool report_iterations, int evaluation_threads) const;
 
   NlpSolver solver_;
   Formulation formulation_;
@@ -51,7 +53,7 @@ class TranscriptionPlanner : public Planner {
 struct TranscriptionSize {
   long long variables = 0, constraints = 0, jacobian_nonzeros = 0, hessian_nonzeros = 0;
 };
-TranscriptionSize MeasureTranscription(const Scenario& scenario, const WrenchModel& model,
+TranscriptionSize MeasureTranscription(const RobotModel& model,
                                        Formulation formulation = Formulation::kDrive);
 
 // The largest NLP mcdpr plans: with IPOPT's sparse factorisation this is several GiB and minutes
@@ -59,7 +61,7 @@ TranscriptionSize MeasureTranscription(const Scenario& scenario, const WrenchMod
 inline constexpr long long kMaxJacobianNonzeros = 5'000'000;
 
 // The refusal of the scenario's transcription, or none when it can be planned.
-std::optional<Refusal> TranscriptionRefusal(const Scenario& scenario,
+std::optional<Refusal> TranscriptionRefusal(const RobotModel& model,
                                             Formulation formulation = Formulation::kDrive);
 
 }  // namespace mcdpr

@@ -8,6 +8,7 @@
 
 #include "mcdpr/model/scenario.h"
 #include "mcdpr/planning/plan.h"
+#include "mcdpr/planning/robot_model.h"
 #include "mcdpr/trajectory/motion_check.h"
 
 namespace mcdpr {
@@ -26,6 +27,9 @@ inline constexpr double kDefaultSampleRate = 100.0;  // Hz
 // Motion, commands and checks of an existing plan (no planning): fills samples and commands and
 // the plan's motion_violations and warnings. When keep_going returns false between its phases it
 // returns what it has (the plan's motion_checked false).
+MotionPlan ProfilePlan(const RobotModel& model, Plan plan, double sample_rate,
+                       const std::function<bool()>& keep_going = {});
+// The same of a scenario whose model is built here (MakeRobotModel).
 MotionPlan ProfilePlan(const Scenario& scenario, Plan plan, double sample_rate,
                        const std::function<bool()>& keep_going = {});
 
