@@ -58,8 +58,8 @@ struct Violation {
   double amount = 0;  // how far past the bound, in the constraint's unit
   std::string message;
   double time = -1;  // s, for a sample of the continuous motion; -1 at a node
-  // The configuration component it bounds (0-2 platform x y z, 3 + 2j + a base j's axis a; a
-  // constraint on a whole base names its x component), -1 when it is about none in particular.
+  // The configuration component it bounds (Config::Platform(a), Config::Base(j, a); a constraint
+  // on a whole base names its x component), -1 when it is about none in particular.
   int component = -1;
 };
 
