@@ -96,7 +96,7 @@ mcdpr_test(test_drive unit SOURCES test_drive.cpp
 target_link_libraries(test_drive PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt)
 
 mcdpr_test(test_planner unit SOURCES test_planner.cpp
-  SLOW Planner.StraightFormation* Planner.BundledTasksPassThePrecheck Planner.SixBases
+  SLOW Planner.AFloorOfThreeHundredMetres* Planner.StraightFormation* Planner.BundledTasksPassThePrecheck Planner.SixBases
     Planner.WarmStart* Threads.* MultiStart.ThePaperFormulation* WarmStart.*
     Examples/BundledScenario.*)
 target_link_libraries(test_planner PRIVATE mcdpr::core mcdpr::io mcdpr::ipopt)

@@ -317,6 +317,18 @@ TEST(Planner, FarthestFromRestBoundsEveryBoundedProfile) {
   EXPECT_DOUBLE_EQ(FarthestFromRest(6, 1, 0.5), 5);     // at full speed from 2 s: v t - v^2 / 2a
 }
 
+// Scenario 1's room on a floor of 300 m x 300 m (routed on 0.6 m cells, the grid's cell budget):
+// planned as in its own room, where it once took 3000 iterations and ended `failed`.
+TEST(Planner, AFloorOfThreeHundredMetresPlansAsTheRoomItHolds) {
+  Scenario s = LoadExample("mopick_scenario1.yaml");
+  s.environment.floor_min = Eigen::Vector2d(0, 0);
+  s.environment.floor_max = Eigen::Vector2d(300, 300);
+  const MotionPlan m = PlanMotion(TranscriptionPlanner(SolveWithIpopt), s, PlannerOptions{});
+  EXPECT_EQ(m.plan.status, PlanStatus::kOptimal) << m.plan.solver.message;
+  EXPECT_TRUE(m.plan.motion_violations.empty());
+  EXPECT_LT(m.plan.solver.iterations, 1000);
+}
+
 TEST(Planner, SixBases) {
   const Scenario s = testing::WithRingOfBases(LoadExample("mopick_scenario2.yaml"), 6, 0.9);
   // The differential-drive motion of six bases keeps every constraint between the nodes at

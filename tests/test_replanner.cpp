@@ -214,5 +214,32 @@ TEST(ClosedLoop, TheReplannedRunLetsThePersonThroughAndTheOpenLoopDoesNot) {
   EXPECT_TRUE(more_rounds_taken);
 }
 
+// Four stationary moving obstacles 15 m outside the floor, the robot's plan made with them and its
+// closed loop replanned against them: they can touch no base and no cable, so the plan is scenario
+// 1's own, bit for bit, and the closed loop validates (their slack rows once changed the horizon
+// NLPs until a base ended 3.3 cm off its path).
+TEST(ClosedLoop, MovingObstaclesFarOutsideTheFloorChangeNothing) {
+  Scenario s = LoadExample("mopick_scenario1.yaml");
+  const Eigen::Vector2d far[] = {{-15, 1}, {22, 4}, {2, -15}, {5, 20}};
+  for (int k = 0; k < 4; ++k) {
+    MovingObstacle o;
+    o.name = "far" + std::to_string(k);
+    o.radius = 0.3;
+    o.height = 1.7;
+    o.path = {{0.0, far[k]}};
+    s.environment.moving_obstacles.push_back(o);
+    EXPECT_FALSE(CanReachTheRobot(o, s.robot, s.environment));
+  }
+  const MotionPlan plan = PlanMotion(TranscriptionPlanner(SolveWithIpopt), s, PlannerOptions{});
+  ASSERT_TRUE(Planned(plan.plan.status));
+  EXPECT_EQ(plan.plan.nodes, ScenarioOnePlan().plan.nodes);
+  const sim::ClosedLoopResult loop =
+      sim::SimulateClosedLoop(plan.scenario, plan.plan, s.environment.moving_obstacles,
+                              SolveWithIpopt, ReplannerOptions{}, 100);
+  const std::vector<std::string> failures = sim::Failures(s, loop.simulation.summary);
+  EXPECT_TRUE(failures.empty()) << failures.front();
+  EXPECT_FALSE(loop.stopped);
+}
+
 }  // namespace
 }  // namespace mcdpr

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "mcdpr/io/plan_file.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <string_view>
 
 #include "../common/format.h"
 #include "mcdpr/io/atomic_file.h"
@@ -123,13 +126,20 @@ PlanFile ReadPlanFile(const std::string& path, int num_bases,
   const std::string text = ReadInputFile(path, "plan", kMaxPlanFileBytes);
   nlohmann::json j;
   long events = 0;
-  const auto watch = [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+  // The top-level keys read below: the values of the others (a plan's motion, its starts, or
+  // anything else) are skipped as they are parsed, never built, so that a large unknown value
+  // costs neither memory nor the time to free it.
+  constexpr std::array<std::string_view, 8> kRead = {"format",   "nodes",   "dt",        "status",
+                                                     "scenario", "planner", "objective", "solver"};
+  const auto watch = [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
     if (depth > kMaxPlanDepth) {
       throw ScenarioError(path + ": nested more than " + std::to_string(kMaxPlanDepth) +
                           " levels deep: not a plan file");
     }
     if (++events % 4096 == 0 && keep_going && !keep_going())
       throw Stopped(path + ": reading stopped");
+    if (event == nlohmann::json::parse_event_t::key && depth == 1)
+      return std::find(kRead.begin(), kRead.end(), parsed.get<std::string>()) != kRead.end();
     return true;
   };
   try {

@@ -63,6 +63,54 @@ Eigen::Vector2d VelocityAt(const MovingObstacle& obstacle, double t) {
   return (b.position - a.position) / (b.t - a.t);
 }
 
+double SegmentToBoxDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                            const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  const auto point_to_box = [&](const Eigen::Vector2d& q) {
+    return (q - q.cwiseMax(lo).cwiseMin(hi)).norm();
+  };
+  const auto point_to_segment = [&](const Eigen::Vector2d& q) {
+    const Eigen::Vector2d d = b - a;
+    const double len2 = d.squaredNorm();
+    const double f = len2 > 0 ? std::clamp((q - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+    return (q - (a + f * d)).norm();
+  };
+  // Liang-Barsky: does the segment cross the box?
+  double t0 = 0, t1 = 1;
+  bool meets = true;
+  for (int k = 0; k < 2 && meets; ++k) {
+    const double d = b[k] - a[k];
+    for (const auto& [p, q] : {std::pair(-d, a[k] - lo[k]), std::pair(d, hi[k] - a[k])}) {
+      if (p == 0) {
+        meets = meets && q >= 0;
+      } else {
+        const double t = q / p;
+        if (p < 0) t0 = std::max(t0, t);
+        if (p > 0) t1 = std::min(t1, t);
+      }
+    }
+    meets = meets && t0 <= t1;
+  }
+  if (meets) return 0.0;
+  double out = std::min(point_to_box(a), point_to_box(b));
+  for (const Eigen::Vector2d& corner :
+       {lo, hi, Eigen::Vector2d(lo.x(), hi.y()), Eigen::Vector2d(hi.x(), lo.y())})
+    out = std::min(out, point_to_segment(corner));
+  return out;
+}
+
+bool CanReachTheRobot(const MovingObstacle& o, const Robot& robot, const Environment& env) {
+  double reach = env.safety_margin;
+  for (const BaseSpec& b : robot.bases) reach = std::max(reach, Inflation(b, env));
+  reach += o.radius;
+  const std::size_t n = o.path.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector2d& a = o.path[k].position;
+    const Eigen::Vector2d& b = o.path[k + 1 < n ? k + 1 : k].position;
+    if (SegmentToBoxDistance(a, b, env.floor_min, env.floor_max) <= reach) return true;
+  }
+  return false;
+}
+
 double MaxSpeed(const MovingObstacle& obstacle) {
   double fastest = 0;
   for (std::size_t k = 1; k < obstacle.path.size(); ++k) {

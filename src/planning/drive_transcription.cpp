@@ -320,9 +320,12 @@ void AddDriveCosts(nlp::Problem& problem, const TranscriptionSpec& spec, const D
 
 }  // namespace
 
-std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& s, const WrenchModel& model,
+std::unique_ptr<nlp::Problem> BuildDriveTranscription(const Scenario& scenario,
+                                                      const WrenchModel& model,
                                                       const TranscriptionSpec& spec,
                                                       DriveLayout* layout_out) {
+  const detail::WithReachableObstacles reachable(scenario);
+  const Scenario& s = reachable.get();
   CheckDriveInput(s, spec);
   auto problem = std::make_unique<nlp::Problem>();
   const DriveLayout l = AddDriveVariables(*problem, s, spec);

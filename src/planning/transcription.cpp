@@ -33,9 +33,11 @@ TranscriptionSpec TaskSpec(const Scenario& s) {
   return spec;
 }
 
-std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& s, const WrenchModel& model,
+std::unique_ptr<nlp::Problem> BuildTranscription(const Scenario& scenario, const WrenchModel& model,
                                                  const TranscriptionSpec& spec,
                                                  TranscriptionLayout* layout_out) {
+  const detail::WithReachableObstacles reachable(scenario);
+  const Scenario& s = reachable.get();
   const int p = s.robot.num_bases();
   const int n = spec.num_nodes;
   detail::CheckTranscriptionInput(p, spec);

@@ -38,6 +38,17 @@ Eigen::Vector2d VelocityAt(const MovingObstacle& obstacle, double t);
 // The fastest the obstacle moves along its path, m/s (0 for a single point).
 double MaxSpeed(const MovingObstacle& obstacle);
 
+// Distance from the segment a-b to the rectangle [lo, hi] (0 when they meet), m.
+double SegmentToBoxDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                            const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
+
+// Whether the obstacle can ever touch a base or a cable of the robot: its centre's path, held at
+// its ends, comes within radius + the widest base's inflation (or the safety margin, for a cable)
+// of the floor box. Every base stays on the floor, and every cable runs between a base's exit and
+// the platform, whose x and y are bounded by the floor too, so an obstacle that never comes that
+// close leaves every constraint about it slack whatever the motion.
+bool CanReachTheRobot(const MovingObstacle& obstacle, const Robot& robot, const Environment& env);
+
 // Clearance of a base reference point q at time t from the nearest moving obstacle inflated by
 // `inflation`, m (negative inside; +inf without moving obstacles), and which one (its index).
 double MovingClearance(const Eigen::Vector2d& q, double t, double inflation, const Environment& env,

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -27,6 +28,27 @@ inline std::shared_ptr<const StaticKeepOut> KeepOutOf(const Scenario& s,
   return spec.keep_out ? spec.keep_out
                        : std::make_shared<const StaticKeepOut>(MakeStaticKeepOut(s));
 }
+
+// The scenario without the moving obstacles that cannot reach the robot (CanReachTheRobot):
+// their rows would be slack at every point whatever the motion, and only change the NLP. A copy
+// only when one is left out.
+class WithReachableObstacles {
+ public:
+  explicit WithReachableObstacles(const Scenario& s) : original_(s) {
+    const auto unreachable = [&](const MovingObstacle& o) {
+      return !CanReachTheRobot(o, s.robot, s.environment);
+    };
+    const std::vector<MovingObstacle>& moving = s.environment.moving_obstacles;
+    if (std::none_of(moving.begin(), moving.end(), unreachable)) return;
+    copy_ = s;
+    std::erase_if(copy_->environment.moving_obstacles, unreachable);
+  }
+  const Scenario& get() const { return copy_ ? *copy_ : original_; }
+
+ private:
+  const Scenario& original_;
+  std::optional<Scenario> copy_;
+};
 
 // The preconditions both transcriptions share: 3 to kMaxPlannerBases bases, and a tightening of
 // one entry per node where it has any. Throws std::invalid_argument naming the offending size.
