@@ -136,6 +136,7 @@ int RunCompare(const CompareOptions& o) {
   for (const ComparedPlanner& c : kComparedPlanners) {
     for (const std::string& f : report::PlanFolderFiles()) earlier.push_back(c.name + "/" + f);
   }
+  const WritingPhase writing;
   const bool complete = io::WriteWhole(o.outdir, earlier, [&](const std::string& staging) {
     const std::filesystem::path dir(staging);
     for (std::size_t k = 0; k < runs.size(); ++k) {

@@ -1,22 +1,42 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "interrupt.h"
 
+#include <unistd.h>
+
 #include <atomic>
+#include <chrono>
 #include <csignal>
+#include <thread>
 
 namespace mcdpr::cli {
 namespace {
 
 std::atomic<bool> g_interrupted{false};
+std::atomic<int> g_writing{0};
 void OnSignal(int) { g_interrupted = true; }
+
+// Polls for the signal, then gives the program its grace to stop by itself.
+void Watchdog() {
+  using namespace std::chrono_literals;
+  while (!g_interrupted.load()) std::this_thread::sleep_for(20ms);
+  std::this_thread::sleep_for(std::chrono::duration<double>(kGraceSeconds));
+  if (g_writing.load() > 0) return;
+  constexpr char kMessage[] = "interrupted: nothing written\n";
+  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+  ::_exit(130);
+}
 
 }  // namespace
 
 void InstallInterruptHandlers() {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
+  std::thread(Watchdog).detach();
 }
 
 bool Interrupted() { return g_interrupted.load(); }
+
+WritingPhase::WritingPhase() { ++g_writing; }
+WritingPhase::~WritingPhase() { --g_writing; }
 
 }  // namespace mcdpr::cli

@@ -187,6 +187,7 @@ PlanningRun RunPlanning(const Planner& planner, PlanningRequest request, const R
 
 bool WritePlanFolder(const std::string& outdir, const PlanningRun& run,
                      const std::string& scenario_file, bool plots) {
+  const WritingPhase writing;
   return report::WritePlanFolder(outdir, run.motion, io::ReadScenarioFile(scenario_file),
                                  {plots, run.wall_time_s, [] { return !Interrupted(); }});
 }

@@ -121,6 +121,7 @@ int RunSimulate(const SimulateOptions& o) {
   const std::vector<std::string> failures =
       loop ? sim::Failures(world, *loop) : sim::Failures(world, r.summary);
   const std::string target = o.outdir.empty() ? o.plandir : o.outdir;
+  const WritingPhase writing;
   const bool complete = io::WriteWhole(target, earlier, [&](const std::string& staging) {
     const std::filesystem::path dir(staging);
     io::WriteFileAtomically((dir / "model.xml").string(), r.mjcf);

@@ -111,6 +111,7 @@ int RunWorkspace(const WorkspaceOptions& o) {
       {"at (x, y) (m)", Number(grid.xs[bi], 3) + ", " + Number(grid.ys[bk], 3)},
       {"computed in (s)", Number(seconds, 3)}};
   report.links = {{"workspace.csv", "workspace.csv"}};
+  const WritingPhase writing;
   const bool complete = io::WriteWhole(o.outdir, earlier, [&](const std::string& staging) {
     const std::filesystem::path dir(staging);
 #ifdef MCDPR_WITH_PLOTS

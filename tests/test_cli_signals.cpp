@@ -79,4 +79,23 @@ TEST(CliSignals, EveryPhaseStopsWithinASecondAndLeavesNothing) {
   fs::remove_all(dir);
 }
 
+// A signal while the program is inside one long call into a library that cannot poll (CAMD's
+// first ordering of the KKT system of scenario 1 at N = 1473 takes seconds) still ends it within a
+// second: the watchdog of apps/interrupt.h, since nothing is on disk before the writing phase.
+TEST(CliSignals, ASignalInsideALibraryCallThatDoesNotPollEndsTheRunWithinASecond) {
+  const fs::path dir = ScratchDir("signals_library");
+  const fs::path out = dir / "out";
+  for (const double delay : {0.8, 2.0}) {
+    int code = 0;
+    const double waited = SecondsToStop({"plan", kExamples + "/mopick_scenario1.yaml", "-o",
+                                         out.string(), "--steps", "1473", "--no-plots"},
+                                        delay, SIGINT, &code);
+    EXPECT_EQ(code, 130) << delay;
+    EXPECT_LT(waited, 1.0) << delay;
+    EXPECT_FALSE(fs::exists(out)) << delay;
+    EXPECT_FALSE(LeftStaging(dir)) << delay;
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace
