@@ -108,7 +108,7 @@ set_property(GLOBAL PROPERTY MCDPR_TARGET_OF_autodiff mcdpr_common)
 set_property(GLOBAL APPEND PROPERTY MCDPR_EXPORTED mcdpr_common)
 
 # The core: no I/O, no global state, no solver.
-mcdpr_module(model model SOURCES src/model/geometry.cpp src/model/validation.cpp
+mcdpr_module(model model SOURCES src/model/scenario.cpp src/model/geometry.cpp src/model/validation.cpp
   src/model/resample.cpp src/model/random_task.cpp)
 mcdpr_module(wrench wrench SOURCES src/wrench/tipping.cpp src/wrench/available_wrench_set.cpp
   src/wrench/capacity_margin.cpp src/wrench/tension_distribution.cpp src/wrench/wrench_model.cpp

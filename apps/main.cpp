@@ -59,6 +59,9 @@ int main(int argc, char** argv) {
   } catch (const mcdpr::io::ScenarioError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return mcdpr::cli::kExitBadInput;
+  } catch (const mcdpr::UnsupportedRobot& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return mcdpr::cli::kExitBadInput;
   } catch (const mcdpr::cli::UsageError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return mcdpr::cli::kExitBadInput;

@@ -75,8 +75,9 @@ int RunWorkspace(const WorkspaceOptions& o) {
   const double z = std::isnan(o.z) ? scenario.task.start.z() : o.z;
   const auto begin = std::chrono::steady_clock::now();
   WorkspaceGrid grid;
+  const WrenchModel model = WrenchModelOf(scenario);
   try {
-    grid = MapWorkspace(WrenchModelOf(scenario), bases, z, scenario.environment.floor_min,
+    grid = MapWorkspace(model, bases, z, scenario.environment.floor_min,
                         scenario.environment.floor_max, o.resolution, keep_going);
   } catch (const std::invalid_argument& e) {
     throw UsageError("--resolution " + Number(o.resolution, 4) + ": " + e.what());

@@ -466,4 +466,21 @@ TEST(CliPlan, ReplacesAnEarlierRunsFilesInItsFolder) {
   EXPECT_EQ(Slurp(out + "/notes.txt"), "the user's");
 }
 
+// FORMAT.md's general robots are read and validated; what cannot be computed for them yet is
+// refused as bad input, naming the key that makes the robot general, with nothing written.
+TEST(CliPlan, AGeneralRobotIsReadThenRefusedNamingWhatMakesItGeneral) {
+  const std::string out = ::testing::TempDir() + "/general";
+  for (const char* file : {"fastkit_like.yaml", "fixed_cdpr8.yaml"}) {
+    for (const std::string& command : {"plan", "compare", "workspace"}) {
+      const Result r = RunCli(command + " " + kExamples + "/" + file + " -o " + out);
+      EXPECT_EQ(r.code, 2) << command << " " << file << ": " << r.out;
+      EXPECT_NE(r.out.find("robot.platform.inertia: a general robot"), std::string::npos) << r.out;
+      EXPECT_FALSE(std::filesystem::exists(out)) << command << " " << file;
+    }
+    const Result e = RunCli("evaluate " + kExamples + "/" + file);
+    EXPECT_EQ(e.code, 2) << e.out;
+    EXPECT_EQ(e.out.find("unknown key"), std::string::npos) << e.out;
+  }
+}
+
 }  // namespace

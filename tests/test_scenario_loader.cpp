@@ -64,6 +64,88 @@ TEST(ScenarioLoader, LoadsBothReferenceScenarios) {
   EXPECT_EQ(s2.robot.bases[0].footprint.size(), 4u);
 }
 
+// FORMAT.md's "General robots": the two reference files load with every key they use, and the
+// paper's robots stay what they were.
+TEST(ScenarioLoader, ReadsTheGeneralRobotsOfTheReferenceFiles) {
+  const Scenario f = LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/fastkit_like.yaml");
+  EXPECT_TRUE(f.robot.RigidPlatform());
+  EXPECT_TRUE(f.robot.General());
+  EXPECT_EQ(GeneralKey(f.robot), "robot.platform.inertia");
+  EXPECT_EQ(f.robot.platform_inertia, Eigen::Vector3d(0.1667, 0.1667, 0.2667));
+  EXPECT_EQ(f.robot.platform_size, Eigen::Vector3d(0.4, 0.4, 0.2));
+  ASSERT_EQ(f.robot.num_bases(), 2);
+  const BaseSpec& m2 = f.robot.bases[1];
+  ASSERT_EQ(m2.cables.size(), 4u);
+  EXPECT_EQ(m2.cables[3].name, "M2.RR");
+  EXPECT_EQ(m2.cables[3].exit, Eigen::Vector3d(-0.4, -0.35, 2.0));
+  EXPECT_EQ(m2.cables[3].attachment, Eigen::Vector3d(0.2, -0.2, 0.1));
+  EXPECT_DOUBLE_EQ(m2.start_heading, 3.141592653589793);
+  EXPECT_FALSE(m2.fixed);
+  EXPECT_DOUBLE_EQ(m2.mass, 200.0);  // from base_defaults
+  EXPECT_EQ(f.task.start_orientation, Eigen::Vector3d::Zero());
+  ASSERT_EQ(f.task.waypoints.size(), 3u);
+  EXPECT_EQ(f.task.waypoints[0].orientation, Eigen::Vector3d::Zero());  // the default
+  EXPECT_EQ(f.task.waypoints[1].orientation, Eigen::Vector3d(0, 0, 0.3));
+  EXPECT_EQ(f.task.disturbance, Eigen::Vector3d(5, 5, 5));
+  ASSERT_TRUE(f.task.moment_disturbance.has_value());
+  EXPECT_EQ(*f.task.moment_disturbance, Eigen::Vector3d(0.5, 0.5, 0.5));
+  EXPECT_EQ(f.planner.max_tilt, 0.35);
+  EXPECT_EQ(f.planner.max_angular_speed, 0.3);
+
+  const Scenario c = LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/fixed_cdpr8.yaml");
+  ASSERT_EQ(c.robot.num_bases(), 4);
+  int cables = 0;
+  for (const BaseSpec& b : c.robot.bases) {
+    EXPECT_TRUE(b.fixed) << b.name;
+    cables += static_cast<int>(CablesOf(b).size());
+  }
+  EXPECT_EQ(cables, 8);
+  EXPECT_EQ(c.robot.bases[0].cables[1].name, "P1.2");  // unnamed: the base's name and its index
+  EXPECT_EQ(c.robot.bases[0].cables[1].exit, Eigen::Vector3d(0, 0, 0));
+  EXPECT_EQ(c.task.waypoints[1].orientation, Eigen::Vector3d(0.15, -0.1, 0.4));
+
+  const Scenario s1 = LoadScenarioFile(std::string(MCDPR_EXAMPLES_DIR) + "/mopick_scenario1.yaml");
+  EXPECT_FALSE(s1.robot.General());
+  EXPECT_EQ(GeneralKey(s1.robot), "");
+  ASSERT_EQ(CablesOf(s1.robot.bases[0]).size(), 1u);
+  EXPECT_EQ(CablesOf(s1.robot.bases[0])[0].exit, Eigen::Vector3d(0, 0, 1.2));
+  EXPECT_FALSE(s1.task.moment_disturbance.has_value());
+}
+
+// What the general keys may not be, each named by its key.
+TEST(ScenarioLoader, TheGeneralKeysAreValidatedWithTheirPaths) {
+  const std::string fastkit = ReadFile(std::string(MCDPR_EXAMPLES_DIR) + "/fastkit_like.yaml");
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string text = fastkit;
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return ErrorOf(text);
+  };
+  EXPECT_NE(with("inertia: [0.1667, 0.1667, 0.2667]", "inertia: [0.1, 0.1, 0.5]")
+                .find("robot.platform.inertia: each moment must be > 0 and at most the sum"),
+            std::string::npos);
+  EXPECT_NE(with("name: M1.FR", "name: M1.FL").find("duplicate cable name 'M1.FL'"),
+            std::string::npos);
+  EXPECT_NE(with("max_tilt: 0.35", "max_tilt: 2.0").find("planner.max_tilt: must be in (0, pi/2)"),
+            std::string::npos);
+  EXPECT_NE(with("orientation: [0.0, 0.0, 0.3]}", "orientation: [0.5, 0.0, 0.3]}")
+                .find("task.waypoints[1].orientation: roll and pitch must be within"),
+            std::string::npos);
+  std::string fixed = ReadFile(std::string(MCDPR_EXAMPLES_DIR) + "/fixed_cdpr8.yaml");
+  fixed.replace(fixed.find("fixed: true"), 11, "fixed: yes");
+  EXPECT_NE(ErrorOf(fixed).find("robot.base_defaults.fixed: must be true or false"),
+            std::string::npos)
+      << ErrorOf(fixed);
+  EXPECT_NE(with("disturbance: [5.0, 5.0, 5.0, 0.5, 0.5, 0.5]", "disturbance: [5.0, 5.0, 5.0, 0.5]")
+                .find("must be a list of 3 numbers (forces) or 6"),
+            std::string::npos);
+  // A point mass (scenario 1) has no orientation, no moment disturbance, no orientation bounds.
+  EXPECT_NE(ErrorOf(Mutated("platform_z: [0.5, 1.15]", "platform_z: [0.5, 1.15]\n  max_tilt: 0.3"))
+                .find("planner.max_tilt: needs a rigid platform"),
+            std::string::npos);
+}
+
 TEST(ScenarioLoader, ReadsMovingObstaclesAndTheirPaths) {
   const Scenario s = LoadScenarioText(
       Mutated(

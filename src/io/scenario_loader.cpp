@@ -160,6 +160,14 @@ class Reader {
     return node.Scalar();
   }
 
+  bool Bool(const YAML::Node& node, const std::string& path) {
+    Record(node, path);
+    const std::string text = node.IsScalar() ? node.Scalar() : "";
+    if (text == "true") return true;
+    if (text != "false") Fail(node.Mark(), path, "must be true or false");
+    return false;
+  }
+
   template <int N>
   Eigen::Matrix<double, N, 1> Vector(const YAML::Node& node, const std::string& path) {
     if (!node.IsSequence() || node.size() != N) {
@@ -246,10 +254,15 @@ const std::vector<std::string> kBaseFields = {"exit_height",
                                               "max_wheel_acceleration",
                                               "wheel_friction",
                                               "start_heading",
-                                              "drum_radius"};
+                                              "drum_radius",
+                                              "cables",
+                                              "fixed"};
 // Optional base fields; a missing one keeps the BaseSpec default (examples/FORMAT.md, README).
-const std::set<std::string> kOptionalBaseFields = {"max_wheel_acceleration", "wheel_friction",
-                                                   "start_heading", "drum_radius"};
+const std::set<std::string> kOptionalBaseFields = {
+    "max_wheel_acceleration", "wheel_friction", "start_heading", "drum_radius", "cables", "fixed"};
+// What a fixed base need not have (it never moves and cannot tip: FORMAT.md, "General robots").
+const std::set<std::string> kOptionalForFixedBases = {
+    "radius", "mass", "cog", "footprint", "wheel_radius", "wheel_separation", "max_wheel_speed"};
 // Without max_wheel_acceleration a wheel reaches max_wheel_speed in this time.
 constexpr double kDefaultSpeedUpTime = 1.0;  // s
 
@@ -264,6 +277,8 @@ void ReadBaseField(Reader& r, const std::string& key, const YAML::Node& entry,
   if (shared) r.Alias(Reader::Join(path, key), where);
   if (!own && !shared) {
     if (kOptionalBaseFields.count(key)) return;
+    if (base.fixed && kOptionalForFixedBases.count(key)) return;
+    if (key == "exit_height" && !base.cables.empty()) return;  // ignored beside its cables
     r.Fail(entry.Mark(), Reader::Join(path, key),
            "missing (neither in the base entry nor in robot.base_defaults)");
   }
@@ -278,6 +293,18 @@ void ReadBaseField(Reader& r, const std::string& key, const YAML::Node& entry,
   if (key == "wheel_friction") base.wheel_friction = r.Number(node, where);
   if (key == "start_heading") base.start_heading = r.Number(node, where);
   if (key == "drum_radius") base.drum_radius = r.Number(node, where);
+  if (key == "fixed") base.fixed = r.Bool(node, where);
+  if (key == "cables") {
+    r.Sequence(node, where);
+    base.cables.clear();
+    for (std::size_t k = 0; k < node.size(); ++k) {
+      const std::string at = Reader::Index(where, k);
+      r.ExpectMap(node[k], at, {"name", "exit", "attachment"});
+      base.cables.push_back({r.NameAt(node[k], at, base.name + ".", k),
+                             r.VectorAt<3>(node[k], at, "exit"),
+                             r.VectorAt<3>(node[k], at, "attachment")});
+    }
+  }
   if (key == "footprint") {
     r.Sequence(node, where);
     base.footprint.clear();
@@ -294,8 +321,11 @@ Robot ReadRobot(Reader& r, const YAML::Node& node) {
   Robot robot;
   robot.gravity = r.NumberAt(node, "robot", "gravity");
   const YAML::Node platform = r.Required(node, "robot", "platform");
-  r.ExpectMap(platform, "robot.platform", {"mass"});
+  r.ExpectMap(platform, "robot.platform", {"mass", "inertia", "size"});
   robot.platform_mass = r.NumberAt(platform, "robot.platform", "mass");
+  if (platform["inertia"])
+    robot.platform_inertia = r.VectorAt<3>(platform, "robot.platform", "inertia");
+  if (platform["size"]) robot.platform_size = r.VectorAt<3>(platform, "robot.platform", "size");
 
   const YAML::Node cables = r.Required(node, "robot", "cables");
   const std::string at = "robot.cables";
@@ -313,8 +343,12 @@ Robot ReadRobot(Reader& r, const YAML::Node& node) {
               BaseSpec base;
               base.name = r.NameAt(entry, path, "M", j);
               base.start = r.VectorAt<2>(entry, path, "start");
+              // Whether the base is fixed and carries its own cables decides what it must have.
+              for (const char* first : {"fixed", "cables"})
+                ReadBaseField(r, first, entry, defaults, path, base);
               for (const std::string& key : kBaseFields) {
-                ReadBaseField(r, key, entry, defaults, path, base);
+                if (key != "fixed" && key != "cables")
+                  ReadBaseField(r, key, entry, defaults, path, base);
               }
               const char* accel = "max_wheel_acceleration";
               if (!entry[accel] && !(defaults && defaults[accel]))
@@ -377,29 +411,46 @@ Environment ReadEnvironment(Reader& r, const YAML::Node& node) {
 
 Task ReadTask(Reader& r, const YAML::Node& node) {
   const std::string path = "task";
-  r.ExpectMap(node, path, {"start", "dt", "steps", "waypoints", "required_wrench"});
+  r.ExpectMap(node, path,
+              {"start", "start_orientation", "dt", "steps", "waypoints", "required_wrench"});
   Task task;
   task.start = r.VectorAt<3>(node, path, "start");
+  if (node["start_orientation"])
+    task.start_orientation = r.VectorAt<3>(node, path, "start_orientation");
   task.dt = r.NumberAt(node, path, "dt");
   task.steps = r.Integer(r.Required(node, path, "steps"), "task.steps");
   r.Required(node, path, "waypoints");
-  r.Entries(node, path, "waypoints", {"name", "step", "position"},
+  r.Entries(node, path, "waypoints", {"name", "step", "position", "orientation"},
             [&](const YAML::Node& e, const std::string& at, std::size_t i) {
-              task.waypoints.push_back(Waypoint{r.NameAt(e, at, "P", i),
-                                                r.Integer(r.Required(e, at, "step"), at + ".step"),
-                                                r.VectorAt<3>(e, at, "position")});
+              Waypoint w{r.NameAt(e, at, "P", i),
+                         r.Integer(r.Required(e, at, "step"), at + ".step"),
+                         r.VectorAt<3>(e, at, "position")};
+              if (e["orientation"]) w.orientation = r.VectorAt<3>(e, at, "orientation");
+              task.waypoints.push_back(w);
             });
   if (node["required_wrench"]) {
     const YAML::Node rws = node["required_wrench"];
     r.ExpectMap(rws, "task.required_wrench", {"disturbance"});
-    if (rws["disturbance"])
-      task.disturbance = r.VectorAt<3>(rws, "task.required_wrench", "disturbance");
+    if (const YAML::Node d = rws["disturbance"]) {
+      // Three forces, or forces and moments (a rigid platform's: FORMAT.md).
+      const std::string at = "task.required_wrench.disturbance";
+      if (d.IsSequence() && d.size() == 6) {
+        const Eigen::Matrix<double, 6, 1> six = r.Vector<6>(d, at);
+        task.disturbance = six.head<3>();
+        task.moment_disturbance = six.tail<3>();
+      } else if (d.IsSequence() && d.size() != 3) {
+        r.Fail(d.Mark(), at, "must be a list of 3 numbers (forces) or 6 (forces and moments)");
+      } else {
+        task.disturbance = r.Vector<3>(d, at);
+      }
+    }
   }
   return task;
 }
 
 PlannerSettings ReadPlanner(Reader& r, const YAML::Node& node) {
-  r.ExpectMap(node, "planner", {"weights", "max_speed", "platform_z"});
+  r.ExpectMap(node, "planner",
+              {"weights", "max_speed", "platform_z", "max_tilt", "max_angular_speed"});
   PlannerSettings s;
   const YAML::Node weights = r.Required(node, "planner", "weights");
   r.ExpectMap(weights, "planner.weights", {"capacity_margin", "base_motion"});
@@ -412,6 +463,9 @@ PlannerSettings ReadPlanner(Reader& r, const YAML::Node& node) {
   const Eigen::Vector2d z = r.VectorAt<2>(node, "planner", "platform_z");
   s.platform_z_min = z[0];
   s.platform_z_max = z[1];
+  if (node["max_tilt"]) s.max_tilt = r.NumberAt(node, "planner", "max_tilt");
+  if (node["max_angular_speed"])
+    s.max_angular_speed = r.NumberAt(node, "planner", "max_angular_speed");
   return s;
 }
 

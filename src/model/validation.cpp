@@ -142,6 +142,23 @@ void CheckRobot(Checker& c, const Robot& r) {
   c.NonNegative(r.min_base_distance, "robot.min_base_distance");
 }
 
+// A fixed base (FORMAT.md, "General robots"): it never moves and cannot tip, so only its pose and
+// winch matter; the mobile keys it may still carry (from base_defaults) must be valid.
+void CheckFixedBase(Checker& c, const BaseSpec& b, const std::string& path) {
+  c.AtMost(b.start, kMaxLength, path + ".start");
+  c.Finite(b.start_heading, path + ".start_heading");
+  c.AtMost(b.start_heading, kMaxAngle, path + ".start_heading");
+  c.Positive(b.drum_radius, path + ".drum_radius");
+  c.AtMost(b.drum_radius, kMaxLength, path + ".drum_radius");
+  if (b.mass != 0) c.InRange(b.mass, kMinMass, kMaxMass, path + ".mass");
+  if (b.radius != 0) c.AtMost(b.radius, kMaxLength, path + ".radius");
+  c.NonNegative(b.radius, path + ".radius");
+  c.AtMost(b.cog, kMaxLength, path + ".cog");
+  for (const double v : {b.wheel_radius, b.wheel_separation, b.max_wheel_speed})
+    c.NonNegative(v, path + ".wheel_radius, wheel_separation, max_wheel_speed");
+  if (!b.footprint.empty()) CheckFootprint(c, b, path);
+}
+
 // Base j: its parameters, footprint, and a start on the floor, clear and apart from the others.
 void CheckBase(Checker& c, const Scenario& s, int j, std::set<std::string>& names) {
   const Robot& r = s.robot;
@@ -150,7 +167,11 @@ void CheckBase(Checker& c, const Scenario& s, int j, std::set<std::string>& name
   const std::string path = "robot.bases[" + std::to_string(j) + "]";
   CheckName(c, b.name, path + ".name");
   c.Require(names.insert(b.name).second, path + ".name", "duplicate base name '" + b.name + "'");
-  c.Positive(b.exit_height, path + ".exit_height");
+  if (b.fixed) {
+    CheckFixedBase(c, b, path);
+    return;
+  }
+  if (b.cables.empty()) c.Positive(b.exit_height, path + ".exit_height");
   c.NonNegative(b.radius, path + ".radius");
   c.InRange(b.mass, kMinMass, kMaxMass, path + ".mass");
   c.Positive(b.wheel_radius, path + ".wheel_radius");
@@ -180,6 +201,7 @@ void CheckBase(Checker& c, const Scenario& s, int j, std::set<std::string>& name
             "lies inside the inflated " + ObstacleName(env, nearest) + " (clearance " +
                 Fmt(clearance) + " m)");
   for (int h = 0; h < j; ++h) {
+    if (r.bases[h].fixed) continue;  // min_base_distance is between mobile bases
     const double d = (b.start - r.bases[h].start).norm();
     c.Require(d >= r.min_base_distance, path + ".start",
               "is " + Fmt(d) + " m from base " + r.bases[h].name + ", below min_base_distance " +
@@ -187,15 +209,101 @@ void CheckBase(Checker& c, const Scenario& s, int j, std::set<std::string>& name
   }
 }
 
+// The keys of FORMAT.md's "General robots": cables, the rigid platform, orientations, the moment
+// disturbance and the orientation bounds, and what a point-mass platform may not have.
+void CheckGeneralRobot(Checker& c, const Scenario& s) {
+  const Robot& r = s.robot;
+  const bool rigid = r.RigidPlatform();
+  const int dof = rigid ? 6 : 3;
+  if (r.General()) {
+    int cables = 0;
+    std::set<std::string> names;
+    for (int j = 0; j < r.num_bases(); ++j) {
+      const std::string path = "robot.bases[" + std::to_string(j) + "].cables";
+      for (std::size_t k = 0; k < r.bases[j].cables.size(); ++k) {
+        const CableSpec& cable = r.bases[j].cables[k];
+        const std::string at = path + "[" + std::to_string(k) + "]";
+        CheckName(c, cable.name, at + ".name");
+        c.Require(names.insert(cable.name).second, at + ".name",
+                  "duplicate cable name '" + cable.name + "'");
+        c.AtMost(cable.exit, kMaxLength, at + ".exit");
+        c.NonNegative(cable.exit.z(), at + ".exit");
+        c.AtMost(cable.attachment, kMaxLength, at + ".attachment");
+      }
+      cables += static_cast<int>(CablesOf(r.bases[j]).size());
+    }
+    c.Require(cables > dof, "robot.bases",
+              std::to_string(cables) + " cables cannot hold a platform of " + std::to_string(dof) +
+                  " degrees of freedom with positive tensions: at least " +
+                  std::to_string(dof + 1));
+    c.Require(cables <= kMaxBases, "robot.bases",
+              "at most " + std::to_string(kMaxBases) + " cables are supported (got " +
+                  std::to_string(cables) + ")");
+  }
+  const Eigen::Vector3d& inertia = r.platform_inertia;
+  if (!inertia.isZero()) {
+    const bool positive = (inertia.array() > 0).all();
+    const bool triangle = inertia[0] <= inertia[1] + inertia[2] &&
+                          inertia[1] <= inertia[0] + inertia[2] &&
+                          inertia[2] <= inertia[0] + inertia[1];
+    c.Require(positive && triangle, "robot.platform.inertia",
+              "each moment must be > 0 and at most the sum of the other two");
+    c.AtMost(inertia, kMaxMass * kMaxLength * kMaxLength, "robot.platform.inertia");
+  }
+  if (!r.platform_size.isZero()) {
+    c.Require((r.platform_size.array() > 0).all(), "robot.platform.size",
+              "must be > 0 on every axis");
+    c.AtMost(r.platform_size, kMaxLength, "robot.platform.size");
+  }
+  const Task& t = s.task;
+  const PlannerSettings& pl = s.planner;
+  if (!rigid) {
+    // A point mass has no orientation, no moment capacity and no orientation bounds.
+    const char* why =
+        "needs a rigid platform (robot.platform.inertia or an attachment off its origin)";
+    c.Require(t.start_orientation.isZero(), "task.start_orientation", why);
+    for (std::size_t i = 0; i < t.waypoints.size(); ++i)
+      c.Require(t.waypoints[i].orientation.isZero(),
+                "task.waypoints[" + std::to_string(i) + "].orientation", why);
+    c.Require(!t.moment_disturbance, "task.required_wrench.disturbance",
+              std::string("six numbers ") + why);
+    c.Require(!pl.max_tilt, "planner.max_tilt", why);
+    c.Require(!pl.max_angular_speed, "planner.max_angular_speed", why);
+    return;
+  }
+  const double tilt = pl.max_tilt.value_or(kDefaultMaxTilt);
+  c.Require(tilt > 0 && tilt < M_PI / 2, "planner.max_tilt",
+            "must be in (0, pi/2) (got " + Fmt(tilt) + ")");
+  const double rate = pl.max_angular_speed.value_or(kDefaultMaxAngularSpeed);
+  c.Positive(rate, "planner.max_angular_speed");
+  c.AtMost(rate, kMaxWheelSpeed, "planner.max_angular_speed");
+  if (t.moment_disturbance) {
+    c.Require((t.moment_disturbance->array() >= 0).all(), "task.required_wrench.disturbance",
+              "must be >= 0 on every axis");
+    c.AtMost(*t.moment_disturbance, kMaxTension * kMaxLength, "task.required_wrench.disturbance");
+  }
+  const auto orientation = [&](const Eigen::Vector3d& rpy, const std::string& path) {
+    c.AtMost(rpy, kMaxAngle, path);
+    c.Require(std::abs(rpy[0]) <= tilt && std::abs(rpy[1]) <= tilt, path,
+              "roll and pitch must be within planner.max_tilt " + Fmt(tilt) + " rad");
+  };
+  orientation(t.start_orientation, "task.start_orientation");
+  for (std::size_t i = 0; i < t.waypoints.size(); ++i)
+    orientation(t.waypoints[i].orientation,
+                "task.waypoints[" + std::to_string(i) + "].orientation");
+}
+
 void CheckBases(Checker& c, const Scenario& s) {
   const int p = s.robot.num_bases();
-  c.Require(p >= 3, "robot.bases",
+  c.Require(p >= 3 || s.robot.General(), "robot.bases",
             "needs at least 3 bases to hold a point-mass platform (got " + std::to_string(p) + ")");
+  c.Require(p >= 1, "robot.bases", "needs at least one base");
   c.Require(p <= kMaxBases, "robot.bases",
             "at most " + std::to_string(kMaxBases) + " bases are supported (got " +
                 std::to_string(p) + ")");
   std::set<std::string> names;
   for (int j = 0; j < p; ++j) CheckBase(c, s, j, names);
+  CheckGeneralRobot(c, s);
 }
 
 // Table and obstacle names are one namespace, the moving obstacles' included.

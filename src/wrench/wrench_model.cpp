@@ -14,6 +14,7 @@ namespace mcdpr {
 
 WrenchModel::WrenchModel(const Robot& robot, const RequiredWrenchSet& rws)
     : rws_(rws), tension_min_(robot.cables.tension_min), tension_max_(robot.cables.tension_max) {
+  if (robot.General()) throw UnsupportedRobot(robot);
   for (const BaseSpec& base : robot.bases) {
     tipping_.push_back(MakeTippingModel(base, robot.gravity, robot.tipping_heading));
   }

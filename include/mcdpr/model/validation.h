@@ -13,6 +13,10 @@
 
 namespace mcdpr {
 
+// FORMAT.md's defaults of a rigid platform's orientation bounds.
+inline constexpr double kDefaultMaxTilt = 0.7853981633974483;  // pi/4, rad
+inline constexpr double kDefaultMaxAngularSpeed = 0.5;         // rad/s
+
 // Limits that keep a scenario inside what the tool can handle on a 24 GiB machine.
 inline constexpr int kMaxSteps = 5000;
 inline constexpr int kMaxBases = 64;
