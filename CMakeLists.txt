@@ -112,7 +112,7 @@ mcdpr_module(model model SOURCES src/model/scenario.cpp src/model/geometry.cpp s
   src/model/resample.cpp src/model/random_task.cpp)
 mcdpr_module(wrench wrench SOURCES src/wrench/tipping.cpp src/wrench/available_wrench_set.cpp
   src/wrench/capacity_margin.cpp src/wrench/tension_distribution.cpp src/wrench/wrench_model.cpp
-  src/wrench/workspace_map.cpp src/wrench/traction.cpp)
+  src/wrench/workspace_map.cpp src/wrench/traction.cpp src/wrench/general_wrench.cpp)
 mcdpr_module(nlp nlp SOURCES src/nlp/problem.cpp src/nlp/parallel.cpp src/nlp/solver.cpp)
 target_link_libraries(mcdpr_nlp PRIVATE Threads::Threads)
 mcdpr_module(kinematics kinematics SOURCES src/kinematics/drive_geometry.cpp)

@@ -8,6 +8,7 @@
 #include "mcdpr/io/configurations_csv.h"
 #include "mcdpr/io/evaluation_report.h"
 #include "mcdpr/io/scenario_loader.h"
+#include "mcdpr/wrench/general_wrench.h"
 
 namespace mcdpr::cli {
 namespace {
@@ -18,8 +19,30 @@ struct EvaluateOptions {
   std::string format = "json";
 };
 
+// A general robot (FORMAT.md, "General robots"): its task's poses, the start and each waypoint
+// with the bases at their starts.
+int EvaluateGeneral(const Scenario& scenario, const EvaluateOptions& o) {
+  if (!o.configs.empty()) {
+    throw UsageError(
+        "--configs: rows of a general robot's poses are not read yet; without it "
+        "the start and every waypoint pose are evaluated");
+  }
+  const GeneralWrenchModel model(scenario);
+  std::vector<io::NamedPose> poses = {{"start", StartPose(scenario), {}}};
+  for (int w = 0; w < static_cast<int>(scenario.task.waypoints.size()); ++w)
+    poses.push_back({scenario.task.waypoints[w].name, WaypointPose(scenario, w), {}});
+  for (io::NamedPose& p : poses) p.evaluation = model.Evaluate(p.pose);
+  if (o.format == "csv") {
+    std::cout << io::GeneralEvaluationsToCsv(scenario, poses);
+  } else {
+    std::cout << io::GeneralEvaluationsToJson(scenario, poses).dump(2) << "\n";
+  }
+  return kExitOk;
+}
+
 int RunEvaluate(const EvaluateOptions& o) {
   const Scenario scenario = io::LoadScenarioFile(o.scenario);
+  if (scenario.robot.General()) return EvaluateGeneral(scenario, o);
   std::vector<Eigen::VectorXd> states = {StartState(scenario)};
   if (!o.configs.empty()) states = io::ReadConfigurationsCsv(o.configs, scenario.robot.num_bases());
   const WrenchModel model = WrenchModelOf(scenario);

@@ -7,6 +7,7 @@
 #include "../tests/test_robots.h"
 #include "mcdpr/io/scenario_loader.h"
 #include "mcdpr/wrench/differentiable.h"
+#include "mcdpr/wrench/general_wrench.h"
 #include "mcdpr/wrench/traction.h"
 #include "mcdpr/wrench/wrench_model.h"
 
@@ -77,6 +78,25 @@ void BM_FullEvaluation(benchmark::State& state) {
 BENCHMARK(BM_FullEvaluation)->Arg(4)->Arg(6);
 
 // The traction of every base of random configurations: at its heading, and over every heading.
+// The 6-D margin of the fixed 8-cable robot (examples/fixed_cdpr8.yaml) with its box of
+// tensions, at 256 random poses in turn: every 5 of the 8 columns and both sides of their facet.
+void BM_GeneralMarginFixedCdpr8(benchmark::State& state) {
+  const Scenario s = io::LoadScenarioFile(MCDPR_EXAMPLES_DIR "/fixed_cdpr8.yaml");
+  const GeneralWrenchModel model(s);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<GeneralPose> poses;
+  for (int k = 0; k < 256; ++k) {
+    GeneralPose p = StartPose(s);
+    p.position = {0.6 + 2.8 * unit(random), 0.5 + 2.0 * unit(random), 0.6 + 1.3 * unit(random)};
+    p.rpy = {0.6 * unit(random) - 0.3, 0.6 * unit(random) - 0.3, 1.2 * unit(random) - 0.6};
+    poses.push_back(p);
+  }
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(model.Evaluate(poses[k++ % poses.size()]).margin);
+}
+BENCHMARK(BM_GeneralMarginFixedCdpr8);
+
 void BM_Traction(benchmark::State& state) {
   const Robot robot = testing::RingRobot(4);
   const WrenchModel model = Model(4);

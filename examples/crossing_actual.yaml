@@ -1,5 +1,6 @@
-# The truth for mopick_scenario1_crossing.yaml: the person crosses at t = 16-28 s, while base M3
-# passes there (`mcdpr simulate --actual-obstacles` reads only this file's moving obstacles).
+# How a person really crosses scenario 1's room (mopick_scenario1.yaml, whose plan expects no
+# one): at t = 16-28 s, while base M3 passes there. `mcdpr simulate --actual-obstacles` reads only
+# this file's moving obstacles (docs/replanning.md).
 format: mcdpr-scenario/1
 name: mopick_scenario1_crossing_actual
 

@@ -51,6 +51,10 @@ target_link_libraries(mcdpr_test_qhull PUBLIC Qhull::qhullcpp Qhull::qhull_r)
 mcdpr_test(test_wrench unit SOURCES test_wrench.cpp)
 target_link_libraries(test_wrench PRIVATE mcdpr::core mcdpr_test_qhull)
 
+mcdpr_test(test_general_wrench unit SOURCES test_general_wrench.cpp
+  SLOW GeneralWrench.TheFixedEightCableRobotsMarginIsTheHulls*)
+target_link_libraries(test_general_wrench PRIVATE mcdpr::core mcdpr::io mcdpr_test_qhull)
+
 mcdpr_test(test_scenario_loader unit SOURCES test_scenario_loader.cpp)
 target_link_libraries(test_scenario_loader PRIVATE mcdpr::core mcdpr::io)
 

@@ -19,4 +19,16 @@ std::vector<HullFacet> ConvexHullFacets(const std::vector<double>& points) {
   return facets;
 }
 
+std::vector<HullFacetN> ConvexHullFacets(int dimension, const std::vector<double>& points) {
+  orgQhull::Qhull hull;
+  hull.runQhull("", dimension, static_cast<int>(points.size() / dimension), points.data(), "");
+  std::vector<HullFacetN> facets;
+  for (const orgQhull::QhullFacet& facet : hull.facetList()) {
+    const orgQhull::QhullHyperplane plane = facet.hyperplane();
+    facets.push_back({std::vector<double>(plane.coordinates(), plane.coordinates() + dimension),
+                      plane.offset()});
+  }
+  return facets;
+}
+
 }  // namespace mcdpr::testing

@@ -17,4 +17,11 @@ struct HullFacet {
 // `points`: x y z of each point, one after the other.
 std::vector<HullFacet> ConvexHullFacets(const std::vector<double>& points);
 
+// The same in `dimension` dimensions: each facet's outward unit normal and offset.
+struct HullFacetN {
+  std::vector<double> normal;
+  double offset;
+};
+std::vector<HullFacetN> ConvexHullFacets(int dimension, const std::vector<double>& points);
+
 }  // namespace mcdpr::testing

@@ -477,10 +477,17 @@ TEST(CliPlan, AGeneralRobotIsReadThenRefusedNamingWhatMakesItGeneral) {
       EXPECT_NE(r.out.find("robot.platform.inertia: a general robot"), std::string::npos) << r.out;
       EXPECT_FALSE(std::filesystem::exists(out)) << command << " " << file;
     }
-    const Result e = RunCli("evaluate " + kExamples + "/" + file);
-    EXPECT_EQ(e.code, 2) << e.out;
-    EXPECT_EQ(e.out.find("unknown key"), std::string::npos) << e.out;
   }
+  // evaluate: the fixed robot's box of tensions is evaluated at every pose of its task; the
+  // FASTKIT-like robot's coupled tensions are named as what is not built.
+  const Result fixed = RunCli("evaluate " + kExamples + "/fixed_cdpr8.yaml");
+  EXPECT_EQ(fixed.code, 0) << fixed.out;
+  EXPECT_EQ(Count(fixed.out, "\"wrench_feasible\": true"), 4u) << fixed.out;
+  const Result fastkit = RunCli("evaluate " + kExamples + "/fastkit_like.yaml");
+  EXPECT_EQ(fastkit.code, 2) << fastkit.out;
+  EXPECT_NE(fastkit.out.find("robot.bases[0].cables: 4 cables on mobile base M1 couple"),
+            std::string::npos)
+      << fastkit.out;
 }
 
 }  // namespace

@@ -111,4 +111,65 @@ std::string EvaluationsToCsv(const Scenario& scenario,
   return s.str();
 }
 
+namespace {
+
+std::vector<std::string> CableNames(const Scenario& s) {
+  std::vector<std::string> names;
+  for (const BaseSpec& b : s.robot.bases) {
+    for (const CableSpec& c : CablesOf(b)) names.push_back(c.name);
+  }
+  return names;
+}
+
+}  // namespace
+
+nlohmann::json GeneralEvaluationsToJson(const Scenario& s, const std::vector<NamedPose>& poses) {
+  const std::vector<std::string> names = CableNames(s);
+  nlohmann::json out = nlohmann::json::array();
+  for (const NamedPose& p : poses) {
+    const GeneralEvaluation& e = p.evaluation;
+    nlohmann::json j;
+    j["pose"] = p.name;
+    j["position"] = {p.pose.position.x(), p.pose.position.y(), p.pose.position.z()};
+    j["orientation"] = {p.pose.rpy.x(), p.pose.rpy.y(), p.pose.rpy.z()};
+    j["capacity_margin"] = Finite(e.margin);
+    j["wrench_feasible"] = e.margin >= 0;
+    nlohmann::json facet = nlohmann::json::array();
+    for (int k : e.facet) facet.push_back(names[k]);
+    j["limiting_facet"] = facet;
+    j["rws_vertex"] = std::vector<double>(e.vertex.data(), e.vertex.data() + e.vertex.size());
+    nlohmann::json cables = nlohmann::json::array();
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      cables.push_back({{"name", names[k]},
+                        {"length", e.lengths[k]},
+                        {"length_ok", e.lengths[k] >= s.robot.cables.length_min &&
+                                          e.lengths[k] <= s.robot.cables.length_max},
+                        {"tension_interval", {e.lo[k], e.hi[k]}}});
+    }
+    j["cables"] = cables;
+    out.push_back(j);
+  }
+  return out;
+}
+
+std::string GeneralEvaluationsToCsv(const Scenario& s, const std::vector<NamedPose>& poses) {
+  const std::vector<std::string> names = CableNames(s);
+  std::ostringstream out;
+  out << std::setprecision(10);
+  out << "pose,px_m,py_m,pz_m,roll_rad,pitch_rad,yaw_rad,mu_N,wrench_feasible,limiting_facet";
+  for (const std::string& n : names) out << "," << n << "_length_m";
+  out << "\n";
+  for (const NamedPose& p : poses) {
+    const GeneralEvaluation& e = p.evaluation;
+    out << p.name;
+    for (int a = 0; a < 3; ++a) out << "," << p.pose.position[a];
+    for (int a = 0; a < 3; ++a) out << "," << p.pose.rpy[a];
+    out << "," << e.margin << "," << (e.margin >= 0 ? 1 : 0) << ",";
+    for (std::size_t k = 0; k < e.facet.size(); ++k) out << (k ? " " : "") << names[e.facet[k]];
+    for (double l : e.lengths) out << "," << l;
+    out << "\n";
+  }
+  return out.str();
+}
+
 }  // namespace mcdpr::io

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mcdpr/model/scenario.h"
+#include "mcdpr/wrench/general_wrench.h"
 #include "mcdpr/wrench/traction.h"
 #include "mcdpr/wrench/wrench_model.h"
 
@@ -22,5 +23,17 @@ nlohmann::json EvaluationsToJson(const Scenario& scenario,
                                  const std::vector<EvaluatedConfiguration>& items);
 std::string EvaluationsToCsv(const Scenario& scenario,
                              const std::vector<EvaluatedConfiguration>& items);
+
+// A general robot's poses (named: "start", a waypoint's name) and their evaluations
+// (wrench/general_wrench.h): mu, the cables of the limiting facet, the RWS vertex, and each
+// cable's length and tension interval.
+struct NamedPose {
+  std::string name;
+  GeneralPose pose;
+  GeneralEvaluation evaluation;
+};
+nlohmann::json GeneralEvaluationsToJson(const Scenario& scenario,
+                                        const std::vector<NamedPose>& poses);
+std::string GeneralEvaluationsToCsv(const Scenario& scenario, const std::vector<NamedPose>& poses);
 
 }  // namespace mcdpr::io

@@ -88,6 +88,7 @@ std::string GeneralKey(const Robot& robot);
 class UnsupportedRobot : public std::invalid_argument {
  public:
   explicit UnsupportedRobot(const Robot& robot);
+  explicit UnsupportedRobot(const std::string& what) : std::invalid_argument(what) {}
 };
 
 struct Table {
