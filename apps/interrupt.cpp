@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "interrupt.h"
 
+#include <semaphore.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <thread>
@@ -13,12 +15,17 @@ namespace {
 
 std::atomic<bool> g_interrupted{false};
 std::atomic<int> g_writing{0};
-void OnSignal(int) { g_interrupted = true; }
+sem_t g_signalled;  // posted by the handler (sem_post is async-signal-safe)
 
-// Polls for the signal, then gives the program its grace to stop by itself.
+void OnSignal(int) {
+  g_interrupted = true;
+  sem_post(&g_signalled);
+}
+
+// Sleeps until the first signal, then gives the program its grace to stop by itself.
 void Watchdog() {
-  using namespace std::chrono_literals;
-  while (!g_interrupted.load()) std::this_thread::sleep_for(20ms);
+  while (sem_wait(&g_signalled) != 0 && errno == EINTR) {
+  }
   std::this_thread::sleep_for(std::chrono::duration<double>(kGraceSeconds));
   if (g_writing.load() > 0) return;
   constexpr char kMessage[] = "interrupted: nothing written\n";
@@ -29,6 +36,7 @@ void Watchdog() {
 }  // namespace
 
 void InstallInterruptHandlers() {
+  sem_init(&g_signalled, 0, 0);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   std::thread(Watchdog).detach();

@@ -243,7 +243,11 @@ class Reader {
   std::vector<std::pair<std::string, std::string>> aliases_;
 };
 
-const std::vector<std::string> kBaseFields = {"exit_height",
+// In the order they are read: whether a base is fixed and carries its own cables decides which of
+// the others it must have.
+const std::vector<std::string> kBaseFields = {"fixed",
+                                              "cables",
+                                              "exit_height",
                                               "radius",
                                               "mass",
                                               "cog",
@@ -254,9 +258,7 @@ const std::vector<std::string> kBaseFields = {"exit_height",
                                               "max_wheel_acceleration",
                                               "wheel_friction",
                                               "start_heading",
-                                              "drum_radius",
-                                              "cables",
-                                              "fixed"};
+                                              "drum_radius"};
 // Optional base fields; a missing one keeps the BaseSpec default (examples/FORMAT.md, README).
 const std::set<std::string> kOptionalBaseFields = {
     "max_wheel_acceleration", "wheel_friction", "start_heading", "drum_radius", "cables", "fixed"};
@@ -343,12 +345,8 @@ Robot ReadRobot(Reader& r, const YAML::Node& node) {
               BaseSpec base;
               base.name = r.NameAt(entry, path, "M", j);
               base.start = r.VectorAt<2>(entry, path, "start");
-              // Whether the base is fixed and carries its own cables decides what it must have.
-              for (const char* first : {"fixed", "cables"})
-                ReadBaseField(r, first, entry, defaults, path, base);
               for (const std::string& key : kBaseFields) {
-                if (key != "fixed" && key != "cables")
-                  ReadBaseField(r, key, entry, defaults, path, base);
+                ReadBaseField(r, key, entry, defaults, path, base);
               }
               const char* accel = "max_wheel_acceleration";
               if (!entry[accel] && !(defaults && defaults[accel]))

@@ -35,12 +35,8 @@ UnsupportedRobot::UnsupportedRobot(const Robot& robot)
                             "only the paper's robots (a point-mass platform, one cable per mobile "
                             "base)") {}
 
-bool Robot::General() const {
-  if (RigidPlatform()) return true;
-  for (const BaseSpec& b : bases) {
-    if (b.fixed || !b.cables.empty()) return true;
-  }
-  return false;
-}
+// A rigid platform without its inertia has an attachment off its origin, so a cable list: the
+// first general key is found either way.
+bool Robot::General() const { return !GeneralKey(*this).empty(); }
 
 }  // namespace mcdpr

@@ -151,7 +151,7 @@ void CheckFixedBase(Checker& c, const BaseSpec& b, const std::string& path) {
   c.Positive(b.drum_radius, path + ".drum_radius");
   c.AtMost(b.drum_radius, kMaxLength, path + ".drum_radius");
   if (b.mass != 0) c.InRange(b.mass, kMinMass, kMaxMass, path + ".mass");
-  if (b.radius != 0) c.AtMost(b.radius, kMaxLength, path + ".radius");
+  c.AtMost(b.radius, kMaxLength, path + ".radius");
   c.NonNegative(b.radius, path + ".radius");
   c.AtMost(b.cog, kMaxLength, path + ".cog");
   for (const double v : {b.wheel_radius, b.wheel_separation, b.max_wheel_speed})
@@ -236,8 +236,8 @@ void CheckGeneralRobot(Checker& c, const Scenario& s) {
               std::to_string(cables) + " cables cannot hold a platform of " + std::to_string(dof) +
                   " degrees of freedom with positive tensions: at least " +
                   std::to_string(dof + 1));
-    c.Require(cables <= kMaxBases, "robot.bases",
-              "at most " + std::to_string(kMaxBases) + " cables are supported (got " +
+    c.Require(cables <= kMaxCables, "robot.bases",
+              "at most " + std::to_string(kMaxCables) + " cables are supported (got " +
                   std::to_string(cables) + ")");
   }
   const Eigen::Vector3d& inertia = r.platform_inertia;

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "mcdpr/wrench/capacity_margin.h"
+
 namespace mcdpr {
 namespace {
 
@@ -123,10 +125,13 @@ GeneralWrenchModel::GeneralWrenchModel(const Scenario& s)
     }
     for (const CableSpec& c : cables) cables_.push_back({j, c.exit, c.attachment});
   }
+  // The forces' part is the point-mass RWS; the weight has no moment about the centre of mass.
+  const RequiredWrenchSet forces =
+      MakeRequiredWrenchSet(s.robot.platform_mass, s.robot.gravity, s.task.disturbance);
   rws_center_ = Eigen::VectorXd::Zero(dof_);
-  rws_center_[2] = s.robot.platform_mass * s.robot.gravity;
+  rws_center_.head<3>() = forces.center;
   rws_half_width_ = Eigen::VectorXd::Zero(dof_);
-  rws_half_width_.head<3>() = s.task.disturbance;
+  rws_half_width_.head<3>() = forces.half_width;
   if (dof_ == 6 && s.task.moment_disturbance)
     rws_half_width_.tail<3>() = *s.task.moment_disturbance;
 }

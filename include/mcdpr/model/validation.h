@@ -20,6 +20,7 @@ inline constexpr double kDefaultMaxAngularSpeed = 0.5;         // rad/s
 // Limits that keep a scenario inside what the tool can handle on a 24 GiB machine.
 inline constexpr int kMaxSteps = 5000;
 inline constexpr int kMaxBases = 64;
+inline constexpr int kMaxCables = 64;  // over every base, in a general robot
 inline constexpr int kMaxFootprintPoints = 64;
 inline constexpr int kMaxFurniture = 1000;              // tables and obstacles together
 inline constexpr std::size_t kMaxMovingObstacles = 16;  // each adds a row per point and base
